@@ -1,0 +1,50 @@
+# SPDX-License-Identifier: Apache-2.0
+# STREAK: continual learning of household object relocations as a Fast DDS microservice pipeline.
+cmake_minimum_required(VERSION 3.22)
+project(streak VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STREAK_WERROR "Treat compiler warnings as errors" OFF)
+option(STREAK_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(STREAK_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Portable by default (a Docker image may run on another CPU); `native` for benchmarks and
+# long experiments on the machine that runs them.
+set(STREAK_ARCH "" CACHE STRING "Value for -march= (empty: compiler default, e.g. native)")
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SQLite3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(StreakTargets)
+
+if(STREAK_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+endif()
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(services)
+add_subdirectory(tools)
+if(STREAK_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(STREAK_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

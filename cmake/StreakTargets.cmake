@@ -1,0 +1,46 @@
+# SPDX-License-Identifier: Apache-2.0
+# Helpers that give every STREAK target the same standard, warnings and architecture flags.
+
+function(streak_target_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                           -Wno-sign-conversion)
+  if(STREAK_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(STREAK_ARCH)
+    target_compile_options(${target} PRIVATE -march=${STREAK_ARCH})
+  endif()
+endfunction()
+
+# streak_add_library(NAME <module> SOURCES ... DEPS ...): common/<module> as target streak_<module>,
+# public headers under common/<module>/include.
+function(streak_add_library)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS" ${ARGN})
+  add_library(streak_${ARG_NAME} ${ARG_SOURCES})
+  target_include_directories(streak_${ARG_NAME} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(streak_${ARG_NAME} PUBLIC ${ARG_DEPS})
+  streak_target_options(streak_${ARG_NAME})
+endfunction()
+
+# streak_add_executable(NAME <exe> SOURCES ... DEPS ...)
+function(streak_add_executable)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS})
+  streak_target_options(${ARG_NAME})
+endfunction()
+
+# streak_add_gtest(NAME <test> SOURCES ... DEPS ... [LABELS ...]): one executable per suite,
+# registered with ctest through gtest_discover_tests. NDEBUG stays undefined so asserts run.
+function(streak_add_gtest)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_options(${ARG_NAME} PRIVATE -UNDEBUG)
+  target_compile_definitions(${ARG_NAME} PRIVATE
+    STREAK_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  streak_target_options(${ARG_NAME})
+  include(GoogleTest)
+  gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()

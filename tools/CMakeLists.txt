@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: Apache-2.0
+foreach(tool dataset experiment echo launch)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
+    add_subdirectory(${tool})
+  endif()
+endforeach()
