@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: Apache-2.0
+// ServiceContext: the DomainParticipant (with its transport), one Publisher and one Subscriber,
+// and the topics created on it. Several services may share one context (one process, one
+// participant), like ROS 2 components; each owns its readers and writers.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "streak/core/result.hpp"
+#include "streak/dds/topics.hpp"
+
+namespace streak::dds {
+
+enum class Transport {
+  kDefault,   // Fast DDS builtin transports (UDPv4 on every interface + SHM), or the XML profile
+  kLoopback,  // UDPv4 on 127.0.0.1 only, unicast discovery to localhost: hermetic tests
+  kShm,       // shared memory plus UDP loopback for discovery: processes on one host
+};
+
+struct DdsConfig {
+  int domain_id = 0;               // 0..232
+  Transport transport = Transport::kDefault;
+  std::string profile_file;        // Fast DDS XML profiles; empty: FASTRTPS_DEFAULT_PROFILES_FILE
+  std::string participant_profile; // profile name inside profile_file; empty: defaults
+  std::string participant_name = "streak";
+};
+
+Result<Transport> parse_transport(const std::string& text);
+
+class ServiceContext {
+ public:
+  static Result<std::unique_ptr<ServiceContext>> create(const DdsConfig& config);
+  ~ServiceContext();
+  ServiceContext(const ServiceContext&) = delete;
+  ServiceContext& operator=(const ServiceContext&) = delete;
+
+  // The topic of a definition, registering its type and creating it on first use.
+  template <class T>
+  Result<eprosima::fastdds::dds::Topic*> topic(const TopicDef<T>& def) {
+    return topic_of(def.name, [] { return eprosima::fastdds::dds::TypeSupport(new T()); });
+  }
+
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
+  int domain_id() const { return config_.domain_id; }
+
+ private:
+  explicit ServiceContext(const DdsConfig& config) : config_(config) {}
+  Result<eprosima::fastdds::dds::Topic*> topic_of(
+      const char* name, eprosima::fastdds::dds::TypeSupport (*make_type)());
+
+  DdsConfig config_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex topics_mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace streak::dds

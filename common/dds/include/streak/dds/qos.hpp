@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: Apache-2.0
+// The five QoS profiles of the pipeline. Every topic names one in topics.hpp; readers and writers
+// always get their QoS from here (Fast DDS defaults differ between readers and writers).
+#pragma once
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+namespace streak::dds {
+
+enum class QosProfile {
+  // Loss-free data streams (observations, samples, states, predictions): RELIABLE, VOLATILE,
+  // KEEP_ALL bounded to kStreamDepth samples (a full writer blocks until readers acknowledge),
+  // heartbeat 100 ms (the 3 s default collapses throughput).
+  kStream,
+  // Session control and rejects: RELIABLE, TRANSIENT_LOCAL, KEEP_ALL bounded to kControlDepth, so
+  // a late joiner (an operator's echo) sees what happened.
+  kControl,
+  // Newest value only (model snapshots): RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1; a late joiner
+  // gets the newest at once.
+  kLatest,
+  // Chunked sets a restarted consumer must be able to fetch again (training sets):
+  // RELIABLE, TRANSIENT_LOCAL, KEEP_LAST kReplayDepth.
+  kReplayable,
+  // Heartbeats and progress: BEST_EFFORT, VOLATILE, KEEP_LAST 16.
+  kStatus,
+};
+
+inline constexpr int kStreamDepth = 1000;
+inline constexpr int kControlDepth = 10000;
+inline constexpr int kReplayDepth = 512;
+inline constexpr int kStatusDepth = 16;
+
+eprosima::fastdds::dds::DataWriterQos writer_qos(QosProfile profile);
+eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile);
+
+// One line per profile, for --help, the README and streak-echo --list.
+const char* describe(QosProfile profile);
+
+}  // namespace streak::dds

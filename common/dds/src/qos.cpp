@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: Apache-2.0
+// QoS profile definitions (see qos.hpp for the why of each).
+#include "streak/dds/qos.hpp"
+
+namespace streak::dds {
+namespace fdds = eprosima::fastdds::dds;
+namespace {
+
+struct Policies {
+  fdds::ReliabilityQosPolicyKind reliability;
+  fdds::DurabilityQosPolicyKind durability;
+  fdds::HistoryQosPolicyKind history;
+  int depth;
+};
+
+Policies policies_of(QosProfile profile) {
+  switch (profile) {
+    case QosProfile::kStream:
+      return {fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS,
+              fdds::KEEP_ALL_HISTORY_QOS, kStreamDepth};
+    case QosProfile::kControl:
+      return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
+              fdds::KEEP_ALL_HISTORY_QOS, kControlDepth};
+    case QosProfile::kLatest:
+      return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
+              fdds::KEEP_LAST_HISTORY_QOS, 1};
+    case QosProfile::kReplayable:
+      return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
+              fdds::KEEP_LAST_HISTORY_QOS, kReplayDepth};
+    case QosProfile::kStatus:
+      return {fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS,
+              fdds::KEEP_LAST_HISTORY_QOS, kStatusDepth};
+  }
+  return {fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS,
+          fdds::KEEP_ALL_HISTORY_QOS, kStreamDepth};
+}
+
+template <class Qos>
+void apply_common(Qos& qos, const Policies& p) {
+  qos.reliability().kind = p.reliability;
+  qos.durability().kind = p.durability;
+  qos.history().kind = p.history;
+  qos.history().depth = p.depth;
+  qos.resource_limits().max_instances = 1;
+  qos.resource_limits().max_samples_per_instance = p.depth;
+  qos.resource_limits().max_samples = p.depth;
+  // Data sharing leaves segments in /dev/shm when a process is killed and gains nothing at our
+  // message sizes; the SHM transport (deploy profiles) still applies between processes.
+  qos.data_sharing().off();
+}
+
+}  // namespace
+
+fdds::DataWriterQos writer_qos(QosProfile profile) {
+  const Policies p = policies_of(profile);
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  apply_common(qos, p);
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  // A full KEEP_ALL history blocks write(); Writer::write retries, so this bounds one attempt.
+  qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(1, 0);
+  return qos;
+}
+
+fdds::DataReaderQos reader_qos(QosProfile profile) {
+  const Policies p = policies_of(profile);
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  apply_common(qos, p);
+  return qos;
+}
+
+const char* describe(QosProfile profile) {
+  switch (profile) {
+    case QosProfile::kStream: return "RELIABLE, VOLATILE, KEEP_ALL (max 1000 samples), heartbeat 100 ms";
+    case QosProfile::kControl: return "RELIABLE, TRANSIENT_LOCAL, KEEP_ALL (max 10000 samples)";
+    case QosProfile::kLatest: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1";
+    case QosProfile::kReplayable: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 512";
+    case QosProfile::kStatus: return "BEST_EFFORT, VOLATILE, KEEP_LAST 16";
+  }
+  return "?";
+}
+
+}  // namespace streak::dds

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: Apache-2.0
+// Common service options, signal handling and the main wrapper.
+#include "streak/dds/service_main.hpp"
+
+#include <csignal>
+#include <cstdlib>
+#include <exception>
+
+#include <spdlog/spdlog.h>
+
+namespace streak::dds {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int /*signal*/) { g_stop.store(true); }
+
+std::string env_or(const char* name, const std::string& fallback) {
+  const char* value = std::getenv(name);
+  return value != nullptr && *value != '\0' ? value : fallback;
+}
+
+}  // namespace
+
+void add_common_options(CLI::App& app, CommonOptions& options, const std::string& service_name) {
+  options.dds.participant_name = "streak-" + service_name;
+  options.dds.domain_id = std::atoi(env_or("STREAK_DOMAIN_ID", "0").c_str());
+  options.transport = env_or("STREAK_TRANSPORT", options.transport);
+  auto* group = app.add_option_group("DDS", "Fast DDS settings");
+  group->add_option("--domain", options.dds.domain_id, "DDS domain id (env STREAK_DOMAIN_ID)")
+      ->capture_default_str()->check(CLI::Range(0, 232));
+  group->add_option("--transport", options.transport,
+                    "default (builtin or XML profile), loopback (127.0.0.1 only), shm "
+                    "(shared memory + loopback) (env STREAK_TRANSPORT)")
+      ->capture_default_str();
+  group->add_option("--profile", options.dds.profile_file,
+                    "Fast DDS XML profiles file (also FASTRTPS_DEFAULT_PROFILES_FILE)");
+  group->add_option("--participant-profile", options.dds.participant_profile,
+                    "participant profile name inside --profile");
+  app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error")
+      ->capture_default_str();
+}
+
+Status apply_common_options(CommonOptions& options) {
+  auto transport = parse_transport(options.transport);
+  if (!transport) return transport.error();
+  options.dds.transport = *transport;
+  const auto level = spdlog::level::from_str(options.log_level);
+  if (level == spdlog::level::off && options.log_level != "off") {
+    return make_error(ErrorCode::kConfig, "unknown log level '{}'", options.log_level);
+  }
+  spdlog::set_level(level);
+  return ok_status();
+}
+
+const std::atomic<bool>& stop_requested() {
+  static const bool installed = [] {
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
+    return true;
+  }();
+  (void)installed;
+  return g_stop;
+}
+
+int run_main(CLI::App& app, int argc, char** argv, const std::function<Status()>& body) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  spdlog::set_pattern(fmt::format("[%H:%M:%S.%e] [{}] [%^%l%$] %v", app.get_name()));
+  try {
+    const Status status = body();
+    if (!status) {
+      spdlog::error("{}", status.error().message);
+      return status.error().code == ErrorCode::kConfig ? 2 : 1;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::critical("unexpected exception: {}", e.what());
+    return 1;
+  }
+}
+
+}  // namespace streak::dds
