@@ -52,6 +52,8 @@ struct Day {
   double first_time_min = 0.0; // time of the first observation
   double last_time_min = 0.0;  // time of the last state (the day's end)
   std::vector<Sample> samples;
+  ParentVector first_state;    // size N: the day's first graph (state at first_time_min)
+  std::int32_t n_moves = 0;    // change rows: observations after the first-time rows
 };
 
 }  // namespace streak::scene

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: Apache-2.0
+// The raw generator output (README form (a)): classes.json and routines_*/NNN.json.gz. Nodes
+// whose class starts with "clothes_" are dropped, only INSIDE/ON edges among the kept nodes
+// count, and each graph is sparsified exactly like reader.py's _sparsify. A day becomes the same
+// observation rows as the compact form (state k = graphs[k] in force from times[k], the last graph
+// g_K ignored), so both forms go through the same DayAssembler.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "streak/core/result.hpp"
+#include "streak/scene/day_log.hpp"
+#include "streak/scene/types.hpp"
+
+namespace streak::scene {
+
+// An INSIDE or ON edge between two kept nodes, by household (local) index.
+struct RawEdge {
+  std::int32_t from = 0;
+  std::int32_t to = 0;
+  Relation relation = Relation::kInside;
+};
+
+// One sparsified graph over n household nodes.
+struct SparseGraph {
+  std::vector<std::int32_t> parent;      // local index of the kept parent, -1 if none
+  std::vector<Relation> relation;        // INSIDE if an INSIDE edge leads to the parent, else ON
+  std::vector<std::int32_t> n_parents;   // kept parents (1 in a tree; 0 for rooms)
+};
+
+// reader.py's _sparsify: take the transitive closure C of the edges and keep i -> j iff C(i, j)
+// and there is no k with C(i, k) and C(k, j), i.e. the most specific container of each node.
+SparseGraph sparsify(std::int32_t n_nodes, const std::vector<RawEdge>& edges);
+
+// classes.json's nodes in order without clothes_* nodes; movable by is_movable_category,
+// initial_parent kNoParent. Errors name the file.
+Result<std::vector<Node>> read_raw_classes(const std::filesystem::path& path);
+
+// One routine file: times t_0..t_{K-1} and the sparsified graphs g_0..g_{K-1} (g_K is read but
+// dropped). nodes is the household's node list (household order). Errors name the file and, for a
+// non-room node with no parent or two parents, or a room with a parent, the graph index.
+struct RawRoutine {
+  std::vector<double> times;
+  std::vector<SparseGraph> graphs;
+};
+Result<RawRoutine> read_raw_routine(const std::filesystem::path& path,
+                                    const std::vector<Node>& nodes);
+
+// The routine as observation rows: at times[0] a row for every non-room node, later a row for
+// each node whose parent changed (a relation change alone is no row), each time in node order.
+DayLog raw_routine_to_day_log(const RawRoutine& routine, const std::vector<Node>& nodes,
+                              Split split, std::int32_t index, std::string source);
+
+// The routine files NNN.json.gz of a folder, ordered by NNN.
+Result<std::vector<std::filesystem::path>> list_raw_routines(const std::filesystem::path& dir);
+
+}  // namespace streak::scene

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: Apache-2.0
+// zlib-based whole-file reading (see detail/gz_file.hpp).
+#include "detail/gz_file.hpp"
+
+#include <zlib.h>
+
+#include <memory>
+
+namespace streak::scene::detail {
+
+Result<std::string> read_gz_file(const std::filesystem::path& path) {
+  const std::unique_ptr<gzFile_s, decltype(&gzclose)> file(gzopen(path.c_str(), "rb"), &gzclose);
+  if (!file) return make_error(ErrorCode::kIo, "{}: cannot open file", path.string());
+  gzbuffer(file.get(), 1U << 17U);
+  std::string text;
+  constexpr unsigned kChunk = 1U << 20U;
+  while (true) {
+    const std::size_t old_size = text.size();
+    text.resize(old_size + kChunk);
+    const int n = gzread(file.get(), text.data() + old_size, kChunk);
+    if (n < 0) {
+      int code = 0;
+      const char* message = gzerror(file.get(), &code);
+      return make_error(ErrorCode::kIo, "{}: read error: {}", path.string(), message);
+    }
+    text.resize(old_size + static_cast<std::size_t>(n));
+    if (n == 0) break;
+  }
+  return text;
+}
+
+}  // namespace streak::scene::detail
