@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "streak/core/result.hpp"
@@ -25,6 +26,14 @@ enum class DatasetForm : std::uint8_t {
 };
 
 const char* form_name(DatasetForm form);
+
+// Inverse of form_name ("auto", "compact", "raw"), for command-line flags.
+inline Result<DatasetForm> parse_form(std::string_view text) {
+  for (DatasetForm form : {DatasetForm::kAuto, DatasetForm::kCompact, DatasetForm::kRaw}) {
+    if (text == form_name(form)) return form;
+  }
+  return make_error(ErrorCode::kConfig, "unknown dataset form '{}' (auto, compact or raw)", text);
+}
 
 struct LoadOptions {
   DatasetForm form = DatasetForm::kAuto;

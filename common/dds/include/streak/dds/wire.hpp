@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: Apache-2.0
+// Conversions between the scene layer's types and the IDL messages, and the checks a message from
+// the wire must pass (sizes, index ranges) before the scene layer may use it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <streak/msg/graph.h>
+#include <streak/msg/observation.h>
+#include <streak/msg/sample.h>
+
+#include "streak/core/result.hpp"
+#include "streak/scene/observation.hpp"
+#include "streak/scene/types.hpp"
+
+namespace streak::dds {
+
+msg::Split to_msg(scene::Split split);
+scene::Split from_msg(msg::Split split);
+std::uint8_t split_octet(scene::Split split);
+
+// Parent vector <-> sequence<short>; from_wire checks the size n and every index in [-1, n).
+std::vector<std::int16_t> to_wire(const scene::ParentVector& parent);
+Result<scene::ParentVector> from_wire(const std::vector<std::int16_t>& parent, std::size_t n);
+
+// Observation message -> scene row; kValidation for a relation outside the enum.
+Result<scene::Observation> from_msg(const msg::Observation& message);
+
+// A TrainingSample message -> scene Sample, checking both vectors against the vocabulary size.
+Result<scene::Sample> from_msg(const msg::TrainingSample& message, std::size_t n_nodes);
+
+}  // namespace streak::dds

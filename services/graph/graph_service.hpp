@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: Apache-2.0
+// GraphService: keeps each household's graph state from the validated observations and publishes,
+// for every dt grid tick, the graph state and its delta, and every sample (G_t-dt, G_t, t) with
+// day and session boundaries (streak/samples/session). The samples come from the same
+// DayAssembler as the batch loader, so they equal the library's samples exactly.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "sequencer.hpp"
+#include "streak/dds/inbox.hpp"
+#include "streak/dds/reader.hpp"
+#include "streak/dds/status_reporter.hpp"
+#include "streak/dds/writer.hpp"
+#include "streak/scene/dataset.hpp"
+#include "streak/scene/day_assembler.hpp"
+
+namespace streak::services {
+
+struct GraphConfig {
+  std::string data_dir;                             // dataset: vocabulary and household nodes
+  scene::DatasetForm form = scene::DatasetForm::kAuto;
+  double dt_min = scene::kDefaultDtMin;             // grid step
+  int exit_after_sessions = 0;                      // > 0: return after this many SESSION_ENDs
+};
+
+// Per household: what the samples of its sessions added up to (logged at SESSION_END).
+struct HouseholdCounts {
+  std::int32_t session = -1;
+  std::uint32_t n_train_days = 0;
+  std::uint32_t n_test_days = 0;
+  std::uint64_t n_train_samples = 0;
+  std::uint64_t n_test_samples = 0;
+  std::uint64_t n_ticks = 0;
+};
+
+class GraphService {
+ public:
+  static Result<std::unique_ptr<GraphService>> create(dds::ServiceContext& ctx,
+                                                      const GraphConfig& config);
+
+  // Processes the stream until stop (or until exit_after_sessions sessions ended).
+  Status run(const std::atomic<bool>& stop);
+
+  const std::map<std::string, HouseholdCounts>& counts() const { return counts_; }
+  std::uint64_t n_rejected() const { return status_->n_rejected(); }
+
+ private:
+  GraphService(dds::ServiceContext& ctx, const GraphConfig& config);
+  Status handle(const StreamItem& item);
+  Status on_event(const msg::SessionEvent& event);
+  Status on_observation(const msg::Observation& observation);
+  Status publish(scene::AssembledSteps&& steps);
+  Status publish_sample_event(msg::SessionEventKind kind);
+
+  dds::ServiceContext& ctx_;
+  GraphConfig config_;
+  std::unique_ptr<scene::DatasetSource> source_;
+  std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> observations_;
+  std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;
+  std::unique_ptr<dds::Writer<msg::GraphStatePubSubType>> states_;
+  std::unique_ptr<dds::Writer<msg::GraphDeltaPubSubType>> deltas_;
+  std::unique_ptr<dds::Writer<msg::TrainingSamplePubSubType>> samples_;
+  std::unique_ptr<dds::Writer<msg::SessionEventPubSubType>> sample_events_;
+  std::unique_ptr<dds::StatusReporter> status_;
+  dds::Inbox<StreamItem> inbox_;
+  Sequencer sequencer_;
+
+  std::map<std::string, HouseholdCounts> counts_;
+  int n_sessions_ended_ = 0;
+  // The open session and day.
+  std::string household_;
+  std::int32_t session_ = -1;
+  scene::HouseholdNodes nodes_;
+  scene::ParentVector home_;                        // empty until the first train day's first rows
+  std::unique_ptr<scene::DayAssembler> day_;
+  scene::Split split_ = scene::Split::kTrain;
+  std::int32_t day_index_ = 0;
+  std::uint32_t tick_ = 0;
+  scene::ParentVector previous_tick_;
+  std::uint32_t day_samples_ = 0;
+  std::uint64_t seq_ = 0;                           // last seq on the sample stream
+};
+
+}  // namespace streak::services

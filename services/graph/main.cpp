@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: Apache-2.0
+// streak-graph: observations -> graph states, deltas and training samples per dt tick.
+#include "graph_service.hpp"
+#include "streak/dds/service_main.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Builds graph states, deltas and samples on the dt grid.", "streak-graph"};
+  streak::dds::CommonOptions common;
+  streak::services::GraphConfig config;
+  std::string form = "auto";
+  streak::dds::add_common_options(app, common, "graph");
+  app.add_option("--data", config.data_dir, "dataset directory (vocabulary, household nodes)")
+      ->required();
+  app.add_option("--form", form, "auto, compact or raw")->capture_default_str();
+  app.add_option("--dt", config.dt_min, "grid step in minutes")->capture_default_str();
+  app.add_option("--exit-after-sessions", config.exit_after_sessions,
+                 "exit after this many sessions ended (0: run until SIGINT/SIGTERM)")
+      ->capture_default_str();
+  return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
+    if (auto applied = streak::dds::apply_common_options(common); !applied) return applied;
+    auto parsed = streak::scene::parse_form(form);
+    if (!parsed) return parsed.error();
+    config.form = *parsed;
+    auto ctx = streak::dds::ServiceContext::create(common.dds);
+    if (!ctx) return ctx.error();
+    auto service = streak::services::GraphService::create(**ctx, config);
+    if (!service) return service.error();
+    return (*service)->run(streak::dds::stop_requested());
+  });
+}

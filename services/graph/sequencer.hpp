@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: Apache-2.0
+// Sequencer: puts the items of two topics back into their producer's order. DDS keeps order
+// within one topic but not across topics, so observations and session events carry one shared
+// seq; items wait here until every earlier seq has arrived. A seq of 1 starts a new stream (a
+// restarted producer).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <variant>
+
+#include <streak/msg/observation.h>
+#include <streak/msg/session.h>
+
+namespace streak::services {
+
+using StreamItem = std::variant<msg::Observation, msg::SessionEvent>;
+
+std::uint64_t seq_of(const StreamItem& item);
+
+class Sequencer {
+ public:
+  // Takes an item; false if its seq was already delivered (a duplicate).
+  bool push(StreamItem item);
+  // The next item in seq order, if it has arrived.
+  std::optional<StreamItem> pop();
+  std::size_t n_waiting() const { return waiting_.size(); }
+
+ private:
+  std::uint64_t next_seq_ = 1;
+  std::map<std::uint64_t, StreamItem> waiting_;
+};
+
+}  // namespace streak::services

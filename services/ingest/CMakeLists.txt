@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+streak_add_library(NAME ingest_service SOURCES ingest_service.cpp
+  DEPS streak_dds streak_scene)
+target_include_directories(streak_ingest_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+streak_add_executable(NAME streak-ingest SOURCES main.cpp DEPS streak_ingest_service)

@@ -1,0 +1,275 @@
+// SPDX-License-Identifier: Apache-2.0
+// Dataset streaming and live relay of observations (see ingest_service.hpp).
+#include "ingest_service.hpp"
+
+#include <chrono>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "streak/dds/wire.hpp"
+#include "streak/scene/event_log.hpp"
+
+namespace streak::services {
+namespace {
+
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+msg::Relation relation_msg(scene::Relation relation) {
+  return relation == scene::Relation::kInside ? msg::RELATION_INSIDE : msg::RELATION_ON;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<IngestService>> IngestService::create(dds::ServiceContext& ctx,
+                                                             const IngestConfig& config) {
+  if (config.realtime_factor < 0.0) {
+    return make_error(ErrorCode::kConfig, "--realtime {} must be >= 0", config.realtime_factor);
+  }
+  std::unique_ptr<IngestService> self(new IngestService(ctx, config));
+  auto source = scene::DatasetSource::open(config.data_dir, config.form);
+  if (!source) return source.error();
+  self->source_ = std::make_unique<scene::DatasetSource>(std::move(*source));
+  auto observations = dds::Writer<msg::ObservationPubSubType>::create(ctx, dds::topics::kObservations);
+  if (!observations) return observations.error();
+  self->observations_ = std::move(*observations);
+  auto events = dds::Writer<msg::SessionEventPubSubType>::create(ctx, dds::topics::kSessionEvents);
+  if (!events) return events.error();
+  self->events_ = std::move(*events);
+  auto status = dds::StatusReporter::create(ctx, "ingest");
+  if (!status) return status.error();
+  self->status_ = std::move(*status);
+  if (config.live) {
+    IngestService* raw_owner = self.get();
+    auto raw = dds::Reader<msg::ObservationPubSubType>::create(
+        ctx, dds::topics::kRawObservations,
+        [raw_owner](msg::Observation&& row) { raw_owner->raw_inbox_.push(std::move(row)); });
+    if (!raw) return raw.error();
+    self->raw_ = std::move(*raw);
+  }
+  return self;
+}
+
+IngestService::IngestService(dds::ServiceContext& ctx, const IngestConfig& config)
+    : ctx_(ctx), config_(config) {}
+
+Status IngestService::run(const std::atomic<bool>& stop) {
+  status_->heartbeat(msg::STATE_RUNNING, "starting", true);
+  Status result = config_.live ? run_live(stop) : run_dataset(stop);
+  // Everything written must reach the readers before the process may exit.
+  observations_->wait_for_acknowledgments(std::chrono::seconds(30));
+  events_->wait_for_acknowledgments(std::chrono::seconds(30));
+  spdlog::info("ingest: {} observations and events published, {} rejected", n_published(),
+               n_rejected());
+  status_->heartbeat(msg::STATE_STOPPING, "done", true);
+  return result;
+}
+
+Status IngestService::wait_for_readers() {
+  const auto timeout = std::chrono::milliseconds(static_cast<int>(config_.wait_timeout_s * 1000));
+  if (!observations_->wait_for_readers(config_.wait_readers, timeout) ||
+      !events_->wait_for_readers(config_.wait_readers, timeout)) {
+    return make_error(ErrorCode::kDds, "no {} reader(s) of {} after {} s (is streak-graph up?)",
+                      config_.wait_readers, observations_->topic_name(), config_.wait_timeout_s);
+  }
+  return ok_status();
+}
+
+Status IngestService::run_dataset(const std::atomic<bool>& stop) {
+  if (auto ready = wait_for_readers(); !ready) return ready;
+  std::vector<std::string> names = config_.households;
+  if (names.empty()) names = source_->household_names();
+  for (const std::string& name : names) {
+    if (stop) break;
+    auto nodes = source_->household_nodes(name);
+    if (!nodes) {
+      status_->reject(config_.data_dir, name, nodes.error().message);
+      continue;
+    }
+    auto logs = source_->day_logs(name, *nodes);
+    if (!logs) {
+      status_->reject(config_.data_dir, name, logs.error().message);
+      continue;
+    }
+    std::uint32_t n_train = 0;
+    std::uint32_t n_test = 0;
+    for (const auto& log : *logs) (log.split == scene::Split::kTrain ? n_train : n_test)++;
+    if (!config_.include_test) n_test = 0;
+    nodes_ = std::move(*nodes);
+    if (auto begun = begin_session(name, n_train, n_test); !begun) return begun;
+    for (const scene::DayLog& log : *logs) {
+      if (stop) break;
+      if (log.split == scene::Split::kTest && !config_.include_test) continue;
+      if (auto begun = begin_day(log.split, log.index, log.first_time_min); !begun) return begun;
+      for (std::size_t row = 0; row < log.observations.size() && !stop; ++row) {
+        pace(log.observations[row].time_min, stop);
+        if (auto offered = offer(log.observations[row], log.where(row)); !offered) return offered;
+      }
+      if (auto ended = end_day(log.last_time_min); !ended) return ended;
+      status_->heartbeat(msg::STATE_BUSY, fmt::format("{} {} day {}", name,
+                                                      scene::split_name(log.split), log.index));
+    }
+    if (auto ended = end_session(); !ended) return ended;
+  }
+  return ok_status();
+}
+
+Status IngestService::run_live(const std::atomic<bool>& stop) {
+  spdlog::info("ingest: relaying {} -> {}", dds::topics::kRawObservations.name,
+               dds::topics::kObservations.name);
+  double last_input_s = wall_seconds();
+  while (!stop) {
+    auto message = raw_inbox_.pop(std::chrono::milliseconds(100));
+    if (!message) {
+      if (validator_ && wall_seconds() - last_input_s > config_.live_idle_close_s) {
+        if (auto ended = end_day(last_row_time_); !ended) return ended;
+      }
+      status_->heartbeat(msg::STATE_IDLE, household_);
+      continue;
+    }
+    last_input_s = wall_seconds();
+    status_->count_received();
+    const std::string source =
+        fmt::format("{} {} day {} seq {}", message->household(),
+                    message->split() == msg::SPLIT_TRAIN ? "train" : "test", message->day(),
+                    message->seq());
+    auto row = dds::from_msg(*message);
+    if (!row) {
+      status_->reject(dds::topics::kRawObservations.name, source, row.error().message);
+      continue;
+    }
+    const scene::Split split = dds::from_msg(message->split());
+    if (message->household() != household_) {
+      auto nodes = source_->household_nodes(message->household());
+      if (!nodes) {
+        status_->reject(dds::topics::kRawObservations.name, source, nodes.error().message);
+        continue;
+      }
+      if (validator_) {
+        if (auto ended = end_day(last_row_time_); !ended) return ended;
+      }
+      if (session_ >= 0) {
+        if (auto ended = end_session(); !ended) return ended;
+      }
+      nodes_ = std::move(*nodes);
+      if (auto begun = begin_session(message->household(), 0, 0); !begun) return begun;
+    }
+    if (!validator_ || split != split_ || message->day() != day_) {
+      if (validator_) {
+        if (auto ended = end_day(last_row_time_); !ended) return ended;
+      }
+      if (auto begun = begin_day(split, message->day(), row->time_min); !begun) return begun;
+    }
+    if (auto offered = offer(*row, source); !offered) return offered;
+  }
+  if (validator_) {
+    if (auto ended = end_day(last_row_time_); !ended) return ended;
+  }
+  if (session_ >= 0) return end_session();
+  return ok_status();
+}
+
+Status IngestService::publish_event(msg::SessionEvent& event) {
+  event.household(household_);
+  event.session(session_);
+  event.seq(++seq_);
+  if (auto written = events_->write(event); !written) return written;
+  status_->count_published();
+  return ok_status();
+}
+
+Status IngestService::begin_session(const std::string& household, std::uint32_t n_train,
+                                    std::uint32_t n_test) {
+  household_ = household;
+  ++session_;
+  n_train_days_ = n_train;
+  n_test_days_ = n_test;
+  spdlog::info("ingest: session {} = {} ({} train, {} test days)", session_, household, n_train,
+               n_test);
+  msg::SessionEvent event;
+  event.kind(msg::SESSION_BEGIN);
+  event.n_train_days(n_train);
+  event.n_test_days(n_test);
+  event.last_seq(seq_ + 1);
+  return publish_event(event);
+}
+
+Status IngestService::end_session() {
+  msg::SessionEvent event;
+  event.kind(msg::SESSION_END);
+  event.n_train_days(n_train_days_);
+  event.n_test_days(n_test_days_);
+  event.last_seq(seq_ + 1);
+  return publish_event(event);
+}
+
+Status IngestService::begin_day(scene::Split split, std::int32_t day, double first_time_min) {
+  split_ = split;
+  day_ = day;
+  validator_ = std::make_unique<scene::DayAssembler>(source_->vocabulary(), nodes_, first_time_min);
+  last_row_time_ = first_time_min;
+  day_rows_ = 0;
+  msg::SessionEvent event;
+  event.kind(msg::DAY_BEGIN);
+  event.split(dds::split_octet(split));
+  event.day(day);
+  event.first_time_min(first_time_min);
+  event.last_seq(seq_ + 1);
+  if (auto published = publish_event(event); !published) return published;
+  day_first_seq_ = seq_;
+  return ok_status();
+}
+
+Status IngestService::offer(const scene::Observation& row, const std::string& source) {
+  // The validator is the graph service's assembler run ahead: a row it refuses would break the
+  // day there too, so it is stopped here, where its origin is known.
+  if (auto checked = validator_->add(row); !checked) {
+    status_->reject(config_.live ? dds::topics::kRawObservations.name : config_.data_dir, source,
+                    checked.error().message);
+    return ok_status();
+  }
+  msg::Observation message;
+  message.household(household_);
+  message.seq(++seq_);
+  message.split(dds::to_msg(split_));
+  message.day(day_);
+  message.time_min(row.time_min);
+  message.object_id(row.object_id);
+  message.relation(relation_msg(row.relation));
+  message.location_id(row.location_id);
+  if (auto written = observations_->write(message); !written) return written;
+  status_->count_published();
+  last_row_time_ = row.time_min;
+  ++day_rows_;
+  return ok_status();
+}
+
+Status IngestService::end_day(double last_time_min) {
+  if (auto closed = validator_->finish(last_time_min); !closed) {
+    status_->reject(config_.data_dir, fmt::format("{} day {} end", household_, day_),
+                    closed.error().message);
+  }
+  validator_.reset();
+  msg::SessionEvent event;
+  event.kind(msg::DAY_END);
+  event.split(dds::split_octet(split_));
+  event.day(day_);
+  event.last_time_min(last_time_min);
+  event.last_seq(seq_);
+  event.n_items(day_rows_);
+  return publish_event(event);
+}
+
+void IngestService::pace(double time_min, const std::atomic<bool>& stop) {
+  if (config_.realtime_factor <= 0.0) return;
+  // The gap to the previous row in simulated minutes, played at F x real time.
+  const double until = wall_seconds() + (time_min - last_row_time_) * 60.0 / config_.realtime_factor;
+  while (!stop && wall_seconds() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+}  // namespace streak::services

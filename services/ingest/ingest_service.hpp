@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: Apache-2.0
+// IngestService: the pipeline's entrance. Streams a dataset directory (either form) or relays live
+// robot observations (streak/observations/raw), validates every row with the scene layer's
+// DayAssembler, and publishes the valid ones on streak/observations with session and day events on
+// streak/session. A bad row is skipped, counted, logged and published on streak/rejects; the rest
+// goes through.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "streak/dds/inbox.hpp"
+#include "streak/dds/reader.hpp"
+#include "streak/dds/status_reporter.hpp"
+#include "streak/dds/writer.hpp"
+#include "streak/scene/dataset.hpp"
+#include "streak/scene/day_assembler.hpp"
+
+namespace streak::services {
+
+struct IngestConfig {
+  std::string data_dir;                             // dataset (both modes: vocabulary, nodes)
+  scene::DatasetForm form = scene::DatasetForm::kAuto;
+  bool live = false;                                // relay streak/observations/raw instead
+  std::vector<std::string> households;              // empty: all, in order (session k = k-th)
+  bool include_test = true;                         // also stream the test days
+  double realtime_factor = 0.0;                     // 0: full speed; F: F x real time
+  int wait_readers = 1;                             // readers of observations to wait for
+  double wait_timeout_s = 30.0;
+  double live_idle_close_s = 2.0;                   // live: close a day after this much silence
+};
+
+class IngestService {
+ public:
+  static Result<std::unique_ptr<IngestService>> create(dds::ServiceContext& ctx,
+                                                       const IngestConfig& config);
+
+  // Dataset mode: streams everything and returns (or returns early on stop). Live mode: relays
+  // until stop.
+  Status run(const std::atomic<bool>& stop);
+
+  std::uint64_t n_published() const { return status_->n_published(); }
+  std::uint64_t n_rejected() const { return status_->n_rejected(); }
+
+ private:
+  IngestService(dds::ServiceContext& ctx, const IngestConfig& config);
+  Status run_dataset(const std::atomic<bool>& stop);
+  Status run_live(const std::atomic<bool>& stop);
+  Status wait_for_readers();
+
+  // One household's stream: session events around its days.
+  Status begin_session(const std::string& household, std::uint32_t n_train, std::uint32_t n_test);
+  Status end_session();
+  Status begin_day(scene::Split split, std::int32_t day, double first_time_min);
+  // Validates and publishes one row; a bad row is rejected (source names its place).
+  Status offer(const scene::Observation& row, const std::string& source);
+  Status end_day(double last_time_min);
+  void pace(double time_min, const std::atomic<bool>& stop);
+  Status publish_event(msg::SessionEvent& event);
+
+  dds::ServiceContext& ctx_;
+  IngestConfig config_;
+  std::unique_ptr<scene::DatasetSource> source_;
+  std::unique_ptr<dds::Writer<msg::ObservationPubSubType>> observations_;
+  std::unique_ptr<dds::Writer<msg::SessionEventPubSubType>> events_;
+  std::unique_ptr<dds::StatusReporter> status_;
+  std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> raw_;
+  dds::Inbox<msg::Observation> raw_inbox_;
+
+  // The open session and day.
+  std::string household_;
+  scene::HouseholdNodes nodes_;
+  std::int32_t session_ = -1;
+  std::uint32_t n_train_days_ = 0;
+  std::uint32_t n_test_days_ = 0;
+  scene::Split split_ = scene::Split::kTrain;
+  std::int32_t day_ = 0;
+  std::unique_ptr<scene::DayAssembler> validator_;
+  double last_row_time_ = 0.0;
+  std::uint64_t day_first_seq_ = 0;
+  std::uint32_t day_rows_ = 0;
+  std::uint64_t seq_ = 0;            // last seq used (observations and events share it)
+};
+
+}  // namespace streak::services

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: Apache-2.0
+// streak-ingest: streams a dataset (or relays live observations) onto the pipeline's topics.
+#include "ingest_service.hpp"
+#include "streak/dds/service_main.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Validates observations and publishes them with session/day events.", "streak-ingest"};
+  streak::dds::CommonOptions common;
+  streak::services::IngestConfig config;
+  std::string form = "auto";
+  streak::dds::add_common_options(app, common, "ingest");
+  app.add_option("--data", config.data_dir, "dataset directory (compact or raw form)")->required();
+  app.add_option("--form", form, "auto, compact or raw")->capture_default_str();
+  app.add_flag("--live", config.live, "relay streak/observations/raw instead of reading days");
+  app.add_option("--households", config.households, "households in session order (default all)");
+  app.add_flag("!--no-test", config.include_test, "stream the training days only");
+  app.add_option("--realtime", config.realtime_factor, "0 full speed, F = F x real time")
+      ->capture_default_str();
+  app.add_option("--wait-readers", config.wait_readers, "readers to wait for before publishing")
+      ->capture_default_str();
+  app.add_option("--wait-timeout", config.wait_timeout_s, "seconds to wait for them")
+      ->capture_default_str();
+  return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
+    if (auto applied = streak::dds::apply_common_options(common); !applied) return applied;
+    auto parsed = streak::scene::parse_form(form);
+    if (!parsed) return parsed.error();
+    config.form = *parsed;
+    auto ctx = streak::dds::ServiceContext::create(common.dds);
+    if (!ctx) return ctx.error();
+    auto service = streak::services::IngestService::create(**ctx, config);
+    if (!service) return service.error();
+    return (*service)->run(streak::dds::stop_requested());
+  });
+}
