@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: Apache-2.0
+// The graph translation module (GTM, algorithm.md section 3): from the edges E of G_t (N x N,
+// one-hot or soft) and the time t it predicts, for every evaluated node i, the distribution p_i
+// over its parent at t + dt. Gtm<Scalar> owns the flat parameter vector (ParamLayout) and a
+// workspace, runs the fast forward pass (X = identity is never multiplied, see gtm_forward.cpp)
+// and the hand-written backward pass of L_model (batch size 1). float is for training and
+// inference, double for gradient checks. Not thread-safe: one model per thread.
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "streak/model/detail/gtm_workspace.hpp"
+#include "streak/model/dynamic_mask.hpp"
+#include "streak/model/param_layout.hpp"
+#include "streak/scene/types.hpp"
+
+namespace streak::model {
+
+// Length of the sample feature vector f(s) used to rank samples for the memory buffer.
+inline constexpr std::int32_t kFeatureLength = 2 * kHidden + kContext;  // 54
+
+template <class Scalar>
+struct GtmOutput {
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+  // N x N. Row i of an evaluated node: softmax of z_i over the j with D[i][j] = 1 (0 elsewhere),
+  // summing to 1. Any other row is a copy of the input row E_i.
+  Matrix probabilities;
+  Matrix importance;  // N x N, a_ij (raw importance, step 3)
+  Matrix logits;      // N x N, z_ij (computed for all pairs; only evaluated rows are used)
+  // 54: f(s) = [ (1/N) sum_i (out_i + in_i) / 2 ; sum_ij E_ij x_ij / sum_ij E_ij ; c(t) ] with
+  // out/in from the importance-stage messages m(E). See gtm_forward.cpp for the choice.
+  Vector features;
+};
+
+template <class Scalar>
+class Gtm {
+ public:
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+  // A model over mask.n_nodes() nodes, initialised like PyTorch's nn.Linear from seed
+  // (init_params, rounded to Scalar).
+  Gtm(DynamicMask mask, std::uint64_t seed);
+  // A model with the given parameters (n_params for mask.n_nodes() nodes).
+  Gtm(DynamicMask mask, const Vector& params);
+
+  const ParamLayout& layout() const { return layout_; }
+  const DynamicMask& mask() const { return mask_; }
+  std::int32_t n_nodes() const { return layout_.n_nodes(); }
+  Eigen::Index n_params() const { return layout_.n_params(); }
+
+  Vector& params() { return params_; }  // n_params; resize is not allowed
+  const Vector& params() const { return params_; }
+  ParamViews<Scalar> blocks() { return ParamViews<Scalar>(layout_, params_.data()); }
+  ParamViews<const Scalar> blocks() const {
+    return ParamViews<const Scalar>(layout_, params_.data());
+  }
+
+  // Forward pass on edges (N x N, entries in [0, 1], one-hot rows or probabilities) at grid time
+  // time_min. The reference stays valid until the next call on this model.
+  const GtmOutput<Scalar>& forward(const Eigen::Ref<const Matrix>& edges, double time_min);
+
+  // L_model of the last forward pass: the mean over evaluated nodes i of the cross-entropy of
+  // the masked softmax of z_i against target[i]. target has size N; for an evaluated node its
+  // entry must be an allowed parent (D[i][target[i]] = 1).
+  //
+  // The paper's L_model also names a class loss and a context loss. In the GTM the node classes
+  // are not predicted (X is the fixed identity) and the context is the given time encoding c(t),
+  // so both terms are constant in the parameters and add no gradient: they are not computed.
+  Scalar loss(const scene::ParentVector& target) const;
+
+  // forward(edges, time_min), then L_model and its gradient with respect to every parameter
+  // (the per-sample gradient: batch size 1). grad (n_params) is overwritten. Returns L_model.
+  Scalar loss_and_gradient(const Eigen::Ref<const Matrix>& edges,
+                           const scene::ParentVector& target, double time_min,
+                           Eigen::Ref<Vector> grad);
+
+  // Argmax of the last forward pass's probabilities per row (kNoParent for a root). Size N.
+  scene::ParentVector predicted_parents() const;
+
+ private:
+  void check_target(const scene::ParentVector& target) const;
+
+  ParamLayout layout_;
+  DynamicMask mask_;
+  Vector params_;
+  detail::GtmWorkspace<Scalar> workspace_;
+  GtmOutput<Scalar> output_;
+};
+
+extern template class Gtm<float>;
+extern template class Gtm<double>;
+
+}  // namespace streak::model

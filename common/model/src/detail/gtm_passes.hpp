@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: Apache-2.0
+// The GTM's fast forward and backward passes as free functions over a flat parameter vector and
+// a workspace; Gtm<Scalar> (gtm.cpp) wraps them. Defined in gtm_forward.cpp / gtm_backward.cpp,
+// instantiated for float and double.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "streak/model/detail/gtm_workspace.hpp"
+#include "streak/model/dynamic_mask.hpp"
+#include "streak/model/gtm.hpp"
+#include "streak/model/param_layout.hpp"
+#include "streak/scene/types.hpp"
+
+namespace streak::model::detail {
+
+template <class Scalar>
+using PairMap = Eigen::Map<RowMatrixX<Scalar>>;  // one N^2 column seen as N x N, (i, j)
+template <class Scalar>
+using ConstPairMap = Eigen::Map<const RowMatrixX<Scalar>>;
+
+// Fills ws (every forward buffer) and out from edges (N x N) at time_min. params: n_params.
+template <class Scalar>
+void forward_pass(const ParamLayout& layout, const Scalar* params, const DynamicMask& mask,
+                  const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& edges,
+                  double time_min, GtmWorkspace<Scalar>& ws, GtmOutput<Scalar>& out);
+
+// L_model from the forward buffers of ws; target checked by the caller.
+template <class Scalar>
+Scalar loss_from_forward(const DynamicMask& mask, const scene::ParentVector& target,
+                         const GtmWorkspace<Scalar>& ws);
+
+// Gradient of L_model (n_params, overwritten) from the forward buffers of ws.
+template <class Scalar>
+void backward_pass(const ParamLayout& layout, const Scalar* params, const DynamicMask& mask,
+                   const scene::ParentVector& target, GtmWorkspace<Scalar>& ws, Scalar* grad);
+
+// out (N x h) row i = sum_j w(i, j) x_d(i, j) per column d; in (N x h) row j = sum_i of the same:
+// out_i = sum_k w_ik x_ik and in_i = sum_k w_ki x_ki for every unit d at once. x: N^2 x h.
+template <class Scalar>
+void weighted_messages(const ConstPairMap<Scalar>& weights,
+                       const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& x,
+                       Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& out,
+                       Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& in,
+                       Eigen::Matrix<Scalar, 1, Eigen::Dynamic>& scratch_row);
+
+}  // namespace streak::model::detail

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: Apache-2.0
+// The GTM's fast forward pass (algorithm.md section 3). With X = identity,
+//   W1 [X_i ; X_j ; E_ij] = W1[:, i] + W1[:, N + j] + E_ij W1[:, 2N]
+// so no identity product and no (2N+1)-wide input is ever formed. Likewise
+//   V1 m_ij(w) = (V1_out_i out_i + V1_in_i in_i) + (V1_in_j in_j + V1_out_j out_j) + V1_x x_ij
+//                + V1_c c
+// splits into a per-row part (N x h), a per-column part (N x h), a per-pair part (one
+// (N^2 x h) * (h x h) GEMM) and a constant; U1 the same. The x_ij blocks of V1 and U1 are stacked
+// so both per-pair products are one (N^2 x h) * (h x 2h) GEMM. Pair tensors are N^2 x h with row
+// p = i N + j (see detail/gtm_workspace.hpp). tests/numeric/model/gtm_reference.hpp holds the
+// plain formulas this is tested against.
+#include <cmath>
+#include <limits>
+
+#include "detail/gtm_passes.hpp"
+#include "streak/core/check.hpp"
+#include "streak/model/time_context.hpp"
+
+namespace streak::model::detail {
+
+namespace {
+
+template <class Scalar>
+using MatrixX = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+// row_part (N x h), col_part (N x h) and stage_bias (h) of a message layer whose first weight is
+// w (h x 114) and bias b (h), for messages built from out, in (N x h) and context (14).
+template <class Scalar, class WeightMap, class BiasMap>
+void message_layer_parts(const WeightMap& w, const BiasMap& b, const MatrixX<Scalar>& out,
+                         const MatrixX<Scalar>& in, GtmWorkspace<Scalar>& ws) {
+  const Eigen::Index h = kHidden;
+  ws.row_part.noalias() = out * w.middleCols(kMsgOutRow, h).transpose();
+  ws.row_part.noalias() += in * w.middleCols(kMsgInRow, h).transpose();
+  ws.col_part.noalias() = in * w.middleCols(kMsgInCol, h).transpose();
+  ws.col_part.noalias() += out * w.middleCols(kMsgOutCol, h).transpose();
+  ws.stage_bias.noalias() = w.middleCols(kMsgContext, kContext) * ws.context;
+  ws.stage_bias += b;
+}
+
+// Column d of pre (N^2, seen as N x N) += row_part(i, d) + col_part(j, d) + stage_bias(d), then
+// relu, for d in [0, h). pre points at h adjacent columns of an N^2-row matrix.
+template <class Scalar, class PreBlock>
+void add_parts_relu(PreBlock pre, const GtmWorkspace<Scalar>& ws) {
+  const Eigen::Index n = ws.n;
+  for (Eigen::Index d = 0; d < kHidden; ++d) {
+    PairMap<Scalar> unit(pre.col(d).data(), n, n);
+    const auto col_term = ws.col_part.col(d).transpose().array();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Scalar row_term = ws.row_part(i, d) + ws.stage_bias[d];
+      unit.row(i).array() = (unit.row(i).array() + col_term + row_term).max(Scalar(0));
+    }
+  }
+}
+
+}  // namespace
+
+template <class Scalar>
+void weighted_messages(const ConstPairMap<Scalar>& weights, const MatrixX<Scalar>& x,
+                       MatrixX<Scalar>& out, MatrixX<Scalar>& in,
+                       Eigen::Matrix<Scalar, 1, Eigen::Dynamic>& scratch_row) {
+  const Eigen::Index n = weights.rows();
+  STREAK_CHECK(x.rows() == n * n && x.cols() == kHidden, "x must be N^2 x h");
+  STREAK_CHECK(out.rows() == n && in.rows() == n, "messages must be N x h");
+  for (Eigen::Index d = 0; d < kHidden; ++d) {
+    ConstPairMap<Scalar> unit(x.col(d).data(), n, n);
+    scratch_row.setZero();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto product = weights.row(i).array() * unit.row(i).array();
+      out(i, d) = product.sum();
+      scratch_row.array() += product;
+    }
+    in.col(d) = scratch_row.transpose();
+  }
+}
+
+template <class Scalar>
+void forward_pass(const ParamLayout& layout, const Scalar* params, const DynamicMask& mask,
+                  const Eigen::Ref<const MatrixX<Scalar>>& edges, double time_min,
+                  GtmWorkspace<Scalar>& ws, GtmOutput<Scalar>& out) {
+  const Eigen::Index n = layout.n_nodes();
+  const Eigen::Index h = kHidden;
+  STREAK_CHECK(edges.rows() == n && edges.cols() == n, "edges must be N x N");
+  STREAK_CHECK(ws.n == n && mask.n_nodes() == n, "workspace and mask must match N");
+  const ParamViews<const Scalar> w(layout, params);
+
+  ws.edges = edges;
+  ws.context = time_context(time_min).template cast<Scalar>();
+  const ConstPairMap<Scalar> edge_map(ws.edges.data(), n, n);
+
+  // 1. Influence: h1(ij) = relu(W1[:, i] + b1 + W1[:, N + j] + E_ij W1[:, 2N]), x = W2 h1 + b2.
+  ws.w1_t = w.w1.transpose();
+  for (Eigen::Index d = 0; d < h; ++d) {
+    PairMap<Scalar> unit(ws.h1.col(d).data(), n, n);
+    const auto col_term = ws.w1_t.col(d).segment(n, n).transpose().array();
+    const Scalar edge_weight = ws.w1_t(2 * n, d);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Scalar row_term = ws.w1_t(i, d) + w.b1[d];
+      unit.row(i).array() =
+          (ws.edges.row(i).array() * edge_weight + col_term + row_term).max(Scalar(0));
+    }
+  }
+  ws.x.noalias() = ws.h1 * w.w2.transpose();  // (N^2 x h) * (h x h)
+  ws.x.rowwise() += w.b2.transpose();
+
+  // 2. Messages with w = E, and the per-pair products of both message layers in one GEMM.
+  weighted_messages(edge_map, ws.x, ws.out_e, ws.in_e, ws.scratch_row);
+  ws.w_pair.topRows(h) = w.v1.middleCols(kMsgPair, h);
+  ws.w_pair.bottomRows(h) = w.u1.middleCols(kMsgPair, h);
+  ws.hidden_vu.noalias() = ws.x * ws.w_pair.transpose();  // (N^2 x h) * (h x 2h)
+
+  // 3. Importance a_ij = V2 relu(V1 m_ij(E) + v1) + v2.
+  message_layer_parts(w.v1, w.v1_bias, ws.out_e, ws.in_e, ws);
+  add_parts_relu(ws.hidden_vu.leftCols(h), ws);
+  ws.importance.noalias() = ws.hidden_vu.leftCols(h) * w.v2.transpose();
+  ws.importance.array() += w.v2_bias[0];
+
+  // 4. Logits z_ij = U2 relu(U1 m_ij(a) + u1) + u2.
+  const ConstPairMap<Scalar> importance_map(ws.importance.data(), n, n);
+  weighted_messages(importance_map, ws.x, ws.out_a, ws.in_a, ws.scratch_row);
+  message_layer_parts(w.u1, w.u1_bias, ws.out_a, ws.in_a, ws);
+  add_parts_relu(ws.hidden_vu.rightCols(h), ws);
+  ws.logits.noalias() = ws.hidden_vu.rightCols(h) * w.u2.transpose();
+  ws.logits.array() += w.u2_bias[0];
+
+  // 5. Output: masked softmax on evaluated rows (masked logits are -inf), input copied elsewhere.
+  const ConstPairMap<Scalar> logit_map(ws.logits.data(), n, n);
+  ws.probabilities = ws.edges;
+  constexpr Scalar kMinusInf = -std::numeric_limits<Scalar>::infinity();
+  for (const std::int32_t i : mask.evaluated_rows()) {
+    const auto allowed = ws.mask.row(i).array() > Scalar(0);
+    const Scalar top = allowed.select(logit_map.row(i).array(), kMinusInf).maxCoeff();
+    auto row = ws.probabilities.row(i).array();
+    // select, not a product with the mask: a masked logit above `top` would give inf * 0.
+    row = allowed.select((logit_map.row(i).array() - top).exp(), Scalar(0));
+    const Scalar total = row.sum();
+    row /= total;
+    ws.log_normalizer[i] = top + std::log(total);
+  }
+
+  out.probabilities = ws.probabilities;
+  out.importance = importance_map;
+  out.logits = logit_map;
+
+  // Sample feature f(s) for the memory buffer (algorithm.md section 4), from this pass's
+  // importance-stage messages m(E):
+  //   node part  (h) = (1/N) sum_i (out_i + in_i) / 2     (mean node embedding)
+  //   edge part  (h) = sum_ij E_ij x_ij / sum_ij E_ij     (mean influence over the edges of G_t;
+  //                                                        soft edges weight by E; 0 if no edge)
+  //   time part (14) = c(t).
+  // Note: sum_i in_i = sum_i out_i = sum_ij E_ij x_ij, so the node part equals the edge part
+  // times sum(E) / N: for one-hot states (fixed number of roots) the two blocks are the same
+  // direction. Kept as specified; a consumer that wants more spread can reweight the blocks.
+  out.features.resize(kFeatureLength);
+  const auto total_out = ws.out_e.colwise().sum().transpose();
+  const auto total_in = ws.in_e.colwise().sum().transpose();
+  out.features.head(h) = (total_out + total_in) / (Scalar(2) * static_cast<Scalar>(n));
+  const Scalar edge_mass = ws.edges.sum();
+  if (edge_mass > Scalar(0)) {
+    out.features.segment(h, h) = total_out / edge_mass;
+  } else {
+    out.features.segment(h, h).setZero();
+  }
+  out.features.tail(kContext) = ws.context;
+}
+
+template <class Scalar>
+Scalar loss_from_forward(const DynamicMask& mask, const scene::ParentVector& target,
+                         const GtmWorkspace<Scalar>& ws) {
+  const Eigen::Index n = ws.n;
+  STREAK_CHECK(mask.n_evaluated() > 0, "L_model needs at least one evaluated node");
+  const ConstPairMap<Scalar> logit_map(ws.logits.data(), n, n);
+  // Cross-entropy of the masked softmax: log sum_j exp z_ij - z_i,target, accumulated in double.
+  double total = 0.0;
+  for (const std::int32_t i : mask.evaluated_rows()) {
+    const std::int32_t t = target[static_cast<std::size_t>(i)];
+    total += static_cast<double>(ws.log_normalizer[i] - logit_map(i, t));
+  }
+  return static_cast<Scalar>(total / mask.n_evaluated());
+}
+
+#define STREAK_INSTANTIATE_FORWARD(Scalar)                                                     \
+  template void forward_pass<Scalar>(const ParamLayout&, const Scalar*, const DynamicMask&,    \
+                                     const Eigen::Ref<const MatrixX<Scalar>>&, double,         \
+                                     GtmWorkspace<Scalar>&, GtmOutput<Scalar>&);               \
+  template Scalar loss_from_forward<Scalar>(const DynamicMask&, const scene::ParentVector&,    \
+                                            const GtmWorkspace<Scalar>&);                      \
+  template void weighted_messages<Scalar>(const ConstPairMap<Scalar>&, const MatrixX<Scalar>&, \
+                                          MatrixX<Scalar>&, MatrixX<Scalar>&,                  \
+                                          Eigen::Matrix<Scalar, 1, Eigen::Dynamic>&);
+STREAK_INSTANTIATE_FORWARD(float)
+STREAK_INSTANTIATE_FORWARD(double)
+#undef STREAK_INSTANTIATE_FORWARD
+
+}  // namespace streak::model::detail
