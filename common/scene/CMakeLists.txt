@@ -18,5 +18,8 @@ streak_add_library(NAME scene
     src/raw_classes.cpp
     src/raw_routine.cpp
     src/sparsify.cpp
+    src/synthetic_generator.cpp
+    src/synthetic_scene.cpp
+    src/synthetic_writer.cpp
     src/vocabulary.cpp
   DEPS streak_core Eigen3::Eigen nlohmann_json::nlohmann_json ZLIB::ZLIB)

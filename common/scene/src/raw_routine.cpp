@@ -197,7 +197,10 @@ DayLog raw_routine_to_day_log(const RawRoutine& routine, const std::vector<Node>
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       const std::int32_t parent = graph.parent[i];
       if (parent < 0) continue;
-      if (k > 0 && routine.graphs[k - 1].parent[i] == parent) continue;
+      if (k > 0 && routine.graphs[k - 1].parent[i] == parent &&
+          routine.graphs[k - 1].relation[i] == graph.relation[i]) {
+        continue;
+      }
       day.observations.push_back(Observation{routine.times[k], nodes[i].id, graph.relation[i],
                                              nodes[static_cast<std::size_t>(parent)].id});
       day.origins.push_back(static_cast<std::int32_t>(k));

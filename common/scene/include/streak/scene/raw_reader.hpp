@@ -49,7 +49,9 @@ Result<RawRoutine> read_raw_routine(const std::filesystem::path& path,
                                     const std::vector<Node>& nodes);
 
 // The routine as observation rows: at times[0] a row for every non-room node, later a row for
-// each node whose parent changed (a relation change alone is no row), each time in node order.
+// each node whose parent or relation changed, each time in node order. The compact HOMER logs
+// were written the same way (a relation change alone, e.g. INSIDE to ON the same cabinet, gives
+// a row there too), so both forms give identical rows; the parent vector does not change.
 DayLog raw_routine_to_day_log(const RawRoutine& routine, const std::vector<Node>& nodes,
                               Split split, std::int32_t index, std::string source);
 
