@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: Apache-2.0
+// The rollout evaluation (see evaluation.hpp). Per test step s it keeps, for each evaluated
+// node, the first rollout step at which the prediction and the truth leave the node's location
+// at s and where they go; the counts per lookahead follow from those four numbers. This is the
+// published confidence path results[threshold]: a predicted change needs argmax != location at s
+// AND the argmax probability > threshold, and once recorded it is never revised (a node that
+// moves away at step 1 and back at step 2 keeps its step-1 destination).
+#include "streak/eval/evaluation.hpp"
+
+#include <algorithm>
+
+#include "streak/core/check.hpp"
+#include "streak/scene/delta.hpp"
+
+namespace streak::eval {
+namespace {
+
+// First changes of one evaluated node within one rollout; step == n_lookahead means "none".
+struct FirstChanges {
+  std::int32_t predicted_step = 0;
+  scene::NodeIndex predicted_location = -1;
+  std::int32_t true_step = 0;
+  scene::NodeIndex true_location = -1;
+  scene::ChangeType true_change = scene::ChangeType::kNone;
+};
+
+std::vector<scene::NodeIndex> evaluated_rows(const Eigen::MatrixXf& dynamic_mask) {
+  std::vector<scene::NodeIndex> rows;
+  for (Eigen::Index i = 0; i < dynamic_mask.rows(); ++i) {
+    if ((dynamic_mask.row(i).array() != 0.0f).any()) rows.push_back(static_cast<scene::NodeIndex>(i));
+  }
+  return rows;
+}
+
+void check_state(const scene::ParentVector& state, Eigen::Index n) {
+  STREAK_CHECK(static_cast<Eigen::Index>(state.size()) == n,
+               "evaluate: a test state does not have the mask's size N");
+}
+
+// Adds the outcome of every node at every lookahead k to the result.
+void add_outcomes(const std::vector<FirstChanges>& changes, bool with_breakdown,
+                  EvaluationResult& result) {
+  const auto n_lookahead = static_cast<std::int32_t>(result.by_lookahead.size());
+  for (const FirstChanges& c : changes) {
+    for (std::int32_t k = 0; k < n_lookahead; ++k) {
+      const bool predicted = c.predicted_step <= k;
+      const bool truth = c.true_step <= k;
+      OutcomeCounts delta;
+      if (predicted && truth) {
+        (c.predicted_location == c.true_location ? delta.n_moved_correct : delta.n_moved_wrong) = 1;
+      } else if (truth) {
+        delta.n_moved_missed = 1;
+      } else if (predicted) {
+        delta.n_unmoved_wrong = 1;
+      } else {
+        delta.n_unmoved_correct = 1;
+      }
+      const auto kk = static_cast<std::size_t>(k);
+      result.by_lookahead[kk] += delta;
+      if (with_breakdown) {
+        const auto type = truth ? c.true_change : scene::ChangeType::kNone;
+        result.by_change_type[kk][static_cast<std::size_t>(type)] += delta;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+OutcomeCounts& OutcomeCounts::operator+=(const OutcomeCounts& o) {
+  n_moved_correct += o.n_moved_correct;
+  n_moved_wrong += o.n_moved_wrong;
+  n_moved_missed += o.n_moved_missed;
+  n_unmoved_wrong += o.n_unmoved_wrong;
+  n_unmoved_correct += o.n_unmoved_correct;
+  return *this;
+}
+
+EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene::Day> test_days,
+                          const Eigen::MatrixXf& dynamic_mask,
+                          std::span<const scene::NodeIndex> home_locations,
+                          const EvaluationOptions& options) {
+  const Eigen::Index n = dynamic_mask.rows();
+  STREAK_CHECK(n > 0 && dynamic_mask.cols() == n, "evaluate: the dynamic mask must be N x N");
+  STREAK_CHECK(options.n_lookahead > 0, "evaluate: n_lookahead must be positive");
+  const bool with_breakdown = !home_locations.empty();
+  STREAK_CHECK(!with_breakdown || static_cast<Eigen::Index>(home_locations.size()) == n,
+               "evaluate: home_locations must be empty or of size N");
+
+  const std::vector<scene::NodeIndex> rows = evaluated_rows(dynamic_mask);
+  const std::int32_t n_lookahead = options.n_lookahead;
+
+  EvaluationResult result;
+  result.predictor = predictor.name();
+  result.options = options;
+  result.n_evaluated_nodes = static_cast<std::int64_t>(rows.size());
+  result.by_lookahead.assign(static_cast<std::size_t>(n_lookahead), OutcomeCounts{});
+  if (with_breakdown) result.by_change_type.assign(static_cast<std::size_t>(n_lookahead), {});
+
+  std::vector<scene::NodeIndex> start_location(rows.size());
+  std::vector<FirstChanges> changes(rows.size());
+  std::vector<std::vector<scene::ChangeType>> day_change_types;  // per sample of the day, size N
+  const scene::ParentVector home(home_locations.begin(), home_locations.end());
+  for (const scene::Day& day : test_days) {
+    ++result.n_days;
+    const auto n_samples = static_cast<std::int32_t>(day.samples.size());
+    day_change_types.clear();
+    if (with_breakdown) {
+      for (const scene::Sample& sample : day.samples) {
+        check_state(sample.before, n);
+        check_state(sample.after, n);
+        day_change_types.push_back(scene::change_types(sample, home));
+      }
+    }
+    for (std::int32_t s = 0; s < n_samples; ++s) {
+      const scene::Sample& first = day.samples[static_cast<std::size_t>(s)];
+      check_state(first.before, n);
+      for (std::size_t e = 0; e < rows.size(); ++e) {
+        start_location[e] = location_of(first.before[static_cast<std::size_t>(rows[e])]);
+        changes[e] = FirstChanges{n_lookahead, -1, n_lookahead, -1, scene::ChangeType::kNone};
+      }
+      // The window never crosses the end of the day.
+      const std::int32_t n_steps = std::min(n_lookahead, n_samples - s);
+      Eigen::MatrixXf edges = edges_from_parents(first.before);
+      for (std::int32_t i = 0; i < n_steps; ++i) {
+        const scene::Sample& sample = day.samples[static_cast<std::size_t>(s + i)];
+        check_state(sample.after, n);
+        Eigen::MatrixXf output = predictor.step(edges, sample.time_min);
+        STREAK_CHECK(output.rows() == n && output.cols() == n,
+                     "evaluate: the predictor must return N x N");
+        for (std::size_t e = 0; e < rows.size(); ++e) {
+          const scene::NodeIndex row = rows[e];
+          FirstChanges& c = changes[e];
+          if (c.predicted_step == n_lookahead) {
+            const scene::NodeIndex location = row_argmax(output, row);
+            if (location != start_location[e] &&
+                static_cast<double>(output(row, location)) > options.confidence_threshold) {
+              c.predicted_step = i;
+              c.predicted_location = location;
+            }
+          }
+          if (c.true_step == n_lookahead) {
+            const scene::NodeIndex after = sample.after[static_cast<std::size_t>(row)];
+            if (location_of(after) != start_location[e]) {
+              c.true_step = i;
+              c.true_location = location_of(after);
+              if (with_breakdown) {
+                c.true_change = day_change_types[static_cast<std::size_t>(s + i)]
+                                            [static_cast<std::size_t>(row)];
+              }
+            }
+          }
+        }
+        edges = std::move(output);  // the rollout feeds the float32 distribution back
+      }
+      add_outcomes(changes, with_breakdown, result);
+      ++result.n_samples;
+    }
+  }
+  return result;
+}
+
+}  // namespace streak::eval
