@@ -160,4 +160,15 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
   return result;
 }
 
+EvaluationResult evaluate_household(RelocationPredictor& predictor,
+                                    const scene::Household& household,
+                                    std::int32_t household_index,
+                                    const Eigen::MatrixXf& dynamic_mask,
+                                    const EvaluationOptions& options) {
+  EvaluationResult result =
+      evaluate(predictor, household.test, dynamic_mask, household.home, options);
+  result.household = household_index;
+  return result;
+}
+
 }  // namespace streak::eval

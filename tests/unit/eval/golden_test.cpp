@@ -67,7 +67,8 @@ TEST_P(BaselineGoldenTest, ReproducesThePublishedCountsAtEveryLookahead) {
   }
   ASSERT_NE(sut, nullptr) << "no baseline named " << GetParam();
 
-  const EvaluationResult result = evaluate(*sut, household.test, mask, household.home);
+  const EvaluationResult result = evaluate_household(*sut, household, 0, mask);
+  ASSERT_EQ(result.household, 0);
   ASSERT_EQ(result.n_samples, 1105);
   ASSERT_EQ(result.n_evaluated_nodes, 77);
 

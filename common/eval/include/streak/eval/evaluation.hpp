@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "streak/eval/predictor.hpp"
+#include "streak/scene/dataset.hpp"
 #include "streak/scene/types.hpp"
 
 namespace streak::eval {
@@ -80,5 +81,14 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
                           const Eigen::MatrixXf& dynamic_mask,
                           std::span<const scene::NodeIndex> home_locations,
                           const EvaluationOptions& options = {});
+
+// evaluate() on one household of a dataset: its test days, its home locations for the
+// breakdown; result.household = household_index (the protocol evaluates households 0..k after
+// session k, each separately).
+EvaluationResult evaluate_household(RelocationPredictor& predictor,
+                                    const scene::Household& household,
+                                    std::int32_t household_index,
+                                    const Eigen::MatrixXf& dynamic_mask,
+                                    const EvaluationOptions& options = {});
 
 }  // namespace streak::eval
