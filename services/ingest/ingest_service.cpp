@@ -123,53 +123,59 @@ Status IngestService::run_live(const std::atomic<bool>& stop) {
   double last_input_s = wall_seconds();
   while (!stop) {
     auto message = raw_inbox_.pop(std::chrono::milliseconds(100));
-    if (!message) {
-      if (validator_ && wall_seconds() - last_input_s > config_.live_idle_close_s) {
-        if (auto ended = end_day(last_row_time_); !ended) return ended;
-      }
-      status_->heartbeat(msg::STATE_IDLE, household_);
-      continue;
+    if (message) {
+      last_input_s = wall_seconds();
+      if (auto relayed = relay(*message); !relayed) return relayed;
+    } else if (validator_ && wall_seconds() - last_input_s > config_.live_idle_close_s) {
+      if (auto ended = end_day(last_row_time_); !ended) return ended;
     }
-    last_input_s = wall_seconds();
-    status_->count_received();
-    const std::string source =
-        fmt::format("{} {} day {} seq {}", message->household(),
-                    message->split() == msg::SPLIT_TRAIN ? "train" : "test", message->day(),
-                    message->seq());
-    auto row = dds::from_msg(*message);
-    if (!row) {
-      status_->reject(dds::topics::kRawObservations.name, source, row.error().message);
-      continue;
-    }
-    const scene::Split split = dds::from_msg(message->split());
-    if (message->household() != household_) {
-      auto nodes = source_->household_nodes(message->household());
-      if (!nodes) {
-        status_->reject(dds::topics::kRawObservations.name, source, nodes.error().message);
-        continue;
-      }
-      if (validator_) {
-        if (auto ended = end_day(last_row_time_); !ended) return ended;
-      }
-      if (session_ >= 0) {
-        if (auto ended = end_session(); !ended) return ended;
-      }
-      nodes_ = std::move(*nodes);
-      if (auto begun = begin_session(message->household(), 0, 0); !begun) return begun;
-    }
-    if (!validator_ || split != split_ || message->day() != day_) {
-      if (validator_) {
-        if (auto ended = end_day(last_row_time_); !ended) return ended;
-      }
-      if (auto begun = begin_day(split, message->day(), row->time_min); !begun) return begun;
-    }
-    if (auto offered = offer(*row, source); !offered) return offered;
+    status_->heartbeat(validator_ ? msg::STATE_BUSY : msg::STATE_IDLE, household_);
+  }
+  // What was already received still goes through before the stream is closed.
+  while (auto message = raw_inbox_.pop(std::chrono::milliseconds(0))) {
+    if (auto relayed = relay(*message); !relayed) return relayed;
   }
   if (validator_) {
     if (auto ended = end_day(last_row_time_); !ended) return ended;
   }
   if (session_ >= 0) return end_session();
   return ok_status();
+}
+
+Status IngestService::relay(const msg::Observation& message) {
+  status_->count_received();
+  const std::string source =
+      fmt::format("{} {} day {} seq {}", message.household(),
+                  message.split() == msg::SPLIT_TRAIN ? "train" : "test", message.day(),
+                  message.seq());
+  auto row = dds::from_msg(message);
+  if (!row) {
+    status_->reject(dds::topics::kRawObservations.name, source, row.error().message);
+    return ok_status();
+  }
+  const scene::Split split = dds::from_msg(message.split());
+  if (message.household() != household_) {
+    auto nodes = source_->household_nodes(message.household());
+    if (!nodes) {
+      status_->reject(dds::topics::kRawObservations.name, source, nodes.error().message);
+      return ok_status();
+    }
+    if (validator_) {
+      if (auto ended = end_day(last_row_time_); !ended) return ended;
+    }
+    if (session_ >= 0) {
+      if (auto ended = end_session(); !ended) return ended;
+    }
+    nodes_ = std::move(*nodes);
+    if (auto begun = begin_session(message.household(), 0, 0); !begun) return begun;
+  }
+  if (!validator_ || split != split_ || message.day() != day_) {
+    if (validator_) {
+      if (auto ended = end_day(last_row_time_); !ended) return ended;
+    }
+    if (auto begun = begin_day(split, message.day(), row->time_min); !begun) return begun;
+  }
+  return offer(*row, source);
 }
 
 Status IngestService::publish_event(msg::SessionEvent& event) {

@@ -48,6 +48,8 @@ class IngestService {
   IngestService(dds::ServiceContext& ctx, const IngestConfig& config);
   Status run_dataset(const std::atomic<bool>& stop);
   Status run_live(const std::atomic<bool>& stop);
+  // Live mode: one robot observation, opening sessions and days as the stream moves on.
+  Status relay(const msg::Observation& message);
   Status wait_for_readers();
 
   // One household's stream: session events around its days.

@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: Apache-2.0
+// streak-ingest and streak-graph in one test process, each on its own participant, over loopback
+// on a private domain, fed synthetic households: every sample that arrives over DDS must equal the
+// one the scene library computes directly (none lost, none reordered, day and session boundaries
+// intact), and bad rows mixed into the input are rejected and reported while the rest arrives.
+#include <fstream>
+#include <sstream>
+
+#include "dds_test_support.hpp"
+#include "graph_service.hpp"
+#include "ingest_service.hpp"
+#include "streak/dds/wire.hpp"
+#include "streak/scene/dataset.hpp"
+#include "streak/scene/synthetic.hpp"
+
+namespace streak {
+namespace {
+
+using testing::Collector;
+using testing::wait_until;
+
+constexpr int kDomain = 117;
+
+// Appends `lines` to a day file after its line `after_line` (1-based, the header is line 1).
+void insert_lines(const std::filesystem::path& file, int after_line,
+                  const std::vector<std::string>& lines) {
+  std::ifstream in(file);
+  std::vector<std::string> content;
+  for (std::string line; std::getline(in, line);) content.push_back(line);
+  in.close();
+  content.insert(content.begin() + after_line, lines.begin(), lines.end());
+  std::ofstream out(file, std::ios::trunc);
+  for (const auto& line : content) out << line << '\n';
+}
+
+// Field `column` of line `line_number` (1-based) of a CSV file.
+std::string field_at(const std::filesystem::path& file, int line_number, int column) {
+  std::ifstream in(file);
+  std::string line;
+  for (int i = 0; i < line_number && std::getline(in, line); ++i) {
+  }
+  std::stringstream fields(line);
+  std::string field;
+  for (int i = 0; i <= column && std::getline(fields, field, ','); ++i) {
+  }
+  return field;
+}
+
+class IngestGraphTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scene::SyntheticConfig config;
+    config.n_households = 2;
+    config.n_train_days = 3;
+    config.n_test_days = 1;
+    ASSERT_TRUE(scene::write_synthetic_dataset(clean_.path(), config).ok());
+    ASSERT_TRUE(scene::write_synthetic_dataset(dirty_.path(), config).ok());
+    auto dataset = scene::load_dataset(clean_.path());
+    ASSERT_TRUE(dataset.ok()) << dataset.error().message;
+    expected_ = std::move(*dataset);
+  }
+
+  testing::TempDir clean_;
+  testing::TempDir dirty_;
+  scene::Dataset expected_;
+};
+
+TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
+  // Three bad rows in household1's second training day, right after its first move (at time T):
+  // an unknown object id, a room given a parent, and a row whose time goes backwards.
+  const auto day_file = dirty_.path() / "household1" / "train" / "001.csv";
+  const std::string first_time = field_at(day_file, 2, 0);
+  int first_move_line = 2;
+  while (field_at(day_file, first_move_line, 0) == first_time) ++first_move_line;
+  const std::string move_time = field_at(day_file, first_move_line, 0);
+  const std::string object = field_at(day_file, first_move_line, 1);
+  const std::string location = field_at(day_file, first_move_line, 3);
+  const auto& vocabulary = expected_.vocabulary;
+  std::int32_t room_id = 0;
+  for (const auto& node : vocabulary.nodes()) {
+    if (vocabulary.is_room(*vocabulary.index_of(node.id))) room_id = node.id;
+  }
+  const std::string earlier = std::to_string(std::stod(move_time) - 0.25);
+  insert_lines(day_file, first_move_line,
+               {move_time + ",987654,INSIDE," + location,
+                move_time + "," + std::to_string(room_id) + ",ON," + location,
+                earlier + "," + object + ",ON," + location});
+
+  auto graph_ctx = testing::loopback_context(kDomain, "test-graph");
+  auto ingest_ctx = testing::loopback_context(kDomain, "test-ingest");
+  auto probe_ctx = testing::loopback_context(kDomain, "test-probe");
+  ASSERT_TRUE(graph_ctx && ingest_ctx && probe_ctx);
+  Collector<msg::TrainingSamplePubSubType> samples(*probe_ctx, dds::topics::kSamples);
+  Collector<msg::SessionEventPubSubType> events(*probe_ctx, dds::topics::kSampleEvents);
+  Collector<msg::RejectPubSubType> rejects(*probe_ctx, dds::topics::kRejects);
+
+  services::GraphConfig graph_config;
+  graph_config.data_dir = dirty_.path();
+  auto graph = services::GraphService::create(*graph_ctx, graph_config);
+  ASSERT_TRUE(graph.ok()) << graph.error().message;
+  testing::Background graph_thread(**graph);
+
+  services::IngestConfig ingest_config;
+  ingest_config.data_dir = dirty_.path();
+  auto sut = services::IngestService::create(*ingest_ctx, ingest_config);
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  ASSERT_TRUE(wait_until([&] { return samples.matched() > 0 && events.matched() > 0; }));
+  const std::atomic<bool> never{false};
+  ASSERT_TRUE((*sut)->run(never).ok());
+
+  auto session_ends = [&] {
+    int n = 0;
+    for (const auto& event : events.items()) n += event.kind() == msg::SESSION_END;
+    return n;
+  };
+  ASSERT_TRUE(wait_until([&] { return session_ends() == 2; }));
+  EXPECT_EQ((*sut)->n_rejected(), 3u);
+  ASSERT_TRUE(wait_until([&] { return rejects.size() == 3; }));
+  const auto reported = rejects.items();
+  const char* reasons[] = {"unknown object id 987654", "given a parent", "time goes backwards"};
+  for (std::size_t i = 0; i < reported.size(); ++i) {
+    EXPECT_NE(reported[i].source().find("001.csv:" + std::to_string(first_move_line + 1 + i)),
+              std::string::npos) << reported[i].source();
+    EXPECT_NE(reported[i].reason().find(reasons[i]), std::string::npos) << reported[i].reason();
+  }
+  EXPECT_EQ((*graph)->n_rejected(), 0u);
+
+  // Every sample, in order, per household: train days then test days.
+  const auto received = samples.items();
+  std::size_t next = 0;
+  std::uint64_t previous_seq = 0;
+  for (const auto& household : expected_.households) {
+    for (const auto* days : {&household.train, &household.test}) {
+      for (const auto& day : *days) {
+        for (std::size_t i = 0; i < day.samples.size(); ++i, ++next) {
+          ASSERT_LT(next, received.size()) << "samples lost";
+          const auto& message = received[next];
+          EXPECT_GT(message.seq(), previous_seq) << "reordered";
+          previous_seq = message.seq();
+          EXPECT_EQ(message.household(), household.name);
+          EXPECT_EQ(message.day(), day.index);
+          EXPECT_EQ(message.index_in_day(), i);
+          auto sample = dds::from_msg(message, static_cast<std::size_t>(vocabulary.size()));
+          ASSERT_TRUE(sample.ok());
+          EXPECT_EQ(sample->time_min, day.samples[i].time_min);
+          EXPECT_EQ(sample->before, day.samples[i].before);
+          EXPECT_EQ(sample->after, day.samples[i].after);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(next, received.size()) << "unexpected extra samples";
+
+  // Day boundaries: each DAY_END closes exactly its day's samples.
+  std::vector<std::uint32_t> day_counts;
+  for (const auto& event : events.items()) {
+    if (event.kind() == msg::DAY_END) day_counts.push_back(event.n_items());
+  }
+  std::vector<std::uint32_t> expected_counts;
+  for (const auto& household : expected_.households) {
+    for (const auto* days : {&household.train, &household.test}) {
+      for (const auto& day : *days) expected_counts.push_back(static_cast<std::uint32_t>(day.samples.size()));
+    }
+  }
+  EXPECT_EQ(day_counts, expected_counts);
+  graph_thread.stop();
+  EXPECT_TRUE(graph_thread.ok());
+}
+
+TEST_F(IngestGraphTest, LiveObservationsAreValidatedAndRelayed) {
+  auto logs = scene::list_day_logs(clean_.path(), "household0");
+  ASSERT_TRUE(logs.ok()) << logs.error().message;
+  auto graph_ctx = testing::loopback_context(kDomain + 1, "test-graph");
+  auto ingest_ctx = testing::loopback_context(kDomain + 1, "test-ingest");
+  auto robot_ctx = testing::loopback_context(kDomain + 1, "test-robot");
+  ASSERT_TRUE(graph_ctx && ingest_ctx && robot_ctx);
+  Collector<msg::TrainingSamplePubSubType> samples(*robot_ctx, dds::topics::kSamples);
+  Collector<msg::SessionEventPubSubType> events(*robot_ctx, dds::topics::kSampleEvents);
+  Collector<msg::RejectPubSubType> rejects(*robot_ctx, dds::topics::kRejects);
+  auto robot = dds::Writer<msg::ObservationPubSubType>::create(*robot_ctx,
+                                                               dds::topics::kRawObservations);
+  ASSERT_TRUE(robot.ok());
+
+  services::GraphConfig graph_config;
+  graph_config.data_dir = clean_.path();
+  auto graph = services::GraphService::create(*graph_ctx, graph_config);
+  ASSERT_TRUE(graph.ok()) << graph.error().message;
+  testing::Background graph_thread(**graph);
+  services::IngestConfig ingest_config;
+  ingest_config.data_dir = clean_.path();
+  ingest_config.live = true;
+  auto sut = services::IngestService::create(*ingest_ctx, ingest_config);
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  testing::Background ingest_thread(**sut);
+  ASSERT_TRUE((*robot)->wait_for_readers(1, std::chrono::seconds(30)));
+  ASSERT_TRUE(wait_until([&] { return samples.matched() > 0 && events.matched() > 0; }));
+
+  // Two training days as a robot would send them, with two bad messages in the first: a relation
+  // outside the enum and an unknown location id. A live day ends at its last observation.
+  std::vector<scene::Sample> expected;
+  std::uint64_t seq = 0;
+  for (std::size_t d = 0; d < 2; ++d) {
+    scene::DayLog log = (*logs)[d];
+    log.last_time_min = log.observations.back().time_min;
+    auto day = scene::assemble_day(log, expected_.vocabulary, expected_.households[0].nodes);
+    ASSERT_TRUE(day.ok()) << day.error().message;
+    expected.insert(expected.end(), day->samples.begin(), day->samples.end());
+    for (std::size_t row = 0; row < log.observations.size(); ++row) {
+      const auto& observation = log.observations[row];
+      msg::Observation message;
+      message.household("household0");
+      message.split(msg::SPLIT_TRAIN);
+      message.day(log.index);
+      message.seq(++seq);
+      message.time_min(observation.time_min);
+      message.object_id(observation.object_id);
+      message.relation(observation.relation == scene::Relation::kOn ? msg::RELATION_ON
+                                                                     : msg::RELATION_INSIDE);
+      message.location_id(observation.location_id);
+      ASSERT_TRUE((*robot)->write(message).ok());
+      if (d == 0 && row == log.observations.size() / 2) {
+        msg::Observation bad = message;
+        bad.relation(static_cast<msg::Relation>(7));
+        ASSERT_TRUE((*robot)->write(bad).ok());
+        bad = message;
+        bad.location_id(424242);
+        ASSERT_TRUE((*robot)->write(bad).ok());
+      }
+    }
+  }
+  // The second day is closed when the ingest stops (end of the live stream).
+  ASSERT_TRUE(wait_until([&] { return rejects.size() == 2; }));
+  ASSERT_TRUE((*robot)->wait_for_acknowledgments(std::chrono::seconds(30)));
+  ingest_thread.stop();
+  ASSERT_TRUE(wait_until([&] { return samples.size() == expected.size(); }, std::chrono::seconds(20)))
+      << samples.size() << " samples, expected " << expected.size();
+  const auto received = samples.items();
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    auto sample = dds::from_msg(received[i], static_cast<std::size_t>(expected_.vocabulary.size()));
+    ASSERT_TRUE(sample.ok());
+    EXPECT_EQ(sample->time_min, expected[i].time_min) << i;
+    EXPECT_EQ(sample->before, expected[i].before) << i;
+    EXPECT_EQ(sample->after, expected[i].after) << i;
+  }
+  const auto reported = rejects.items();
+  EXPECT_NE(reported[0].reason().find("unknown relation"), std::string::npos);
+  EXPECT_NE(reported[1].reason().find("unknown location id 424242"), std::string::npos);
+  EXPECT_TRUE(ingest_thread.ok());
+}
+
+}  // namespace
+}  // namespace streak
