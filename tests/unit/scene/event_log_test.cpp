@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: Apache-2.0
+// Event-log and days.csv parsing: good rows, and every syntax error naming its file and line.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "scene_fixture.hpp"
+#include "streak/scene/event_log.hpp"
+
+namespace streak::scene {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+class EventLogTest : public ::testing::Test {
+ protected:
+  static Result<EventLog> parse(const std::string& text) {
+    return parse_event_log("day.csv", text);
+  }
+  static const std::string header_;
+};
+
+const std::string EventLogTest::header_ = "time_min,object_id,relation,location_id\n";
+
+TEST_F(EventLogTest, ParsesRowsWithTheirLines) {
+  const auto sut = parse(header_ + "370.96213657268095,16,INSIDE,1\r\n400,1021,ON,198\n");
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  ASSERT_EQ(sut->observations.size(), 2U);
+  EXPECT_DOUBLE_EQ(sut->observations[0].time_min, 370.96213657268095);
+  EXPECT_EQ(sut->observations[0].object_id, 16);
+  EXPECT_EQ(sut->observations[0].relation, Relation::kInside);
+  EXPECT_EQ(sut->observations[1].relation, Relation::kOn);
+  EXPECT_EQ(sut->observations[1].location_id, 198);
+  EXPECT_EQ(sut->lines, (std::vector<std::int32_t>{2, 3}));
+}
+
+TEST_F(EventLogTest, AcceptsACompleteLastLineWithoutNewline) {
+  const auto sut = parse(header_ + "400,10,ON,2");
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  EXPECT_EQ(sut->observations.size(), 1U);
+}
+
+TEST_F(EventLogTest, EmptyFileFails) {
+  const auto sut = parse("");
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kParse);
+  EXPECT_THAT(sut.error().message, StartsWith("day.csv:1: empty file"));
+}
+
+TEST_F(EventLogTest, MissingHeaderFails) {
+  const auto sut = parse("400,10,ON,2\n");
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, StartsWith("day.csv:1: expected header"));
+}
+
+TEST_F(EventLogTest, WrongColumnCountNamesTheLine) {
+  const auto sut = parse(header_ + "400,10,ON,2\n410,10,ON\n");
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, StartsWith("day.csv:3: expected 4 columns, got 3"));
+}
+
+TEST_F(EventLogTest, TooManyColumnsFails) {
+  const auto sut = parse(header_ + "400,10,ON,2,7\n");
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, StartsWith("day.csv:2: expected 4 columns, got 5"));
+}
+
+TEST_F(EventLogTest, TruncatedLastLineFails) {
+  const auto sut = parse(header_ + "400,10,ON,2\n410,10");
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kParse);
+  EXPECT_THAT(sut.error().message, StartsWith("day.csv:3: truncated last line"));
+}
+
+TEST_F(EventLogTest, NonNumericTimeNamesTheColumn) {
+  const auto sut = parse(header_ + "4o0,10,ON,2\n");
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, StartsWith("day.csv:2: column time_min: '4o0'"));
+}
+
+TEST_F(EventLogTest, NonNumericIdNamesTheColumn) {
+  const auto sut = parse(header_ + "400,10,ON,\n");
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, StartsWith("day.csv:2: column location_id"));
+}
+
+TEST_F(EventLogTest, UnknownRelationFails) {
+  for (const char* relation : {"CLOSE", "NONE", "inside"}) {
+    const auto sut = parse(header_ + "400,10," + relation + ",2\n");
+    ASSERT_FALSE(sut.ok()) << relation;
+    EXPECT_THAT(sut.error().message, StartsWith("day.csv:2: unknown relation"));
+  }
+}
+
+TEST_F(EventLogTest, BlankLineInsideTheFileFails) {
+  const auto sut = parse(header_ + "400,10,ON,2\n\n410,10,ON,3\n");
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, StartsWith("day.csv:3: blank line"));
+}
+
+TEST_F(EventLogTest, MissingFileIsAnIoError) {
+  const auto sut = read_event_log("/nonexistent/streak/000.csv");
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kIo);
+  EXPECT_THAT(sut.error().message, HasSubstr("/nonexistent/streak/000.csv"));
+}
+
+class DayRecordsTest : public ::testing::Test {
+ protected:
+  testing::ScratchDir scratch_;
+};
+
+TEST_F(DayRecordsTest, ReadsDaysCsv) {
+  const auto path = scratch_.write(
+      "days.csv", std::string(kDaysHeader) + "\ntrain,000,370.5,1464.25,178,109,67,30\n"
+                                             "test,003,360,1400,10,105,5,2\n");
+  const auto sut = read_day_records(path);
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  ASSERT_EQ(sut->size(), 2U);
+  EXPECT_EQ((*sut)[0].split, Split::kTrain);
+  EXPECT_DOUBLE_EQ((*sut)[0].last_time_min, 1464.25);
+  EXPECT_EQ((*sut)[0].n_samples, 109);
+  EXPECT_EQ((*sut)[1].split, Split::kTest);
+  EXPECT_EQ((*sut)[1].index, 3);
+  EXPECT_EQ((*sut)[1].line, 3);
+}
+
+TEST_F(DayRecordsTest, UnknownSplitNamesTheLine) {
+  const auto path =
+      scratch_.write("days.csv", std::string(kDaysHeader) + "\nvalid,000,370,1464,1,1,1,1\n");
+  const auto sut = read_day_records(path);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, HasSubstr("days.csv:2: unknown split 'valid'"));
+}
+
+}  // namespace
+}  // namespace streak::scene

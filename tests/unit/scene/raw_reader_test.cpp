@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: Apache-2.0
+// Raw form: reader.py's _sparsify on hand-made graphs, a hand-made gzipped routine turned into
+// rows (clothes dropped, last graph ignored), its validation errors naming file and graph, and a
+// raw dataset without union_nodes.csv loading through load_dataset.
+#include <zlib.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "scene_fixture.hpp"
+#include "streak/scene/dataset.hpp"
+#include "streak/scene/raw_reader.hpp"
+
+namespace streak::scene {
+namespace {
+
+using ::testing::HasSubstr;
+
+class SparsifyTest : public ::testing::Test {};
+
+TEST_F(SparsifyTest, KeepsOnlyTheMostSpecificContainer) {
+  // 0 room; 1 cabinet in 0; 2 drawer in 1; 3 spoon in 2, 1 and 0; 4 table in 0; 5 plate on 4, in 0.
+  const std::vector<RawEdge> edges{
+      {1, 0, Relation::kInside}, {2, 1, Relation::kInside}, {3, 2, Relation::kInside},
+      {3, 1, Relation::kInside}, {3, 0, Relation::kInside}, {4, 0, Relation::kInside},
+      {5, 4, Relation::kOn},     {5, 0, Relation::kInside},
+  };
+  const SparseGraph sut = sparsify(6, edges);
+  EXPECT_EQ(sut.parent, (std::vector<std::int32_t>{-1, 0, 1, 2, 0, 4}));
+  EXPECT_EQ(sut.n_parents, (std::vector<std::int32_t>{0, 1, 1, 1, 1, 1}));
+  EXPECT_EQ(sut.relation[3], Relation::kInside);
+  EXPECT_EQ(sut.relation[5], Relation::kOn);
+}
+
+TEST_F(SparsifyTest, TransitiveAncestorReachedOnlyThroughTheClosureIsRemoved) {
+  // 3 is on 2 and inside 0; 2 is in 1, 1 in 0: 0 is an ancestor of 2, so 3 keeps only 2.
+  const std::vector<RawEdge> edges{
+      {1, 0, Relation::kInside}, {2, 1, Relation::kInside}, {3, 2, Relation::kOn},
+      {3, 0, Relation::kInside}};
+  const SparseGraph sut = sparsify(4, edges);
+  EXPECT_EQ(sut.parent[3], 2);
+  EXPECT_EQ(sut.n_parents[3], 1);
+}
+
+TEST_F(SparsifyTest, InsideWinsWhenBothRelationsLeadToTheParent) {
+  const std::vector<RawEdge> edges{
+      {1, 0, Relation::kInside}, {2, 1, Relation::kOn}, {2, 1, Relation::kInside}};
+  EXPECT_EQ(sparsify(3, edges).relation[2], Relation::kInside);
+}
+
+TEST_F(SparsifyTest, UnrelatedContainersGiveTwoParents) {
+  const std::vector<RawEdge> edges{
+      {1, 0, Relation::kInside}, {2, 0, Relation::kInside}, {3, 1, Relation::kOn},
+      {3, 2, Relation::kOn}};
+  const SparseGraph sut = sparsify(4, edges);
+  EXPECT_EQ(sut.n_parents[3], 2);
+}
+
+TEST_F(SparsifyTest, WorksBeyondSixtyFourNodes) {
+  // A chain 0 <- 1 <- ... <- 99 with every node also linked straight to the root.
+  std::vector<RawEdge> edges;
+  for (std::int32_t i = 1; i < 100; ++i) {
+    edges.push_back({i, i - 1, Relation::kInside});
+    if (i > 1) edges.push_back({i, 0, Relation::kOn});
+  }
+  const SparseGraph sut = sparsify(100, edges);
+  for (std::int32_t i = 1; i < 100; ++i) {
+    EXPECT_EQ(sut.parent[static_cast<std::size_t>(i)], i - 1);
+    EXPECT_EQ(sut.n_parents[static_cast<std::size_t>(i)], 1);
+  }
+}
+
+std::string edge(int from, const char* relation, int to) {
+  return fmt::format(R"({{"from_id": {}, "relation_type": "{}", "to_id": {}}})", from, relation,
+                     to);
+}
+
+std::string graph(const std::vector<std::string>& edges) {
+  std::string text = R"({"nodes": [{"id": 1, "class_name": "kitchen", "properties": ["A", "]"]}], "edges": [)";
+  for (std::size_t i = 0; i < edges.size(); ++i) text += (i > 0 ? ", " : "") + edges[i];
+  return text + "]}";
+}
+
+// Kitchen 1, cabinet 3, table 2, mug 10, and a clothes_shirt 50 that the reader drops.
+const std::string kClasses = R"({"nodes": [
+  {"id": 1, "class_name": "kitchen", "category": "Rooms"},
+  {"id": 3, "class_name": "cabinet", "category": "Furniture"},
+  {"id": 2, "class_name": "table", "category": "Furniture"},
+  {"id": 50, "class_name": "clothes_shirt", "category": "Clothes"},
+  {"id": 10, "class_name": "mug", "category": "Props"}], "edges": ["INSIDE", "ON"]})";
+
+std::vector<std::string> furniture_edges() {
+  return {edge(3, "INSIDE", 1), edge(2, "INSIDE", 1), edge(50, "INSIDE", 3)};
+}
+
+std::vector<std::string> with(std::vector<std::string> edges,
+                              const std::vector<std::string>& more) {
+  edges.insert(edges.end(), more.begin(), more.end());
+  return edges;
+}
+
+class RawReaderTest : public ::testing::Test {
+ protected:
+  std::filesystem::path write_gz(const std::string& name, const std::string& text) const {
+    const auto path = scratch_.path() / name;
+    std::filesystem::create_directories(path.parent_path());
+    gzFile file = gzopen(path.c_str(), "wb");
+    EXPECT_NE(file, nullptr);
+    gzwrite(file, text.data(), static_cast<unsigned>(text.size()));
+    gzclose(file);
+    return path;
+  }
+  // times [400, 410.5, 420]: the mug goes from the cabinet to the table (INSIDE and ON it, so
+  // INSIDE), then only changes its relation; the final graph puts it back and is ignored.
+  std::string good_routine() const {
+    return R"({"times": [400, 410.5, 420], "graphs": [)" +
+           graph(with(furniture_edges(), {edge(10, "INSIDE", 3), edge(10, "INSIDE", 1),
+                                          edge(10, "CLOSE", 2)})) +
+           ", " +
+           graph(with(furniture_edges(), {edge(10, "ON", 2), edge(10, "INSIDE", 2),
+                                          edge(10, "ON", 1)})) +
+           ", " + graph(with(furniture_edges(), {edge(10, "ON", 2)})) + ", " +
+           graph(with(furniture_edges(), {edge(10, "INSIDE", 3)})) + R"(], "extra": {"a": [1]}})";
+  }
+  std::vector<Node> nodes() const {
+    auto classes = read_raw_classes(scratch_.write("classes.json", kClasses));
+    EXPECT_TRUE(classes.ok());
+    return *classes;
+  }
+  testing::ScratchDir scratch_;
+};
+
+TEST_F(RawReaderTest, ClassesDropClothesAndSetMovable) {
+  const auto sut = nodes();
+  ASSERT_EQ(sut.size(), 4U);
+  EXPECT_EQ(sut[3].class_name, "mug");
+  EXPECT_TRUE(sut[3].movable);
+  EXPECT_FALSE(sut[1].movable);
+}
+
+TEST_F(RawReaderTest, RoutineBecomesFirstRowsAndChangeRows) {
+  const auto household = nodes();
+  const auto path = write_gz("routines_train/000.json.gz", good_routine());
+  const auto routine = read_raw_routine(path, household);
+  ASSERT_TRUE(routine.ok()) << routine.error().message;
+  ASSERT_EQ(routine->graphs.size(), 3U);  // g_K dropped
+  const DayLog sut = raw_routine_to_day_log(*routine, household, Split::kTrain, 0, "r");
+  EXPECT_DOUBLE_EQ(sut.first_time_min, 400.0);
+  EXPECT_DOUBLE_EQ(sut.last_time_min, 420.0);
+  ASSERT_EQ(sut.observations.size(), 5U);
+  EXPECT_EQ(sut.observations[0].object_id, 3);
+  EXPECT_EQ(sut.observations[2].object_id, 10);
+  EXPECT_EQ(sut.observations[2].location_id, 3);
+  EXPECT_EQ(sut.observations[3].time_min, 410.5);
+  EXPECT_EQ(sut.observations[3].location_id, 2);
+  EXPECT_EQ(sut.observations[3].relation, Relation::kInside);
+  EXPECT_EQ(sut.observations[4].time_min, 420.0);  // relation change only: INSIDE -> ON
+  EXPECT_EQ(sut.observations[4].location_id, 2);
+  EXPECT_EQ(sut.observations[4].relation, Relation::kOn);
+  EXPECT_EQ(sut.where(3), "r: graph 1");
+}
+
+TEST_F(RawReaderTest, NodeWithoutParentNamesFileAndGraph) {
+  const auto path = write_gz("bad.json.gz", R"({"times": [400, 410], "graphs": [)" +
+                                                graph(with(furniture_edges(), {edge(10, "ON", 2)})) +
+                                                ", " + graph(furniture_edges()) + ", " +
+                                                graph(furniture_edges()) + "]}");
+  const auto sut = read_raw_routine(path, nodes());
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
+  EXPECT_THAT(sut.error().message, HasSubstr("bad.json.gz: graph 1: node 10 (mug) has no parents"));
+}
+
+TEST_F(RawReaderTest, NodeWithTwoParentsNamesFileAndGraph) {
+  const auto path = write_gz(
+      "bad.json.gz", R"({"times": [400], "graphs": [)" +
+                         graph(with(furniture_edges(), {edge(10, "ON", 2), edge(10, "INSIDE", 3)})) +
+                         ", " + graph(furniture_edges()) + "]}");
+  const auto sut = read_raw_routine(path, nodes());
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message,
+              HasSubstr("bad.json.gz: graph 0: node 10 (mug) has two or more parents"));
+}
+
+TEST_F(RawReaderTest, TruncatedDocumentFails) {
+  const std::string text = good_routine();
+  const auto path = write_gz("cut.json.gz", text.substr(0, text.size() / 2));
+  const auto sut = read_raw_routine(path, nodes());
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kParse);
+  EXPECT_THAT(sut.error().message, HasSubstr("cut.json.gz: byte"));
+}
+
+TEST_F(RawReaderTest, MalformedClassesFailWithoutThrowing) {
+  const auto sut = read_raw_classes(scratch_.write("bad_classes.json", R"({"nodes": [{"id": "x"}]})"));
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, HasSubstr("bad_classes.json"));
+}
+
+TEST_F(RawReaderTest, RawDatasetWithoutUnionFileBuildsItsVocabulary) {
+  scratch_.write("household0/classes.json", kClasses);
+  write_gz("household0/routines_train/000.json.gz", good_routine());
+  write_gz("household0/routines_test/000.json.gz", good_routine());
+  const auto sut = load_dataset(scratch_.path());
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  EXPECT_EQ(sut->form, DatasetForm::kRaw);
+  EXPECT_EQ(sut->vocabulary.size(), 4);
+  EXPECT_EQ(sut->vocabulary.initial_state(), (ParentVector{kNoParent, 0, 0, 1}));
+  ASSERT_EQ(sut->households.size(), 1U);
+  // Grid 400, 410, 420 (< 420 + 10): 2 samples; the mug is on the table from 410.5 on.
+  ASSERT_EQ(sut->households[0].train.size(), 1U);
+  const Day& day = sut->households[0].train[0];
+  ASSERT_EQ(day.samples.size(), 2U);
+  EXPECT_EQ(day.samples[1].before[3], 1);
+  EXPECT_EQ(day.samples[1].after[3], 2);
+  EXPECT_EQ(day.n_moves, 2);
+  EXPECT_EQ(sut->households[0].home[3], 1);
+}
+
+}  // namespace
+}  // namespace streak::scene
