@@ -2,9 +2,9 @@
 // streak-dataset's subcommands on top of streak_scene.
 #include "commands.hpp"
 
-#include <cstdio>
-
 #include <fmt/format.h>
+
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 namespace streak::tools {
@@ -71,8 +71,8 @@ int run_stats(const std::string& dir, scene::DatasetForm form, bool json) {
                                    {"moves", s.n_moves}});
     } else {
       fmt::print("{:<12} {:>6} {:>8} {:>11} {:>14} {:>10} {:>13} {:>6}\n", s.name, s.n_nodes,
-                 s.n_movable, s.n_train_days, s.n_train_samples, s.n_test_days,
-                 s.n_test_samples, s.n_moves);
+                 s.n_movable, s.n_train_days, s.n_train_samples, s.n_test_days, s.n_test_samples,
+                 s.n_moves);
     }
   }
   if (json) fmt::print("{}\n", out.dump(2));

@@ -70,8 +70,8 @@ Result<bool> CsvReader::next_row(std::size_t n_columns) {
   if (fields_.size() != n_columns) {
     if (!had_newline && fields_.size() < n_columns) {
       return make_error(ErrorCode::kParse,
-                        "{}: truncated last line (no trailing newline, {} of {} columns)",
-                        where(), fields_.size(), n_columns);
+                        "{}: truncated last line (no trailing newline, {} of {} columns)", where(),
+                        fields_.size(), n_columns);
     }
     return make_error(ErrorCode::kParse, "{}: expected {} columns, got {}", where(), n_columns,
                       fields_.size());
@@ -98,8 +98,8 @@ Result<std::int32_t> CsvReader::integer(std::size_t i, std::string_view column) 
   std::int32_t value = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
-    return make_error(ErrorCode::kParse, "{}: column {}: '{}' is not an integer", where(),
-                      column, text);
+    return make_error(ErrorCode::kParse, "{}: column {}: '{}' is not an integer", where(), column,
+                      text);
   }
   return value;
 }

@@ -59,9 +59,8 @@ Result<Vocabulary> build_raw_vocabulary(const fs::path& root,
       const Node& node = (*classes)[i];
       if (!index_of.emplace(node.id, static_cast<NodeIndex>(nodes.size())).second) continue;
       nodes.push_back(node);
-      parent_ids.push_back(graph.parent[i] < 0
-                               ? -1
-                               : (*classes)[static_cast<std::size_t>(graph.parent[i])].id);
+      parent_ids.push_back(
+          graph.parent[i] < 0 ? -1 : (*classes)[static_cast<std::size_t>(graph.parent[i])].id);
     }
   }
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -74,9 +73,12 @@ Result<Vocabulary> build_raw_vocabulary(const fs::path& root,
 
 const char* form_name(DatasetForm form) {
   switch (form) {
-    case DatasetForm::kAuto: return "auto";
-    case DatasetForm::kCompact: return "compact";
-    case DatasetForm::kRaw: return "raw";
+    case DatasetForm::kAuto:
+      return "auto";
+    case DatasetForm::kCompact:
+      return "compact";
+    case DatasetForm::kRaw:
+      return "raw";
   }
   return "?";
 }
@@ -140,8 +142,8 @@ Result<std::vector<DayLog>> DatasetSource::day_logs(const std::string& name,
   }
   std::vector<DayLog> logs;
   for (const Split split : {Split::kTrain, Split::kTest}) {
-    const fs::path folder = root_ / name / (split == Split::kTrain ? "routines_train"
-                                                                   : "routines_test");
+    const fs::path folder =
+        root_ / name / (split == Split::kTrain ? "routines_train" : "routines_test");
     auto paths = list_raw_routines(folder);
     if (!paths) return paths.error();
     for (const fs::path& path : *paths) {

@@ -41,17 +41,16 @@ Result<AssembledSteps> DayAssembler::add(const Observation& observation) {
   }
   const auto object = household_->vocabulary_index_of(observation.object_id);
   if (!object) {
-    return make_error(ErrorCode::kValidation, "unknown object id {} (not a node of {})",
-                      observation.object_id,
-                      vocabulary_->index_of(observation.object_id) ? "this household"
-                                                                    : "the vocabulary");
+    return make_error(
+        ErrorCode::kValidation, "unknown object id {} (not a node of {})", observation.object_id,
+        vocabulary_->index_of(observation.object_id) ? "this household" : "the vocabulary");
   }
   const auto location = household_->vocabulary_index_of(observation.location_id);
   if (!location) {
-    return make_error(ErrorCode::kValidation, "unknown location id {} (not a node of {})",
-                      observation.location_id,
-                      vocabulary_->index_of(observation.location_id) ? "this household"
-                                                                      : "the vocabulary");
+    return make_error(
+        ErrorCode::kValidation, "unknown location id {} (not a node of {})",
+        observation.location_id,
+        vocabulary_->index_of(observation.location_id) ? "this household" : "the vocabulary");
   }
   const Node& node = vocabulary_->node(*object);
   if (vocabulary_->is_room(*object)) {
@@ -64,8 +63,8 @@ Result<AssembledSteps> DayAssembler::add(const Observation& observation) {
   }
   const auto slot = static_cast<std::size_t>(*object);
   if (set_time_[slot] == time) {
-    return make_error(ErrorCode::kValidation, "node {} ({}) given two parents at time {}",
-                      node.id, node.class_name, time);
+    return make_error(ErrorCode::kValidation, "node {} ({}) given two parents at time {}", node.id,
+                      node.class_name, time);
   }
 
   AssembledSteps out;

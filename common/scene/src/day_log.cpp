@@ -30,8 +30,7 @@ Result<Day> assemble_day(const DayLog& log, const Vocabulary& vocabulary,
   }
   auto steps = assembler.finish(log.last_time_min);
   if (!steps) {
-    return make_error(steps.error().code, "{}: end of day: {}", log.source,
-                      steps.error().message);
+    return make_error(steps.error().code, "{}: end of day: {}", log.source, steps.error().message);
   }
   take(std::move(*steps));
   day.first_state = assembler.first_state();

@@ -5,8 +5,7 @@
 
 namespace streak::scene {
 
-Result<HouseholdNodes> HouseholdNodes::create(const Vocabulary& vocabulary,
-                                              std::vector<Node> nodes,
+Result<HouseholdNodes> HouseholdNodes::create(const Vocabulary& vocabulary, std::vector<Node> nodes,
                                               const std::vector<std::string>& origins) {
   HouseholdNodes household;
   for (std::size_t i = 0; i < nodes.size(); ++i) {

@@ -9,8 +9,8 @@
 namespace streak::scene::detail {
 
 void JsonScanner::skip_space() {
-  while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\n' ||
-                                 text_[pos_] == '\r' || text_[pos_] == '\t')) {
+  while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\n' || text_[pos_] == '\r' ||
+                                 text_[pos_] == '\t')) {
     ++pos_;
   }
 }

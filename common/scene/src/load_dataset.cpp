@@ -17,10 +17,9 @@ Status check_day_records(const std::filesystem::path& days_csv, const std::vecto
     const Day& day = days[i];
     const auto n_samples = static_cast<std::int32_t>(day.samples.size());
     if (record.n_samples != n_samples || record.n_moves != day.n_moves) {
-      return make_error(ErrorCode::kValidation,
-                        "{}:{}: says {} samples and {} moves, the log gives {} and {}",
-                        days_csv.string(), record.line, record.n_samples, record.n_moves,
-                        n_samples, day.n_moves);
+      return make_error(
+          ErrorCode::kValidation, "{}:{}: says {} samples and {} moves, the log gives {} and {}",
+          days_csv.string(), record.line, record.n_samples, record.n_moves, n_samples, day.n_moves);
     }
   }
   return ok_status();

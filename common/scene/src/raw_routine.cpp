@@ -64,8 +64,7 @@ Status scan_edges(detail::JsonScanner& scanner, const IdMap& local_of, std::vect
 }
 
 // One graph object; only "edges" is read.
-Status scan_graph(detail::JsonScanner& scanner, const IdMap& local_of,
-                  std::vector<RawEdge>& out) {
+Status scan_graph(detail::JsonScanner& scanner, const IdMap& local_of, std::vector<RawEdge>& out) {
   if (auto open = scanner.expect('{'); !open) return open.error();
   if (scanner.consume('}')) return ok_status();
   while (true) {
@@ -169,8 +168,8 @@ Result<RawRoutine> read_raw_routine(const std::filesystem::path& path,
   }
   for (std::size_t k = 1; k < routine.times.size(); ++k) {
     if (routine.times[k] < routine.times[k - 1]) {
-      return make_error(ErrorCode::kValidation, "{}: times[{}] = {} goes backwards",
-                        path.string(), k, routine.times[k]);
+      return make_error(ErrorCode::kValidation, "{}: times[{}] = {} goes backwards", path.string(),
+                        k, routine.times[k]);
     }
   }
   const auto n = static_cast<std::int32_t>(nodes.size());
@@ -221,7 +220,8 @@ Result<std::vector<std::filesystem::path>> list_raw_routines(const std::filesyst
     if (err != std::errc() || ptr != stem.data() + stem.size()) continue;
     found.emplace_back(number, entry.path());
   }
-  if (ec) return make_error(ErrorCode::kIo, "{}: cannot list folder: {}", dir.string(), ec.message());
+  if (ec)
+    return make_error(ErrorCode::kIo, "{}: cannot list folder: {}", dir.string(), ec.message());
   std::sort(found.begin(), found.end());
   std::vector<std::filesystem::path> paths;
   for (auto& [number, path] : found) paths.push_back(std::move(path));

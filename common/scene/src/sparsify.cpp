@@ -15,9 +15,7 @@ bool test_bit(const std::uint64_t* row, std::int32_t j) {
   return ((row[j / 64] >> (j % 64)) & 1U) != 0;
 }
 
-void set_bit(std::uint64_t* row, std::int32_t j) {
-  row[j / 64] |= std::uint64_t{1} << (j % 64);
-}
+void set_bit(std::uint64_t* row, std::int32_t j) { row[j / 64] |= std::uint64_t{1} << (j % 64); }
 
 }  // namespace
 
@@ -60,8 +58,7 @@ SparseGraph sparsify(std::int32_t n_nodes, const std::vector<RawEdge>& edges) {
       if (kept != 0 && graph.parent[i] < 0) {
         const auto j = static_cast<std::int32_t>(word * 64) + std::countr_zero(kept);
         graph.parent[i] = j;
-        graph.relation[i] =
-            test_bit(&inside[i * w], j) ? Relation::kInside : Relation::kOn;
+        graph.relation[i] = test_bit(&inside[i * w], j) ? Relation::kInside : Relation::kOn;
       }
     }
   }

@@ -20,9 +20,9 @@ using detail::SceneNode;
 double round_time(double minutes) { return std::round(minutes * 100.0) / 100.0; }
 
 struct HouseholdScene {
-  std::vector<const SceneNode*> nodes;                 // household order
+  std::vector<const SceneNode*> nodes;                          // household order
   std::unordered_map<std::string_view, std::int32_t> local_of;  // class name -> household index
-  std::vector<std::int32_t> home;                      // household index of the home; -1 rooms
+  std::vector<std::int32_t> home;  // household index of the home; -1 rooms
 };
 
 HouseholdScene build_scene(std::int32_t household) {
@@ -56,24 +56,23 @@ struct Move {
   std::int32_t target = 0;  // household index
 };
 
-SyntheticDay generate_day(const HouseholdScene& scene, std::int32_t household,
-                          double shift_min, detail::PortableRandom& random) {
+SyntheticDay generate_day(const HouseholdScene& scene, std::int32_t household, double shift_min,
+                          detail::PortableRandom& random) {
   SyntheticDay day;
   day.first_time_min = round_time(360.0 + random.uniform(0.0, 30.0));
   day.last_time_min = round_time(1370.0 + random.uniform(0.0, 25.0));
   std::vector<Move> moves;
   for (const detail::Activity& activity : detail::persona(household).activities) {
     if (!random.chance(activity.probability)) continue;
-    const double start =
-        random.normal(activity.mean_start_min + shift_min, activity.sd_start_min);
+    const double start = random.normal(activity.mean_start_min + shift_min, activity.sd_start_min);
     for (const detail::Step& step : activity.steps) {
       const double time = round_time(start + step.offset_min + random.uniform(0.0, 1.5));
       const auto object = scene.local_of.find(step.object);
       if (object == scene.local_of.end()) continue;
-      const auto target = step.target == "home" ? scene.home[static_cast<std::size_t>(object->second)]
-                                                : (scene.local_of.contains(step.target)
-                                                       ? scene.local_of.at(step.target)
-                                                       : -1);
+      const auto target =
+          step.target == "home"
+              ? scene.home[static_cast<std::size_t>(object->second)]
+              : (scene.local_of.contains(step.target) ? scene.local_of.at(step.target) : -1);
       if (target < 0 || time <= day.first_time_min || time > day.last_time_min) continue;
       moves.push_back(Move{time, object->second, target});
     }
@@ -136,8 +135,8 @@ Result<SyntheticDataset> generate_synthetic_dataset(const SyntheticConfig& confi
     for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
       const SceneNode& node = *scene.nodes[i];
       household.nodes.push_back(Node{node.id, std::string(node.class_name),
-                                     std::string(node.category),
-                                     is_movable_category(node.category), kNoParent});
+                                     std::string(node.category), is_movable_category(node.category),
+                                     kNoParent});
       const auto master = static_cast<std::size_t>(&node - detail::master_scene().data());
       if (!present[master]) {
         present[master] = true;
@@ -166,7 +165,8 @@ Result<SyntheticDataset> generate_synthetic_dataset(const SyntheticConfig& confi
   std::size_t v = 0;
   for (std::size_t m = 0; m < detail::master_scene().size(); ++m) {
     if (!present[m]) continue;
-    if (initial_parent_id[m] >= 0) dataset.vocabulary[v].initial_parent = index_of.at(initial_parent_id[m]);
+    if (initial_parent_id[m] >= 0)
+      dataset.vocabulary[v].initial_parent = index_of.at(initial_parent_id[m]);
     ++v;
   }
   return dataset;

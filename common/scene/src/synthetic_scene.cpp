@@ -43,6 +43,7 @@ const std::vector<SceneNode>& master_scene() {
   return nodes;
 }
 
+// clang-format off: one activity per block reads better than one field per line.
 const Persona& persona(std::int32_t household) {
   static const std::vector<Persona> personas{
       {"commuter",
@@ -89,7 +90,8 @@ const Persona& persona(std::int32_t household) {
            {"breakfast", 580, 20, 1.0,
             {{0, "bowl", "kitchen_table"}, {1, "spoon", "kitchen_table"},
              {20, "bowl", "sink"}, {21, "spoon", "sink"}}},
-           {"teeth", 610, 15, 0.9, {{0, "toothbrush", "bathroom_cabinet"}, {5, "toothbrush", "home"}}},
+           {"teeth", 610, 15, 0.9,
+            {{0, "toothbrush", "bathroom_cabinet"}, {5, "toothbrush", "home"}}},
            {"leave_home", 640, 15, 1.0,
             {{0, "laptop", "bag"}, {1, "water_bottle", "bag"}, {2, "bag", "outside"},
              {3, "keys", "outside"}, {3, "phone", "outside"}}},
@@ -105,6 +107,7 @@ const Persona& persona(std::int32_t household) {
   };
   return personas[static_cast<std::size_t>(household % kNumPersonas)];
 }
+// clang-format on
 
 const SceneVariant& variant(std::int32_t household) {
   static const std::vector<SceneVariant> variants{

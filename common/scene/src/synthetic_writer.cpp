@@ -96,8 +96,8 @@ Result<std::string> day_record(const SyntheticDay& day, const Vocabulary& vocabu
   }
   const std::size_t n_states = times.size() + (day.last_time_min > *times.rbegin() ? 1 : 0);
   return fmt::format("{},{:03d},{},{},{},{},{},{}\n", split_name(day.split), day.index,
-                     day.first_time_min, day.last_time_min, n_states,
-                     assembled->samples.size(), assembled->n_moves, moved.size());
+                     day.first_time_min, day.last_time_min, n_states, assembled->samples.size(),
+                     assembled->n_moves, moved.size());
 }
 
 }  // namespace

@@ -24,10 +24,9 @@ Result<Vocabulary> Vocabulary::from_nodes(std::vector<Node> nodes) {
       return make_error(ErrorCode::kValidation, "vocabulary node {}: id {} is repeated", i,
                         node.id);
     }
-    if (node.initial_parent < kNoParent || node.initial_parent >= n ||
-        node.initial_parent == i) {
-      return make_error(ErrorCode::kValidation, "vocabulary node {} ({}): bad initial parent {}",
-                        i, node.class_name, node.initial_parent);
+    if (node.initial_parent < kNoParent || node.initial_parent >= n || node.initial_parent == i) {
+      return make_error(ErrorCode::kValidation, "vocabulary node {} ({}): bad initial parent {}", i,
+                        node.class_name, node.initial_parent);
     }
     if (is_room_category(node.category) != (node.initial_parent == kNoParent)) {
       return make_error(ErrorCode::kValidation,
@@ -117,8 +116,7 @@ Result<Vocabulary> load_vocabulary(const std::filesystem::path& path) {
   }
   auto vocabulary = Vocabulary::from_nodes(std::move(nodes));
   if (!vocabulary) {
-    return make_error(vocabulary.error().code, "{}: {}", path.string(),
-                      vocabulary.error().message);
+    return make_error(vocabulary.error().code, "{}: {}", path.string(), vocabulary.error().message);
   }
   return vocabulary;
 }

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // DayAssembler: the grid rule of README "Rebuilding reader.py's samples" on hand-made logs, the
 // incremental ticks, and every validation rule (each error naming file and line via assemble_day).
+#include "streak/scene/day_assembler.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "scene_fixture.hpp"
-#include "streak/scene/day_assembler.hpp"
 #include "streak/scene/day_log.hpp"
 #include "streak/scene/event_log.hpp"
 
@@ -161,8 +162,8 @@ TEST_F(DayAssemblerTest, TwoParentsAtOneTimeNamesTheLine) {
 
 TEST_F(DayAssemblerTest, NodeWithoutParentAfterTheFirstRowsNamesTheLine) {
   // The plate (11) has no first row; the first later row (line 5) reveals it.
-  const auto sut = assemble(
-      "360,2,INSIDE,1\n360,3,INSIDE,1\n360,10,INSIDE,3\n380,10,ON,2\n", 360, 400);
+  const auto sut =
+      assemble("360,2,INSIDE,1\n360,3,INSIDE,1\n360,10,INSIDE,3\n380,10,ON,2\n", 360, 400);
   ASSERT_FALSE(sut.ok());
   EXPECT_THAT(sut.error().message,
               StartsWith("day.csv:5: node 11 (plate) has no parent after the first rows"));

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Delta helpers: changed nodes between two states and per-node change types against home.
-#include <gtest/gtest.h>
-
 #include "streak/scene/delta.hpp"
+
+#include <gtest/gtest.h>
 
 namespace streak::scene {
 namespace {

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // Event-log and days.csv parsing: good rows, and every syntax error naming its file and line.
+#include "streak/scene/event_log.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "scene_fixture.hpp"
-#include "streak/scene/event_log.hpp"
 
 namespace streak::scene {
 namespace {
@@ -111,9 +112,9 @@ class DayRecordsTest : public ::testing::Test {
 };
 
 TEST_F(DayRecordsTest, ReadsDaysCsv) {
-  const auto path = scratch_.write(
-      "days.csv", std::string(kDaysHeader) + "\ntrain,000,370.5,1464.25,178,109,67,30\n"
-                                             "test,003,360,1400,10,105,5,2\n");
+  const auto path = scratch_.write("days.csv", std::string(kDaysHeader) +
+                                                   "\ntrain,000,370.5,1464.25,178,109,67,30\n"
+                                                   "test,003,360,1400,10,105,5,2\n");
   const auto sut = read_day_records(path);
   ASSERT_TRUE(sut.ok()) << sut.error().message;
   ASSERT_EQ(sut->size(), 2U);

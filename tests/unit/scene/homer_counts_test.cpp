@@ -60,7 +60,9 @@ TEST_P(HomerCountsTest, ReproducesTheReadmeStatistics) {
 
 INSTANTIATE_TEST_SUITE_P(BothForms, HomerCountsTest,
                          ::testing::Values(DatasetForm::kCompact, DatasetForm::kRaw),
-                         [](const auto& param_info) { return std::string(form_name(param_info.param)); });
+                         [](const auto& param_info) {
+                           return std::string(form_name(param_info.param));
+                         });
 
 class HomerFormsTest : public HomerCountsTest {};
 

@@ -2,14 +2,14 @@
 // Raw form: reader.py's _sparsify on hand-made graphs, a hand-made gzipped routine turned into
 // rows (clothes dropped, last graph ignored), its validation errors naming file and graph, and a
 // raw dataset without union_nodes.csv loading through load_dataset.
-#include <zlib.h>
+#include "streak/scene/raw_reader.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include "scene_fixture.hpp"
 #include "streak/scene/dataset.hpp"
-#include "streak/scene/raw_reader.hpp"
 
 namespace streak::scene {
 namespace {
@@ -34,9 +34,10 @@ TEST_F(SparsifyTest, KeepsOnlyTheMostSpecificContainer) {
 
 TEST_F(SparsifyTest, TransitiveAncestorReachedOnlyThroughTheClosureIsRemoved) {
   // 3 is on 2 and inside 0; 2 is in 1, 1 in 0: 0 is an ancestor of 2, so 3 keeps only 2.
-  const std::vector<RawEdge> edges{
-      {1, 0, Relation::kInside}, {2, 1, Relation::kInside}, {3, 2, Relation::kOn},
-      {3, 0, Relation::kInside}};
+  const std::vector<RawEdge> edges{{1, 0, Relation::kInside},
+                                   {2, 1, Relation::kInside},
+                                   {3, 2, Relation::kOn},
+                                   {3, 0, Relation::kInside}};
   const SparseGraph sut = sparsify(4, edges);
   EXPECT_EQ(sut.parent[3], 2);
   EXPECT_EQ(sut.n_parents[3], 1);
@@ -49,9 +50,10 @@ TEST_F(SparsifyTest, InsideWinsWhenBothRelationsLeadToTheParent) {
 }
 
 TEST_F(SparsifyTest, UnrelatedContainersGiveTwoParents) {
-  const std::vector<RawEdge> edges{
-      {1, 0, Relation::kInside}, {2, 0, Relation::kInside}, {3, 1, Relation::kOn},
-      {3, 2, Relation::kOn}};
+  const std::vector<RawEdge> edges{{1, 0, Relation::kInside},
+                                   {2, 0, Relation::kInside},
+                                   {3, 1, Relation::kOn},
+                                   {3, 2, Relation::kOn}};
   const SparseGraph sut = sparsify(4, edges);
   EXPECT_EQ(sut.n_parents[3], 2);
 }
@@ -76,7 +78,8 @@ std::string edge(int from, const char* relation, int to) {
 }
 
 std::string graph(const std::vector<std::string>& edges) {
-  std::string text = R"({"nodes": [{"id": 1, "class_name": "kitchen", "properties": ["A", "]"]}], "edges": [)";
+  std::string text =
+      R"({"nodes": [{"id": 1, "class_name": "kitchen", "properties": ["A", "]"]}], "edges": [)";
   for (std::size_t i = 0; i < edges.size(); ++i) text += (i > 0 ? ", " : "") + edges[i];
   return text + "]}";
 }
@@ -114,11 +117,11 @@ class RawReaderTest : public ::testing::Test {
   // INSIDE), then only changes its relation; the final graph puts it back and is ignored.
   std::string good_routine() const {
     return R"({"times": [400, 410.5, 420], "graphs": [)" +
-           graph(with(furniture_edges(), {edge(10, "INSIDE", 3), edge(10, "INSIDE", 1),
-                                          edge(10, "CLOSE", 2)})) +
+           graph(with(furniture_edges(),
+                      {edge(10, "INSIDE", 3), edge(10, "INSIDE", 1), edge(10, "CLOSE", 2)})) +
            ", " +
-           graph(with(furniture_edges(), {edge(10, "ON", 2), edge(10, "INSIDE", 2),
-                                          edge(10, "ON", 1)})) +
+           graph(with(furniture_edges(),
+                      {edge(10, "ON", 2), edge(10, "INSIDE", 2), edge(10, "ON", 1)})) +
            ", " + graph(with(furniture_edges(), {edge(10, "ON", 2)})) + ", " +
            graph(with(furniture_edges(), {edge(10, "INSIDE", 3)})) + R"(], "extra": {"a": [1]}})";
   }
@@ -161,10 +164,10 @@ TEST_F(RawReaderTest, RoutineBecomesFirstRowsAndChangeRows) {
 }
 
 TEST_F(RawReaderTest, NodeWithoutParentNamesFileAndGraph) {
-  const auto path = write_gz("bad.json.gz", R"({"times": [400, 410], "graphs": [)" +
-                                                graph(with(furniture_edges(), {edge(10, "ON", 2)})) +
-                                                ", " + graph(furniture_edges()) + ", " +
-                                                graph(furniture_edges()) + "]}");
+  const auto path = write_gz("bad.json.gz",
+                             R"({"times": [400, 410], "graphs": [)" +
+                                 graph(with(furniture_edges(), {edge(10, "ON", 2)})) + ", " +
+                                 graph(furniture_edges()) + ", " + graph(furniture_edges()) + "]}");
   const auto sut = read_raw_routine(path, nodes());
   ASSERT_FALSE(sut.ok());
   EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
@@ -172,10 +175,11 @@ TEST_F(RawReaderTest, NodeWithoutParentNamesFileAndGraph) {
 }
 
 TEST_F(RawReaderTest, NodeWithTwoParentsNamesFileAndGraph) {
-  const auto path = write_gz(
-      "bad.json.gz", R"({"times": [400], "graphs": [)" +
-                         graph(with(furniture_edges(), {edge(10, "ON", 2), edge(10, "INSIDE", 3)})) +
-                         ", " + graph(furniture_edges()) + "]}");
+  const auto path =
+      write_gz("bad.json.gz",
+               R"({"times": [400], "graphs": [)" +
+                   graph(with(furniture_edges(), {edge(10, "ON", 2), edge(10, "INSIDE", 3)})) +
+                   ", " + graph(furniture_edges()) + "]}");
   const auto sut = read_raw_routine(path, nodes());
   ASSERT_FALSE(sut.ok());
   EXPECT_THAT(sut.error().message,
@@ -192,7 +196,8 @@ TEST_F(RawReaderTest, TruncatedDocumentFails) {
 }
 
 TEST_F(RawReaderTest, MalformedClassesFailWithoutThrowing) {
-  const auto sut = read_raw_classes(scratch_.write("bad_classes.json", R"({"nodes": [{"id": "x"}]})"));
+  const auto sut =
+      read_raw_classes(scratch_.write("bad_classes.json", R"({"nodes": [{"id": "x"}]})"));
   ASSERT_FALSE(sut.ok());
   EXPECT_THAT(sut.error().message, HasSubstr("bad_classes.json"));
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Synthetic households: byte-identical output for a seed, different output for another seed,
 // habits that differ between households, and files that pass the loader's validation.
+#include "streak/scene/synthetic.hpp"
+
 #include <gtest/gtest.h>
 
 #include <map>
@@ -8,7 +10,6 @@
 
 #include "scene_fixture.hpp"
 #include "streak/scene/dataset.hpp"
-#include "streak/scene/synthetic.hpp"
 
 namespace streak::scene {
 namespace {

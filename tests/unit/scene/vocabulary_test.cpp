@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // Vocabulary (union_nodes.csv) and household node lists: lookup, dynamic mask, evaluated nodes,
 // initial state, and errors naming the file and line.
+#include "streak/scene/vocabulary.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "scene_fixture.hpp"
-#include "streak/scene/vocabulary.hpp"
 
 namespace streak::scene {
 namespace {

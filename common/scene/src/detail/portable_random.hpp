@@ -15,9 +15,7 @@ class PortableRandom {
   explicit PortableRandom(std::uint64_t seed) : engine_(seed) {}
 
   // Uniform in [0, 1) with 53 random bits.
-  double uniform() {
-    return static_cast<double>(engine_() >> 11U) * (1.0 / 9007199254740992.0);
-  }
+  double uniform() { return static_cast<double>(engine_() >> 11U) * (1.0 / 9007199254740992.0); }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // Approximately normal with the given mean and standard deviation, within +-6 sd.
   double normal(double mean, double sd) {

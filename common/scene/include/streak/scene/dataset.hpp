@@ -41,17 +41,17 @@ struct LoadOptions {
 };
 
 struct Household {
-  std::string name;              // "household0"
-  HouseholdNodes nodes;          // the household's own nodes
-  std::vector<Day> train;        // in day order
+  std::string name;        // "household0"
+  HouseholdNodes nodes;    // the household's own nodes
+  std::vector<Day> train;  // in day order
   std::vector<Day> test;
-  ParentVector home;             // size N: home_locations(train.front())
+  ParentVector home;  // size N: home_locations(train.front())
 };
 
 struct Dataset {
   DatasetForm form = DatasetForm::kCompact;  // the form actually read
   Vocabulary vocabulary;
-  std::vector<Household> households;          // in household number order
+  std::vector<Household> households;  // in household number order
 };
 
 class DatasetSource {
@@ -71,8 +71,7 @@ class DatasetSource {
   // The household's nodes (nodes.csv, or classes.json without clothes_* nodes).
   Result<HouseholdNodes> household_nodes(const std::string& name) const;
   // Every day of the household as rows, train days then test days, each in day order.
-  Result<std::vector<DayLog>> day_logs(const std::string& name,
-                                       const HouseholdNodes& nodes) const;
+  Result<std::vector<DayLog>> day_logs(const std::string& name, const HouseholdNodes& nodes) const;
 
  private:
   DatasetForm form_ = DatasetForm::kCompact;

@@ -42,8 +42,8 @@ class DayAssembler {
  public:
   // vocabulary and household must outlive the assembler. first_time_min is the day's t0
   // (days.csv first_time_min, raw times[0]); the first rows must carry exactly this time.
-  DayAssembler(const Vocabulary& vocabulary, const HouseholdNodes& household,
-               double first_time_min, double dt_min = kDefaultDtMin);
+  DayAssembler(const Vocabulary& vocabulary, const HouseholdNodes& household, double first_time_min,
+               double dt_min = kDefaultDtMin);
 
   // Applies one row. Errors (kValidation; the message gives the reason only, callers prefix the
   // place): unknown object or location id, a room given a parent, a node given itself, a time
@@ -76,12 +76,12 @@ class DayAssembler {
   double first_time_min_;
   double dt_min_;
   double grid_start_min_;
-  std::int64_t next_tick_ = 0;       // next grid point is grid_start_min_ + next_tick_ * dt_min_
+  std::int64_t next_tick_ = 0;  // next grid point is grid_start_min_ + next_tick_ * dt_min_
   bool has_previous_ = false;
   ParentVector previous_;
   ParentVector state_;
   ParentVector first_state_;
-  std::vector<double> set_time_;     // per node: time of its latest row (-inf: none yet)
+  std::vector<double> set_time_;  // per node: time of its latest row (-inf: none yet)
   double last_row_time_;
   bool first_rows_closed_ = false;
   bool finished_ = false;

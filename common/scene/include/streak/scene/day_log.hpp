@@ -19,8 +19,8 @@ namespace streak::scene {
 struct DayLog {
   Split split = Split::kTrain;
   std::int32_t index = 0;
-  double first_time_min = 0.0;  // t0: times[0], the time of the first rows
-  double last_time_min = 0.0;   // t1: times[K-1], the day's end (may carry no row)
+  double first_time_min = 0.0;            // t0: times[0], the time of the first rows
+  double last_time_min = 0.0;             // t1: times[K-1], the day's end (may carry no row)
   std::vector<Observation> observations;  // sorted by time, then household node index
   // Where each row came from, for messages: file line (compact form) or graph index (raw form).
   std::string source;

@@ -14,8 +14,8 @@
 namespace streak::scene {
 
 struct Observation {
-  double time_min = 0.0;         // minutes since midnight of the day (may exceed 1440)
-  std::int32_t object_id = 0;    // dataset id of the node that gets a parent
+  double time_min = 0.0;       // minutes since midnight of the day (may exceed 1440)
+  std::int32_t object_id = 0;  // dataset id of the node that gets a parent
   Relation relation = Relation::kInside;
   std::int32_t location_id = 0;  // dataset id of its new parent
 };

@@ -25,9 +25,9 @@ struct RawEdge {
 
 // One sparsified graph over n household nodes.
 struct SparseGraph {
-  std::vector<std::int32_t> parent;      // local index of the kept parent, -1 if none
-  std::vector<Relation> relation;        // INSIDE if an INSIDE edge leads to the parent, else ON
-  std::vector<std::int32_t> n_parents;   // kept parents (1 in a tree; 0 for rooms)
+  std::vector<std::int32_t> parent;     // local index of the kept parent, -1 if none
+  std::vector<Relation> relation;       // INSIDE if an INSIDE edge leads to the parent, else ON
+  std::vector<std::int32_t> n_parents;  // kept parents (1 in a tree; 0 for rooms)
 };
 
 // reader.py's _sparsify: take the transitive closure C of the edges and keep i -> j iff C(i, j)

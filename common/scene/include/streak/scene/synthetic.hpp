@@ -38,7 +38,7 @@ struct SyntheticDay {
 };
 
 struct SyntheticHousehold {
-  std::vector<Node> nodes;  // household order (a subsequence of the vocabulary); movable set
+  std::vector<Node> nodes;         // household order (a subsequence of the vocabulary); movable set
   std::vector<SyntheticDay> days;  // train days, then test days
 };
 

@@ -5,6 +5,7 @@
 // which a node a household lacks sits forever.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -12,8 +13,6 @@
 #include <string_view>
 #include <unordered_map>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "streak/core/result.hpp"
 #include "streak/scene/types.hpp"
