@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -91,11 +92,13 @@ TEST_F(SyntheticTest, HouseholdsHaveDifferentHabits) {
   ASSERT_EQ(first_move.size(), 3U);
   EXPECT_NE(first_move[0], first_move[1]);
   EXPECT_NE(first_move[1], first_move[2]);
-  EXPECT_NE(sut->households[0].nodes.size() == sut->households[1].nodes.size() &&
-                std::equal(sut->households[0].nodes.begin(), sut->households[0].nodes.end(),
-                           sut->households[1].nodes.begin(),
-                           [](const Node& a, const Node& b) { return a.id == b.id; }),
-            true);
+  // Scene variants: household 1 has a laptop, household 0 does not.
+  const auto has = [](const SyntheticHousehold& household, std::string_view name) {
+    return std::any_of(household.nodes.begin(), household.nodes.end(),
+                       [name](const Node& node) { return node.class_name == name; });
+  };
+  EXPECT_FALSE(has(sut->households[0], "laptop"));
+  EXPECT_TRUE(has(sut->households[1], "laptop"));
 }
 
 TEST_F(SyntheticTest, OutOfRangeConfigIsRejected) {
