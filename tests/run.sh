@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# The README's test command: installs the Debian packages, builds everything with warnings as
+# errors, runs every GoogleTest suite through ctest and validates the compose file.
+# HOMER tests run when ../shared/homer exists beside the repository and skip otherwise.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${STREAK_BUILD_DIR:-$root/build}
+
+bash "$root/deploy/install-deps.sh"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSTREAK_WERROR=ON
+cmake --build "$build" -j"$(nproc)"
+# Fast DDS segments of killed processes (restart tests SIGKILL services) are zombies by then.
+trap 'fastdds shm clean >/dev/null 2>&1 || true' EXIT
+ctest --test-dir "$build" --output-on-failure -j2 --timeout 600
+docker-compose -f "$root/docker-compose.yml" config -q
+echo "docker-compose.yml: valid"

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: Apache-2.0
+// ChildProcess: one service started by the launcher (posix_spawn), its output to a log file,
+// stopped with SIGTERM (then SIGKILL after a grace period) and always reaped.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "streak/core/result.hpp"
+
+namespace streak::launch {
+
+class ChildProcess {
+ public:
+  static Result<ChildProcess> spawn(const std::string& name, const std::vector<std::string>& argv,
+                                    const std::filesystem::path& log_file);
+  ChildProcess(ChildProcess&& other) noexcept;
+  ChildProcess& operator=(ChildProcess&&) = delete;
+  ChildProcess(const ChildProcess&) = delete;
+  ~ChildProcess();  // stops and reaps a child still running
+
+  // Exit code if it has ended (128 + signal if killed), nullopt while running.
+  std::optional<int> poll();
+  // SIGTERM, wait up to grace, then SIGKILL; returns the exit code.
+  int stop(std::chrono::milliseconds grace = std::chrono::seconds(5));
+  const std::string& name() const { return name_; }
+  pid_t pid() const { return pid_; }
+
+ private:
+  ChildProcess(std::string name, pid_t pid) : name_(std::move(name)), pid_(pid) {}
+  std::string name_;
+  pid_t pid_ = -1;
+  std::optional<int> exit_code_;
+};
+
+}  // namespace streak::launch
