@@ -37,10 +37,15 @@ void AdamRule::update(Eigen::Ref<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> param
   const auto bias_correction2_sqrt = static_cast<Scalar>(std::sqrt(bias_correction2));
   const auto epsilon = static_cast<Scalar>(config_.epsilon);
 
-  state.m.array() = beta1 * state.m.array() + (Scalar(1) - beta1) * grad.array();
-  state.v.array() = beta2 * state.v.array() + (Scalar(1) - beta2) * grad.array().square();
-  params.array() -=
-      step_size * state.m.array() / (state.v.array().sqrt() / bias_correction2_sqrt + epsilon);
+  // A plain loop (9,422 entries for HOMER, negligible next to a forward pass): it reads like the
+  // formula, and keeps Eigen's AVX-512 sqrt kernel out of it, which trips GCC 12's
+  // -Wmaybe-uninitialized inside its own intrinsics header with -march=native -Werror.
+  for (Eigen::Index k = 0; k < params.size(); ++k) {
+    const Scalar g = grad[k];
+    state.m[k] = beta1 * state.m[k] + (Scalar(1) - beta1) * g;
+    state.v[k] = beta2 * state.v[k] + (Scalar(1) - beta2) * g * g;
+    params[k] -= step_size * state.m[k] / (std::sqrt(state.v[k]) / bias_correction2_sqrt + epsilon);
+  }
 }
 
 template void AdamRule::update<float>(Eigen::Ref<Eigen::VectorXf>,

@@ -1,15 +1,23 @@
 // SPDX-License-Identifier: Apache-2.0
 // Hand-written backward pass of L_model through the fast GTM forward pass (gtm_forward.cpp),
 // batch size 1: the per-sample gradient the trainer feeds to Adam and the Fisher squares.
-// Layers are undone in reverse order, each with the same row / column / pair split as forward:
-//   logits      z = U2 relu(P_u) + u2          -> dU2, du2, dP_u
-//   U1 on m(a)  P_u = row(out_a, in_a) + col(in_a, out_a) + U1_x x + U1_c c + u1
-//                                               -> dU1 (row/col/context blocks), du1, d out_a, d in_a
-//   messages    out_a_i = sum_k a_ik x_ik, in_a_j = sum_k a_kj x_kj
-//                                               -> da_ij = x_ij . (d out_a_i + d in_a_j), dx += a ...
-//   importance  a = V2 relu(P_v) + v2, V1 on m(E): the same with E (no gradient to E)
-//   pair blocks [dV1_x ; dU1_x] = [dP_v | dP_u]^T x and dx += [dP_v | dP_u] [V1_x ; U1_x]
-//   influence   x = W2 h1 + b2, h1 = relu(W1[:, i] + W1[:, N + j] + E_ij W1[:, 2N] + b1).
+// Layers are undone in reverse order, with the forward's row / column / pair split, and x is
+// never formed here either (x = W2 h1 + b2 is folded into W2 as in the forward):
+//   logits      z = U2 relu(P_u) + u2                      -> dU2, du2, dP_u
+//   U1 on m(a)  P_u = row(out_a, in_a) + col(in_a, out_a) + W_eff,u h1 + U1_c c + u1 + U1_x b2
+//                                                           -> dU1 row/col/context, du1,
+//                                                              g_out_a, g_in_a (N x h)
+//   messages    out_a = out_ha W2^T + (a 1) b2^T, out_ha_i = sum_k a_ik h1_ik (in_a likewise)
+//               -> da_ij = h1_ij . (r_i + c_j) + g_out_a_i . b2 + g_in_a_j . b2 and
+//                  dh1_ij += a_ij (r_i + c_j), with r = g_out_a W2, c = g_in_a W2 (N x h)
+//   importance  a = V2 relu(P_v) + v2 and V1 on m(E): the same with E (no gradient to E)
+//   pair blocks W_eff = [V1_x ; U1_x] W2: dW_eff = [dP_v | dP_u]^T h1 (one GEMM) and
+//               dh1 += [dP_v | dP_u] W_eff (one GEMM); dV1_x, dU1_x, dW2, db2 from dW_eff
+//   influence   h1 = relu(W1[:, i] + W1[:, N + j] + E_ij W1[:, 2N] + b1).
+#include <bit>
+#include <cstdint>
+#include <type_traits>
+
 #include "detail/gtm_passes.hpp"
 #include "streak/core/check.hpp"
 
@@ -59,15 +67,51 @@ void message_layer_backward(const GradBlock& grad_pre, const WeightMap& w,
   grad_in.noalias() += ws.sum_cols * w.middleCols(kMsgInCol, h);
 }
 
-// dP = (hidden > 0) ? scale(0, d) * grad_out : 0 for each of the h units: the relu under a
-// 1 x h layer `scale` whose output gradient per pair is grad_out (N^2).
+// out[p] = hidden[p] > 0 ? scale * in[p] : 0 for p < size: the gradient through a relu whose
+// output is hidden. Written with a bit mask instead of a branch or Eigen's select (both scalar,
+// and branchy on the ~50% random sign pattern): this form the compiler vectorises, ~30x faster.
+// out may alias in.
+template <class Scalar>
+void relu_gate(const Scalar* hidden, const Scalar* in, Scalar scale, Scalar* out,
+               Eigen::Index size) {
+  using Bits = std::conditional_t<sizeof(Scalar) == 4, std::uint32_t, std::uint64_t>;
+  for (Eigen::Index p = 0; p < size; ++p) {
+    const Bits keep = Bits(0) - static_cast<Bits>(hidden[p] > Scalar(0));  // all ones or zero
+    out[p] = std::bit_cast<Scalar>(std::bit_cast<Bits>(scale * in[p]) & keep);
+  }
+}
+
+// grad_pre(:, d) = relu_gate(hidden(:, d), scale(0, d) grad_out): the relu under a 1 x h layer
+// `scale` whose output gradient per pair is grad_out (N^2).
 template <class Scalar, class HiddenBlock, class GradBlock, class ScaleMap>
 void relu_backward(const HiddenBlock& hidden, const ScaleMap& scale,
                    const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& grad_out, GradBlock grad_pre) {
   for (Eigen::Index d = 0; d < kHidden; ++d) {
-    grad_pre.col(d).array() =
-        (hidden.col(d).array() > Scalar(0)).select(scale(0, d) * grad_out.array(), Scalar(0));
+    relu_gate(hidden.col(d).data(), grad_out.data(), scale(0, d), grad_pre.col(d).data(),
+              grad_out.size());
   }
+}
+
+// Backward of the messages of x = h1 W2^T + b2 weighted by `weights` (N x N), given dL/dout and
+// dL/din (N x h): adds their W2 and b2 gradients, leaves r = grad_out W2 and c = grad_in W2 in
+// ws.row_grad / ws.col_grad (so dL/dh1_ij gets weights_ij (r_i + c_j)), and returns the
+// per-row and per-column constant dL/dweights_ij parts g_out_i . b2 and g_in_j . b2 through
+// row_const / col_const (N each).
+template <class Scalar, class W2Map, class B2Map, class GradW2Map, class GradB2Map>
+void messages_of_x_backward(const ConstPairMap<Scalar>& weights, const W2Map& w2, const B2Map& b2,
+                            const MatrixX<Scalar>& out_h, const MatrixX<Scalar>& in_h,
+                            const MatrixX<Scalar>& grad_out, const MatrixX<Scalar>& grad_in,
+                            GradW2Map& grad_w2, GradB2Map& grad_b2, GtmWorkspace<Scalar>& ws,
+                            Eigen::Matrix<Scalar, Eigen::Dynamic, 1>* row_const,
+                            Eigen::Matrix<Scalar, Eigen::Dynamic, 1>* col_const) {
+  grad_w2.noalias() += grad_out.transpose() * out_h;
+  grad_w2.noalias() += grad_in.transpose() * in_h;
+  grad_b2.noalias() += grad_out.transpose() * weights.rowwise().sum();
+  grad_b2.noalias() += grad_in.transpose() * weights.colwise().sum().transpose();
+  ws.row_grad.noalias() = grad_out * w2;
+  ws.col_grad.noalias() = grad_in * w2;
+  if (row_const != nullptr) row_const->noalias() = grad_out * b2;
+  if (col_const != nullptr) col_const->noalias() = grad_in * b2;
 }
 
 }  // namespace
@@ -75,6 +119,7 @@ void relu_backward(const HiddenBlock& hidden, const ScaleMap& scale,
 template <class Scalar>
 void backward_pass(const ParamLayout& layout, const Scalar* params, const DynamicMask& mask,
                    const scene::ParentVector& target, GtmWorkspace<Scalar>& ws, Scalar* grad) {
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
   const Eigen::Index n = layout.n_nodes();
   const Eigen::Index h = kHidden;
   STREAK_CHECK(ws.n == n && mask.n_nodes() == n, "workspace and mask must match N");
@@ -82,6 +127,8 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
   STREAK_CHECK(mask.n_evaluated() > 0, "L_model needs at least one evaluated node");
   const ParamViews<const Scalar> w(layout, params);
   ParamViews<Scalar> g(layout, grad);
+  g.w2.setZero();  // W2 and b2 collect contributions from several places
+  g.b2.setZero();
 
   // dL/dz_ij = (p_ij - [j = target_i]) / n_evaluated on evaluated rows, 0 elsewhere.
   PairMap<Scalar> grad_z(ws.grad_logits.data(), n, n);
@@ -101,19 +148,23 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
   message_layer_backward(grad_pu, w.u1, ws.out_a, ws.in_a, g.u1, g.u1_bias, ws.grad_out_a,
                          ws.grad_in_a, ws);
 
-  // Messages weighted by a: da_ij = x_ij . s_ij and dx_ij = a_ij s_ij with
-  // s_ij = d out_a_i + d in_a_j. grad_x starts here.
+  // Messages weighted by a. dh1 starts here: grad_h1 = a_ij (r_i + c_j).
   const ConstPairMap<Scalar> a_map(ws.importance.data(), n, n);
+  Vector row_const(n), col_const(n);
+  messages_of_x_backward(a_map, w.w2, w.b2, ws.out_ha, ws.in_ha, ws.grad_out_a, ws.grad_in_a,
+                         g.w2, g.b2, ws, &row_const, &col_const);
   PairMap<Scalar> grad_a(ws.grad_importance.data(), n, n);
-  grad_a.setZero();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    grad_a.row(i).array() = col_const.transpose().array() + row_const[i];
+  }
   for (Eigen::Index d = 0; d < h; ++d) {
-    const ConstPairMap<Scalar> x_unit(ws.x.col(d).data(), n, n);
-    PairMap<Scalar> gx_unit(ws.grad_x.col(d).data(), n, n);
-    const auto col_term = ws.grad_in_a.col(d).transpose().array();
+    const ConstPairMap<Scalar> h1_unit(ws.h1.col(d).data(), n, n);
+    PairMap<Scalar> gh_unit(ws.grad_h1.col(d).data(), n, n);
+    const auto col_term = ws.col_grad.col(d).transpose().array();
     for (Eigen::Index i = 0; i < n; ++i) {
-      ws.scratch_row.array() = col_term + ws.grad_out_a(i, d);
-      gx_unit.row(i).array() = a_map.row(i).array() * ws.scratch_row.array();
-      grad_a.row(i).array() += x_unit.row(i).array() * ws.scratch_row.array();
+      ws.scratch_row.array() = col_term + ws.row_grad(i, d);
+      gh_unit.row(i).array() = a_map.row(i).array() * ws.scratch_row.array();
+      grad_a.row(i).array() += h1_unit.row(i).array() * ws.scratch_row.array();
     }
   }
 
@@ -126,29 +177,34 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
   message_layer_backward(grad_pv, w.v1, ws.out_e, ws.in_e, g.v1, g.v1_bias, ws.grad_out_e,
                          ws.grad_in_e, ws);
 
-  // Messages weighted by E: dx_ij += E_ij (d out_e_i + d in_e_j). Zero edges are skipped (a
-  // one-hot state has about N of N^2).
+  // Messages weighted by E: dh1_ij += E_ij (r_i + c_j); zero edges (most of a one-hot state)
+  // are skipped.
   const ConstPairMap<Scalar> edge_map(ws.edges.data(), n, n);
+  messages_of_x_backward(edge_map, w.w2, w.b2, ws.out_he, ws.in_he, ws.grad_out_e, ws.grad_in_e,
+                         g.w2, g.b2, ws, static_cast<Vector*>(nullptr), static_cast<Vector*>(nullptr));
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j < n; ++j) {
       const Scalar e = edge_map(i, j);
       if (e == Scalar(0)) continue;
-      ws.grad_x.row(i * n + j) += e * (ws.grad_out_e.row(i) + ws.grad_in_e.row(j));
+      ws.grad_h1.row(i * n + j) += e * (ws.row_grad.row(i) + ws.col_grad.row(j));
     }
   }
 
-  // The x_ij blocks of V1 and U1, fused: (2h x N^2) * (N^2 x h) and (N^2 x 2h) * (2h x h).
-  ws.grad_w_pair.noalias() = ws.grad_vu.transpose() * ws.x;
-  g.v1.middleCols(kMsgPair, h) = ws.grad_w_pair.topRows(h);
-  g.u1.middleCols(kMsgPair, h) = ws.grad_w_pair.bottomRows(h);
-  ws.grad_x.noalias() += ws.grad_vu * ws.w_pair;
+  // Pair blocks through W_eff = w_pair W2 and bias_eff = w_pair b2 (bias_eff's gradient is that
+  // of v1 and u1, already in g): two GEMMs over the pairs, the rest is h x h.
+  ws.grad_w_eff.noalias() = ws.grad_vu.transpose() * ws.h1;  // (2h x N^2) * (N^2 x h)
+  ws.grad_h1.noalias() += ws.grad_vu * ws.w_eff;              // (N^2 x 2h) * (2h x h)
+  g.v1.middleCols(kMsgPair, h).noalias() = ws.grad_w_eff.topRows(h) * w.w2.transpose();
+  g.v1.middleCols(kMsgPair, h).noalias() += g.v1_bias * w.b2.transpose();
+  g.u1.middleCols(kMsgPair, h).noalias() = ws.grad_w_eff.bottomRows(h) * w.w2.transpose();
+  g.u1.middleCols(kMsgPair, h).noalias() += g.u1_bias * w.b2.transpose();
+  g.w2.noalias() += ws.w_pair.transpose() * ws.grad_w_eff;
+  g.b2.noalias() += ws.w_pair.topRows(h).transpose() * g.v1_bias;
+  g.b2.noalias() += ws.w_pair.bottomRows(h).transpose() * g.u1_bias;
 
-  // Influence: x = h1 W2^T + b2, h1 = relu(pre1).
-  g.b2 = ws.grad_x.colwise().sum().transpose();
-  g.w2.noalias() = ws.grad_x.transpose() * ws.h1;  // (h x N^2) * (N^2 x h)
-  ws.grad_h1.noalias() = ws.grad_x * w.w2;         // (N^2 x h) * (h x h)
-  ws.grad_h1.array() = (ws.h1.array() > Scalar(0)).select(ws.grad_h1.array(), Scalar(0));
-  // pre1(ij) = W1(:, i) + W1(:, N + j) + E_ij W1(:, 2N) + b1: sums over j, over i, E-weighted.
+  // First influence layer: relu, then pre1(ij) = W1(:, i) + W1(:, N + j) + E_ij W1(:, 2N) + b1
+  // gives sums over j, over i and E-weighted sums.
+  relu_gate(ws.h1.data(), ws.grad_h1.data(), Scalar(1), ws.grad_h1.data(), ws.h1.size());
   pair_sums(ws.grad_h1, ws);
   ws.grad_w1_t.topRows(n) = ws.sum_rows;
   ws.grad_w1_t.middleRows(n, n) = ws.sum_cols;

@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
-// The GTM's fast forward pass (algorithm.md section 3). With X = identity,
-//   W1 [X_i ; X_j ; E_ij] = W1[:, i] + W1[:, N + j] + E_ij W1[:, 2N]
-// so no identity product and no (2N+1)-wide input is ever formed. Likewise
-//   V1 m_ij(w) = (V1_out_i out_i + V1_in_i in_i) + (V1_in_j in_j + V1_out_j out_j) + V1_x x_ij
-//                + V1_c c
-// splits into a per-row part (N x h), a per-column part (N x h), a per-pair part (one
-// (N^2 x h) * (h x h) GEMM) and a constant; U1 the same. The x_ij blocks of V1 and U1 are stacked
-// so both per-pair products are one (N^2 x h) * (h x 2h) GEMM. Pair tensors are N^2 x h with row
-// p = i N + j (see detail/gtm_workspace.hpp). tests/numeric/model/gtm_reference.hpp holds the
-// plain formulas this is tested against.
+// The GTM's fast forward pass (algorithm.md section 3). Three rewrites of the plain formulas,
+// each exact in real arithmetic (tests/numeric/model/gtm_reference.hpp holds the plain formulas
+// and the test that the two agree):
+//  1. X = identity: W1 [X_i ; X_j ; E_ij] = W1[:, i] + W1[:, N + j] + E_ij W1[:, 2N], so no
+//     identity product and no (2N+1)-wide input is ever formed.
+//  2. V1 m_ij(w) = (V1_out_i out_i + V1_in_i in_i) + (V1_in_j in_j + V1_out_j out_j) + V1_x x_ij
+//     + V1_c c: a per-row part (N x h), a per-column part (N x h), a per-pair part and a
+//     constant; U1 the same. The x_ij blocks of V1 and U1 are stacked into one 2h x h matrix.
+//  3. x_ij = W2 h1_ij + b2 is only used linearly (in the per-pair parts and in the messages), so
+//     it is never formed: V1_x x_ij = (V1_x W2) h1_ij + V1_x b2, and
+//     out_i = sum_k w_ik x_ik = W2 (sum_k w_ik h1_ik) + b2 sum_k w_ik (in_i likewise).
+// What remains per pair is one (N^2 x h) * (h x 2h) GEMM and elementwise work. Pair tensors are
+// N^2 x h with row p = i N + j (see detail/gtm_workspace.hpp).
 #include <cmath>
 #include <limits>
 
@@ -55,14 +58,14 @@ void add_parts_relu(PreBlock pre, const GtmWorkspace<Scalar>& ws) {
 }  // namespace
 
 template <class Scalar>
-void weighted_messages(const ConstPairMap<Scalar>& weights, const MatrixX<Scalar>& x,
+void weighted_messages(const ConstPairMap<Scalar>& weights, const MatrixX<Scalar>& values,
                        MatrixX<Scalar>& out, MatrixX<Scalar>& in,
                        Eigen::Matrix<Scalar, 1, Eigen::Dynamic>& scratch_row) {
   const Eigen::Index n = weights.rows();
-  STREAK_CHECK(x.rows() == n * n && x.cols() == kHidden, "x must be N^2 x h");
+  STREAK_CHECK(values.rows() == n * n && values.cols() == kHidden, "values must be N^2 x h");
   STREAK_CHECK(out.rows() == n && in.rows() == n, "messages must be N x h");
   for (Eigen::Index d = 0; d < kHidden; ++d) {
-    ConstPairMap<Scalar> unit(x.col(d).data(), n, n);
+    ConstPairMap<Scalar> unit(values.col(d).data(), n, n);
     scratch_row.setZero();
     for (Eigen::Index i = 0; i < n; ++i) {
       const auto product = weights.row(i).array() * unit.row(i).array();
@@ -72,6 +75,22 @@ void weighted_messages(const ConstPairMap<Scalar>& weights, const MatrixX<Scalar
     in.col(d) = scratch_row.transpose();
   }
 }
+
+namespace {
+
+// Messages of x = h1 W2^T + b2 (N x h each) from those of h1 (out_h, in_h: N x h):
+// out = out_h W2^T + (w 1) b2^T and in = in_h W2^T + (w^T 1) b2^T.
+template <class Scalar, class W2Map, class B2Map>
+void messages_of_x(const ConstPairMap<Scalar>& weights, const W2Map& w2, const B2Map& b2,
+                   const MatrixX<Scalar>& out_h, const MatrixX<Scalar>& in_h, MatrixX<Scalar>& out,
+                   MatrixX<Scalar>& in) {
+  out.noalias() = out_h * w2.transpose();
+  out.noalias() += weights.rowwise().sum() * b2.transpose();
+  in.noalias() = in_h * w2.transpose();
+  in.noalias() += weights.colwise().sum().transpose() * b2.transpose();
+}
+
+}  // namespace
 
 template <class Scalar>
 void forward_pass(const ParamLayout& layout, const Scalar* params, const DynamicMask& mask,
@@ -87,7 +106,7 @@ void forward_pass(const ParamLayout& layout, const Scalar* params, const Dynamic
   ws.context = time_context(time_min).template cast<Scalar>();
   const ConstPairMap<Scalar> edge_map(ws.edges.data(), n, n);
 
-  // 1. Influence: h1(ij) = relu(W1[:, i] + b1 + W1[:, N + j] + E_ij W1[:, 2N]), x = W2 h1 + b2.
+  // 1. Influence, first layer: h1(ij) = relu(W1[:, i] + b1 + W1[:, N + j] + E_ij W1[:, 2N]).
   ws.w1_t = w.w1.transpose();
   for (Eigen::Index d = 0; d < h; ++d) {
     PairMap<Scalar> unit(ws.h1.col(d).data(), n, n);
@@ -99,25 +118,29 @@ void forward_pass(const ParamLayout& layout, const Scalar* params, const Dynamic
           (ws.edges.row(i).array() * edge_weight + col_term + row_term).max(Scalar(0));
     }
   }
-  ws.x.noalias() = ws.h1 * w.w2.transpose();  // (N^2 x h) * (h x h)
-  ws.x.rowwise() += w.b2.transpose();
 
-  // 2. Messages with w = E, and the per-pair products of both message layers in one GEMM.
-  weighted_messages(edge_map, ws.x, ws.out_e, ws.in_e, ws.scratch_row);
+  // 2. Messages with w = E; the per-pair products of both message layers in one GEMM on h1.
+  weighted_messages(edge_map, ws.h1, ws.out_he, ws.in_he, ws.scratch_row);
+  messages_of_x(edge_map, w.w2, w.b2, ws.out_he, ws.in_he, ws.out_e, ws.in_e);
   ws.w_pair.topRows(h) = w.v1.middleCols(kMsgPair, h);
   ws.w_pair.bottomRows(h) = w.u1.middleCols(kMsgPair, h);
-  ws.hidden_vu.noalias() = ws.x * ws.w_pair.transpose();  // (N^2 x h) * (h x 2h)
+  ws.w_eff.noalias() = ws.w_pair * w.w2;
+  ws.bias_eff.noalias() = ws.w_pair * w.b2;
+  ws.hidden_vu.noalias() = ws.h1 * ws.w_eff.transpose();  // (N^2 x h) * (h x 2h)
 
   // 3. Importance a_ij = V2 relu(V1 m_ij(E) + v1) + v2.
   message_layer_parts(w.v1, w.v1_bias, ws.out_e, ws.in_e, ws);
+  ws.stage_bias += ws.bias_eff.head(h);
   add_parts_relu(ws.hidden_vu.leftCols(h), ws);
   ws.importance.noalias() = ws.hidden_vu.leftCols(h) * w.v2.transpose();
   ws.importance.array() += w.v2_bias[0];
 
   // 4. Logits z_ij = U2 relu(U1 m_ij(a) + u1) + u2.
   const ConstPairMap<Scalar> importance_map(ws.importance.data(), n, n);
-  weighted_messages(importance_map, ws.x, ws.out_a, ws.in_a, ws.scratch_row);
+  weighted_messages(importance_map, ws.h1, ws.out_ha, ws.in_ha, ws.scratch_row);
+  messages_of_x(importance_map, w.w2, w.b2, ws.out_ha, ws.in_ha, ws.out_a, ws.in_a);
   message_layer_parts(w.u1, w.u1_bias, ws.out_a, ws.in_a, ws);
+  ws.stage_bias += ws.bias_eff.tail(h);
   add_parts_relu(ws.hidden_vu.rightCols(h), ws);
   ws.logits.noalias() = ws.hidden_vu.rightCols(h) * w.u2.transpose();
   ws.logits.array() += w.u2_bias[0];

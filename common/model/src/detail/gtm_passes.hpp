@@ -35,11 +35,11 @@ template <class Scalar>
 void backward_pass(const ParamLayout& layout, const Scalar* params, const DynamicMask& mask,
                    const scene::ParentVector& target, GtmWorkspace<Scalar>& ws, Scalar* grad);
 
-// out (N x h) row i = sum_j w(i, j) x_d(i, j) per column d; in (N x h) row j = sum_i of the same:
-// out_i = sum_k w_ik x_ik and in_i = sum_k w_ki x_ki for every unit d at once. x: N^2 x h.
+// Messages of a pair tensor `values` (N^2 x h) weighted by `weights` (N x N), for every unit d
+// at once: out (N x h) row i = sum_k w_ik values_ik, in (N x h) row i = sum_k w_ki values_ki.
 template <class Scalar>
 void weighted_messages(const ConstPairMap<Scalar>& weights,
-                       const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& x,
+                       const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& values,
                        Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& out,
                        Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& in,
                        Eigen::Matrix<Scalar, 1, Eigen::Dynamic>& scratch_row);
