@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: Apache-2.0
+// streak-predict: the newest model + every graph state tick -> which objects move, where, when.
+#include "predict_service.hpp"
+#include "streak/dds/service_main.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Predicts object relocations for every graph state and request.", "streak-predict"};
+  streak::dds::CommonOptions common;
+  streak::services::PredictConfig config;
+  streak::dds::add_common_options(app, common, "predict");
+  app.add_option("--data", config.data_dir, "dataset directory (the node vocabulary)")->required();
+  app.add_option("--steps", config.n_steps, "rollout steps of dt per tick prediction (1..12)")
+      ->capture_default_str();
+  app.add_option("--dt", config.dt_min, "grid step in minutes")->capture_default_str();
+  app.add_option("--threshold", config.threshold,
+                 "a move counts only if its probability exceeds this")
+      ->capture_default_str();
+  return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
+    if (auto applied = streak::dds::apply_common_options(common); !applied) return applied;
+    auto ctx = streak::dds::ServiceContext::create(common.dds);
+    if (!ctx) return ctx.error();
+    auto service = streak::services::PredictService::create(**ctx, config);
+    if (!service) return service.error();
+    return (*service)->run(streak::dds::stop_requested());
+  });
+}

@@ -1,0 +1,268 @@
+// SPDX-License-Identifier: Apache-2.0
+// Model snapshots, graph states and requests -> relocation predictions (see predict_service.hpp).
+#include "predict_service.hpp"
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "streak/dds/wire.hpp"
+#include "streak/scene/dataset.hpp"
+
+namespace streak::services {
+namespace {
+
+model::DynamicMask mask_of(const scene::Vocabulary& vocabulary) {
+  std::vector<bool> movable(static_cast<std::size_t>(vocabulary.size()), false);
+  for (const scene::NodeIndex i : vocabulary.evaluated_nodes()) {
+    movable[static_cast<std::size_t>(i)] = true;
+  }
+  return model::DynamicMask::from_movable(movable);
+}
+
+// "07:30" for minutes since midnight (hours past 24 stay as they are: the day's own clock).
+std::string clock_of(double time_min) {
+  const auto minutes = static_cast<long>(std::floor(time_min));
+  return fmt::format("{:02d}:{:02d}", minutes / 60, minutes % 60);
+}
+
+}  // namespace
+
+Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceContext& ctx,
+                                                               const PredictConfig& config) {
+  const RolloutOptions options{config.n_steps, config.dt_min, config.threshold};
+  if (auto valid = validate_rollout_options(options); !valid) return valid.error();
+  auto source = scene::DatasetSource::open(config.data_dir);
+  if (!source) return source.error();
+  std::unique_ptr<PredictService> self(new PredictService(ctx, config, source->vocabulary()));
+
+  auto predictions =
+      dds::Writer<msg::RelocationPredictionPubSubType>::create(ctx, dds::topics::kPredictions);
+  if (!predictions) return predictions.error();
+  self->predictions_ = std::move(*predictions);
+  auto status = dds::StatusReporter::create(ctx, "predict");
+  if (!status) return status.error();
+  self->status_ = std::move(*status);
+
+  PredictService* owner = self.get();
+  auto snapshots = dds::Reader<msg::ModelSnapshotPubSubType>::create(
+      ctx, dds::topics::kModelSnapshots,
+      [owner](msg::ModelSnapshot&& snapshot) { owner->on_snapshot(std::move(snapshot)); });
+  if (!snapshots) return snapshots.error();
+  self->snapshots_ = std::move(*snapshots);
+  auto states = dds::Reader<msg::GraphStatePubSubType>::create(
+      ctx, dds::topics::kGraphStates,
+      [owner](msg::GraphState&& state) { owner->inbox_.push(std::move(state)); });
+  if (!states) return states.error();
+  self->states_ = std::move(*states);
+  auto requests = dds::Reader<msg::PredictionRequestPubSubType>::create(
+      ctx, dds::topics::kPredictionRequests,
+      [owner](msg::PredictionRequest&& request) { owner->inbox_.push(std::move(request)); });
+  if (!requests) return requests.error();
+  self->requests_ = std::move(*requests);
+  spdlog::info("predict: {} nodes ({} evaluated), {} steps of {} min, threshold {}",
+               self->vocabulary_.size(), self->mask_.n_evaluated(), config.n_steps,
+               config.dt_min, config.threshold);
+  return self;
+}
+
+PredictService::PredictService(dds::ServiceContext& ctx, const PredictConfig& config,
+                               scene::Vocabulary vocabulary)
+    : ctx_(ctx),
+      config_(config),
+      vocabulary_(std::move(vocabulary)),
+      mask_(mask_of(vocabulary_)),
+      n_params_(model::ParamLayout(vocabulary_.size()).n_params()) {}
+
+PredictCounts PredictService::counts() const {
+  std::lock_guard lock(counts_mutex_);
+  return counts_;
+}
+
+// Listener thread: keep only the newest snapshot and wake the service thread.
+void PredictService::on_snapshot(msg::ModelSnapshot&& snapshot) {
+  {
+    std::lock_guard lock(pending_mutex_);
+    pending_model_ = std::move(snapshot);
+  }
+  inbox_.push(ModelArrived{});
+}
+
+Status PredictService::run(const std::atomic<bool>& stop) {
+  status_->heartbeat(msg::STATE_RUNNING, "waiting for graph states", true);
+  while (!stop) {
+    auto item = inbox_.pop(std::chrono::milliseconds(100));
+    adopt_pending_model();  // the newest model serves every prediction from here on
+    if (!item) {
+      status_->heartbeat(msg::STATE_IDLE, fmt::format("model v{}", model_version_.load()));
+      continue;
+    }
+    Status handled = ok_status();
+    if (const auto* state = std::get_if<msg::GraphState>(&*item)) {
+      status_->count_received();
+      handled = on_state(*state);
+    } else if (const auto* request = std::get_if<msg::PredictionRequest>(&*item)) {
+      status_->count_received();
+      handled = on_request(*request);
+    }
+    if (!handled) return handled;
+    status_->heartbeat(msg::STATE_BUSY, fmt::format("model v{}", model_version_.load()));
+  }
+  predictions_->wait_for_acknowledgments(std::chrono::seconds(10));
+  const PredictCounts counts = this->counts();
+  spdlog::info("predict: {} states and {} requests answered, {} relocations predicted, {} models "
+               "adopted (newest v{}), {} rejected",
+               counts.n_states, counts.n_requests, counts.n_relocations, counts.n_models,
+               model_version_.load(), status_->n_rejected());
+  status_->heartbeat(msg::STATE_STOPPING, "done", true);
+  return ok_status();
+}
+
+void PredictService::adopt_pending_model() {
+  std::optional<msg::ModelSnapshot> snapshot;
+  {
+    std::lock_guard lock(pending_mutex_);
+    snapshot.swap(pending_model_);
+  }
+  if (!snapshot) return;
+  status_->count_received();
+  const std::string source = fmt::format("model v{} (session {}, {})", snapshot->version(),
+                                         snapshot->session(), snapshot->strategy());
+  const auto& parameters = snapshot->parameters();
+  std::string reason;
+  if (snapshot->version() == 0) {
+    reason = "version 0 is reserved for 'no model yet'";
+  } else if (snapshot->n_nodes() != static_cast<std::uint32_t>(vocabulary_.size())) {
+    reason = fmt::format("n_nodes {} but the vocabulary has {}", snapshot->n_nodes(),
+                         vocabulary_.size());
+  } else if (snapshot->hidden() != static_cast<std::uint32_t>(model::kHidden)) {
+    reason = fmt::format("hidden width {}, expected {}", snapshot->hidden(), model::kHidden);
+  } else if (static_cast<Eigen::Index>(parameters.size()) != n_params_) {
+    reason = fmt::format("{} parameters, expected {} for N = {}", parameters.size(), n_params_,
+                         vocabulary_.size());
+  } else {
+    for (std::size_t i = 0; i < parameters.size() && reason.empty(); ++i) {
+      if (!std::isfinite(parameters[i])) reason = fmt::format("parameter {} is not finite", i);
+    }
+  }
+  if (!reason.empty()) {
+    status_->reject(dds::topics::kModelSnapshots.name, source, reason);
+    return;
+  }
+  const Eigen::Map<const Eigen::VectorXf> params(parameters.data(), n_params_);
+  model_ = std::make_unique<model::Gtm<float>>(mask_, params);
+  if (snapshot->version() <= model_version_) {
+    spdlog::warn("predict: {} replaces v{} (version did not increase)", source,
+                 model_version_.load());
+  }
+  model_version_ = snapshot->version();
+  {
+    std::lock_guard lock(counts_mutex_);
+    ++counts_.n_models;
+  }
+  spdlog::info("predict: using {}", source);
+}
+
+std::optional<std::string> PredictService::check_state(const std::vector<std::int16_t>& parent,
+                                                       scene::ParentVector& out) const {
+  auto state = dds::from_wire(parent, static_cast<std::size_t>(vocabulary_.size()));
+  if (!state) return state.error().message;
+  for (const scene::NodeIndex i : vocabulary_.evaluated_nodes()) {
+    if ((*state)[static_cast<std::size_t>(i)] == scene::kNoParent) {
+      return fmt::format("movable node {} ({}) has no parent", i, vocabulary_.node(i).class_name);
+    }
+  }
+  out = std::move(*state);
+  return std::nullopt;
+}
+
+Status PredictService::on_state(const msg::GraphState& state) {
+  scene::ParentVector parent;
+  if (auto reason = check_state(state.parent(), parent)) {
+    status_->reject(dds::topics::kGraphStates.name,
+                    fmt::format("{} day {} tick {} seq {}", state.household(), state.day(),
+                                state.tick(), state.seq()),
+                    *reason);
+    return ok_status();
+  }
+  msg::RelocationPrediction prediction;
+  prediction.household(state.household());
+  prediction.request_id(0);
+  prediction.split(state.split());
+  prediction.day(state.day());
+  prediction.tick(state.tick());
+  prediction.time_min(state.time_min());
+  return predict(parent, config_.n_steps, prediction);
+}
+
+Status PredictService::on_request(const msg::PredictionRequest& request) {
+  const std::string source = fmt::format("{} request {}", request.household(),
+                                         request.request_id());
+  std::optional<std::string> reason;
+  scene::ParentVector parent;
+  if (request.request_id() == 0) {
+    reason = "request_id 0 is reserved for graph-state predictions";
+  } else if (request.n_steps() < 1 ||
+             request.n_steps() > static_cast<std::uint32_t>(kMaxRolloutSteps)) {
+    reason = fmt::format("n_steps {} outside 1..{}", request.n_steps(), kMaxRolloutSteps);
+  } else {
+    reason = check_state(request.parent(), parent);
+  }
+  if (reason) {
+    status_->reject(dds::topics::kPredictionRequests.name, source, *reason);
+    return ok_status();
+  }
+  msg::RelocationPrediction prediction;
+  prediction.household(request.household());
+  prediction.request_id(request.request_id());
+  prediction.time_min(request.time_min());
+  const auto n_steps = static_cast<std::int32_t>(request.n_steps());
+  return predict(parent, n_steps, prediction);
+}
+
+Status PredictService::predict(const scene::ParentVector& state, std::int32_t n_steps,
+                               msg::RelocationPrediction& prediction) {
+  prediction.model_version(model_ ? model_version_.load() : 0U);
+  if (model_) {
+    const RolloutOptions options{n_steps, config_.dt_min, config_.threshold};
+    for (const PredictedMove& move : rollout_moves(*model_, state, prediction.time_min(), options)) {
+      msg::ObjectRelocation relocation;
+      relocation.node(move.node);
+      relocation.object_id(vocabulary_.node(move.node).id);
+      relocation.from_node(move.from);
+      relocation.to_node(move.to);
+      relocation.probability(move.probability);
+      relocation.step(static_cast<std::uint32_t>(move.step));
+      relocation.minutes_ahead(static_cast<float>((move.step + 1) * config_.dt_min));
+      prediction.relocations().push_back(relocation);
+    }
+  }
+  if (auto written = predictions_->write(prediction); !written) return written;
+  status_->count_published();
+  {
+    std::lock_guard lock(counts_mutex_);
+    ++(prediction.request_id() == 0 ? counts_.n_states : counts_.n_requests);
+    counts_.n_relocations += prediction.relocations().size();
+  }
+  ++n_predictions_;  // after the counts, so a test that sees it also sees them
+  if (spdlog::should_log(spdlog::level::debug)) log_prediction(prediction);
+  return ok_status();
+}
+
+// One line per relocation: "household0 07:30 mug: table -> sink in 20 min (p=0.61)".
+void PredictService::log_prediction(const msg::RelocationPrediction& prediction) const {
+  const std::string when = clock_of(prediction.time_min());
+  if (prediction.relocations().empty()) {
+    spdlog::debug("{} {}: no relocation predicted (model v{})", prediction.household(), when,
+                  prediction.model_version());
+    return;
+  }
+  for (const msg::ObjectRelocation& r : prediction.relocations()) {
+    spdlog::debug("{} {} {}: {} -> {} in {} min (p={:.2f})", prediction.household(), when,
+                  vocabulary_.node(r.node()).class_name,
+                  vocabulary_.node(r.from_node()).class_name,
+                  vocabulary_.node(r.to_node()).class_name, r.minutes_ahead(), r.probability());
+  }
+}
+
+}  // namespace streak::services

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: Apache-2.0
+// PredictService: tells the robot which objects are about to be relocated. It keeps the newest
+// model snapshot (streak/model/snapshot; the GTM is rebuilt from snapshot.parameters the moment
+// one arrives, before the next prediction) and answers
+//  - every graph state tick (streak/graph/state) with one RelocationPrediction, request_id 0;
+//  - every PredictionRequest (streak/predict/request) with one RelocationPrediction carrying its
+//    request_id, rolled out for the request's n_steps (split, day and tick are 0: a request has
+//    none).
+// Before any model arrived it still answers, with model_version 0 and no relocations, so a
+// consumer sees one prediction per tick from the start. The relocations come from rollout.hpp.
+// Bad input (a parent vector of the wrong length or with an index outside [-1, N), an evaluated
+// node without a parent, n_steps outside 1..12, request_id 0, a snapshot whose n_nodes, hidden
+// width or parameter count does not fit the vocabulary, version 0, non-finite parameters) is
+// rejected with a logged reason on streak/rejects and counted; the service keeps running and a
+// rejected snapshot leaves the previous model in place.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "rollout.hpp"
+#include "streak/dds/inbox.hpp"
+#include "streak/dds/reader.hpp"
+#include "streak/dds/status_reporter.hpp"
+#include "streak/dds/writer.hpp"
+#include "streak/model/gtm.hpp"
+#include "streak/scene/vocabulary.hpp"
+
+namespace streak::services {
+
+struct PredictConfig {
+  std::string data_dir;     // dataset directory: the vocabulary (node ids, names, dynamic mask)
+  std::int32_t n_steps = kMaxRolloutSteps;  // rollout steps of dt for tick predictions, 1..12
+  double dt_min = 10.0;     // grid step in minutes
+  double threshold = 0.0;   // a move counts only if its probability exceeds it, [0, 1)
+};
+
+// What the service did, for the exit summary and tests.
+struct PredictCounts {
+  std::uint64_t n_states = 0;        // graph states answered
+  std::uint64_t n_requests = 0;      // requests answered
+  std::uint64_t n_relocations = 0;   // relocations over all published predictions
+  std::uint64_t n_models = 0;        // snapshots adopted
+};
+
+class PredictService {
+ public:
+  static Result<std::unique_ptr<PredictService>> create(dds::ServiceContext& ctx,
+                                                        const PredictConfig& config);
+
+  // Answers states and requests until stop, then logs the counts.
+  Status run(const std::atomic<bool>& stop);
+
+  // Thread-safe observers (tests, the all-in-one binary).
+  std::uint32_t model_version() const { return model_version_; }  // 0 until a model arrived
+  std::uint64_t n_predictions() const { return n_predictions_; }
+  std::uint64_t n_rejected() const { return status_->n_rejected(); }
+  PredictCounts counts() const;
+
+ private:
+  // A new snapshot is not queued: it replaces pending_model_, and the wake-up item makes run()
+  // adopt it before anything else.
+  struct ModelArrived {};
+  using Item = std::variant<msg::GraphState, msg::PredictionRequest, ModelArrived>;
+
+  PredictService(dds::ServiceContext& ctx, const PredictConfig& config,
+                 scene::Vocabulary vocabulary);
+  void on_snapshot(msg::ModelSnapshot&& snapshot);
+  void adopt_pending_model();
+  Status on_state(const msg::GraphState& state);
+  Status on_request(const msg::PredictionRequest& request);
+  // Rolls out `state` (validated) and publishes the prediction filled in so far.
+  Status predict(const scene::ParentVector& state, std::int32_t n_steps,
+                 msg::RelocationPrediction& prediction);
+  // Empty if the parent vector is usable; else the reason.
+  std::optional<std::string> check_state(const std::vector<std::int16_t>& parent,
+                                         scene::ParentVector& out) const;
+  void log_prediction(const msg::RelocationPrediction& prediction) const;
+
+  dds::ServiceContext& ctx_;
+  PredictConfig config_;
+  scene::Vocabulary vocabulary_;
+  model::DynamicMask mask_;
+  Eigen::Index n_params_ = 0;  // n_params for the vocabulary's N
+  std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
+  std::unique_ptr<dds::Reader<msg::GraphStatePubSubType>> states_;
+  std::unique_ptr<dds::Reader<msg::PredictionRequestPubSubType>> requests_;
+  std::unique_ptr<dds::Writer<msg::RelocationPredictionPubSubType>> predictions_;
+  std::unique_ptr<dds::StatusReporter> status_;
+  dds::Inbox<Item> inbox_;
+
+  std::mutex pending_mutex_;
+  std::optional<msg::ModelSnapshot> pending_model_;  // newest snapshot not yet adopted
+
+  std::unique_ptr<model::Gtm<float>> model_;  // service thread only
+  std::atomic<std::uint32_t> model_version_{0};
+  std::atomic<std::uint64_t> n_predictions_{0};
+  mutable std::mutex counts_mutex_;
+  PredictCounts counts_;
+};
+
+}  // namespace streak::services

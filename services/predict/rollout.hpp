@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: Apache-2.0
+// The predictor's rollout (algorithm.md sections 3 and 5): from one graph state G at tick time tau
+// the GTM is rolled forward n_steps steps of dt. Step 0 takes the one-hot edges of G, step i > 0
+// the previous step's output probabilities as soft edges; step i predicts the state at
+// tau + (i + 1) dt, so that is the time it is given (the state at tau is the input of the sample
+// whose target time is tau + dt). For each evaluated node the first step whose argmax parent
+// differs from the node's parent in G, with a probability above the threshold, is its predicted
+// move, exactly as the evaluation scores a rollout. The rollout stops early once every evaluated
+// node has moved, which cannot change the result.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "streak/core/result.hpp"
+#include "streak/model/gtm.hpp"
+#include "streak/scene/types.hpp"
+
+namespace streak::services {
+
+// L: the longest horizon (12 x 10 min = 120 min), as in the evaluation.
+inline constexpr std::int32_t kMaxRolloutSteps = 12;
+
+struct RolloutOptions {
+  std::int32_t n_steps = kMaxRolloutSteps;  // rollout steps of dt, 1 .. kMaxRolloutSteps
+  double dt_min = 10.0;                     // grid step in minutes
+  double threshold = 0.0;                   // a move counts only if its probability exceeds it
+};
+
+// kConfig unless 1 <= n_steps <= kMaxRolloutSteps, dt_min > 0 and 0 <= threshold < 1.
+Status validate_rollout_options(const RolloutOptions& options);
+
+// One predicted relocation: node moves from `from` (its parent in G) to `to` first at `step`.
+struct PredictedMove {
+  scene::NodeIndex node = 0;
+  scene::NodeIndex from = scene::kNoParent;
+  scene::NodeIndex to = scene::kNoParent;
+  float probability = 0.0F;  // the model's p(parent = to) at that step
+  std::int32_t step = 0;     // 0 = within dt; minutes ahead = (step + 1) dt
+};
+
+// The predicted moves of the evaluated nodes for state (size N = model.n_nodes(), entries in
+// [-1, N), validated by the caller) at tick time time_min, ordered by step then node. Runs at
+// most options.n_steps forward passes (N x N edges each). options must be valid (checked).
+std::vector<PredictedMove> rollout_moves(model::Gtm<float>& model,
+                                         const scene::ParentVector& state, double time_min,
+                                         const RolloutOptions& options);
+
+}  // namespace streak::services
