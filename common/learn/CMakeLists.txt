@@ -1,0 +1,27 @@
+# SPDX-License-Identifier: Apache-2.0
+# streak_learn: continual learning over the GTM (algorithm.md section 4): the GTM as an
+# evaluation predictor, EWC consolidation, memory-buffer curation with a storage interface,
+# deterministic training orders, the session training loop, the three strategies and their
+# per-session checkpoints.
+streak_add_library(NAME learn
+  SOURCES
+    src/buffer_quota.cpp
+    src/consolidation.cpp
+    src/curation.cpp
+    src/gtm_predictor.cpp
+    src/memory_store.cpp
+    src/session_sample.cpp
+    src/session_training.cpp
+    src/strategy.cpp
+    src/strategy_checkpoint.cpp
+    src/training_order.cpp
+  DEPS streak_model streak_eval streak_scene streak_core Eigen3::Eigen nlohmann_json::nlohmann_json
+       fmt::fmt)
+# GCC 12 with -march=native (AVX-512) reports -Wmaybe-uninitialized inside its own
+# avx512fintrin.h wherever Eigen kernels are inlined (a false positive, see common/model).
+function(streak_learn_arch_workaround target)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND STREAK_ARCH)
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
+endfunction()
+streak_learn_arch_workaround(streak_learn)

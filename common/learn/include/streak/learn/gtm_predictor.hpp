@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: Apache-2.0
+// The GTM behind the evaluation's RelocationPredictor interface, so the learned model is scored by
+// exactly the rollout code that scores the baselines (algorithm.md section 5). The model's own
+// output already has the interface's meaning: evaluated rows are the masked softmax over allowed
+// parents, other rows copy the input edges, and the rollout feeds these float32 probabilities
+// back as soft edges.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "streak/eval/predictor.hpp"
+#include "streak/model/gtm.hpp"
+
+namespace streak::learn {
+
+class GtmPredictor final : public eval::RelocationPredictor {
+ public:
+  // model must outlive the predictor; name is the one reports show ("streak", "finetuned", ...).
+  GtmPredictor(model::Gtm<float>& model, std::string name);
+
+  std::string name() const override { return name_; }
+  // edges: N x N (one-hot or probabilities); returns N x N, the model's probabilities.
+  Eigen::MatrixXf step(const Eigen::MatrixXf& edges, double time_min) override;
+
+ private:
+  model::Gtm<float>& model_;
+  std::string name_;
+};
+
+}  // namespace streak::learn

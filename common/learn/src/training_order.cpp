@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: Apache-2.0
+// Deterministic per-session training orders (see training_order.hpp for the rules).
+#include "streak/learn/training_order.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+#include "streak/core/check.hpp"
+
+namespace streak::learn {
+namespace {
+
+void sort_by_key(std::vector<SessionSample>& samples) {
+  std::sort(samples.begin(), samples.end(),
+            [](const SessionSample& a, const SessionSample& b) { return a.key < b.key; });
+}
+
+}  // namespace
+
+const char* strategy_name(Strategy strategy) {
+  switch (strategy) {
+    case Strategy::kFinetuned: return "finetuned";
+    case Strategy::kJoint: return "joint";
+    case Strategy::kStreak: return "streak";
+  }
+  return "?";
+}
+
+Result<Strategy> parse_strategy(std::string_view text) {
+  if (text == "complete") return Strategy::kJoint;
+  for (Strategy strategy : {Strategy::kFinetuned, Strategy::kJoint, Strategy::kStreak}) {
+    if (text == strategy_name(strategy)) return strategy;
+  }
+  return make_error(ErrorCode::kConfig,
+                    "unknown strategy '{}' (finetuned, joint (or complete), streak)", text);
+}
+
+const char* joint_shuffle_name(JointShuffle shuffle) {
+  switch (shuffle) {
+    case JointShuffle::kEachEpoch: return "epoch";
+    case JointShuffle::kOnce: return "once";
+  }
+  return "?";
+}
+
+Result<JointShuffle> parse_joint_shuffle(std::string_view text) {
+  for (JointShuffle shuffle : {JointShuffle::kEachEpoch, JointShuffle::kOnce}) {
+    if (text == joint_shuffle_name(shuffle)) return shuffle;
+  }
+  return make_error(ErrorCode::kConfig, "unknown joint shuffle '{}' (epoch or once)", text);
+}
+
+std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t bound) {
+  STREAK_CHECK(bound >= 1, "uniform_below: bound must be >= 1");
+  // Reject the lowest (2^64 mod bound) draws so every residue is equally likely.
+  const std::uint64_t threshold = (std::numeric_limits<std::uint64_t>::max() - bound + 1) % bound;
+  for (;;) {
+    const std::uint64_t draw = rng();
+    if (draw >= threshold) return draw % bound;
+  }
+}
+
+void shuffle_samples(std::vector<SessionSample>& samples, std::mt19937_64& rng) {
+  for (std::size_t i = samples.size(); i > 1; --i) {
+    const auto j = static_cast<std::size_t>(uniform_below(rng, i));
+    std::swap(samples[i - 1], samples[j]);
+  }
+}
+
+std::vector<SessionSample> interleave_evenly(std::span<const SessionSample> stream,
+                                             std::span<const SessionSample> replay) {
+  const std::size_t n = stream.size();
+  const std::size_t m = replay.size();
+  std::vector<SessionSample> merged;
+  merged.reserve(n + m);
+  std::size_t next_new = 0;
+  for (std::size_t r = 0; r < m; ++r) {
+    // Replay sample r goes right after the first floor((r + 1) n / (m + 1)) new samples.
+    const std::size_t position = (r + 1) * n / (m + 1);
+    while (next_new < position) merged.push_back(stream[next_new++]);
+    merged.push_back(replay[r]);
+  }
+  while (next_new < n) merged.push_back(stream[next_new++]);
+  return merged;
+}
+
+TrainingOrder TrainingOrder::fixed(std::vector<SessionSample> samples) {
+  TrainingOrder order;
+  order.canonical_ = std::move(samples);
+  return order;
+}
+
+TrainingOrder TrainingOrder::shuffled(std::vector<SessionSample> samples, std::uint64_t seed,
+                                      JointShuffle shuffle) {
+  TrainingOrder order;
+  order.canonical_ = std::move(samples);
+  order.shuffle_ = true;
+  order.mode_ = shuffle;
+  order.rng_.seed(seed);
+  return order;
+}
+
+const std::vector<SessionSample>& TrainingOrder::epoch(std::int32_t epoch) {
+  if (!shuffle_) return canonical_;
+  STREAK_CHECK(epoch == current_epoch_ || epoch == current_epoch_ + 1,
+               "TrainingOrder::epoch: shuffled epochs must be asked for in sequence");
+  if (epoch == current_epoch_) return current_;
+  current_epoch_ = epoch;
+  if (epoch == 0 || mode_ == JointShuffle::kEachEpoch) {
+    current_ = canonical_;
+    shuffle_samples(current_, rng_);
+  }
+  return current_;
+}
+
+TrainingOrder build_training_order(const TrainingOrderInput& input) {
+  std::vector<SessionSample> fresh(input.new_samples.begin(), input.new_samples.end());
+  switch (input.strategy) {
+    case Strategy::kFinetuned:
+      return TrainingOrder::fixed(std::move(fresh));
+    case Strategy::kStreak: {
+      std::vector<SessionSample> replay(input.replay.begin(), input.replay.end());
+      sort_by_key(replay);
+      return TrainingOrder::fixed(interleave_evenly(fresh, replay));
+    }
+    case Strategy::kJoint: {
+      std::vector<SessionSample> all(input.history.begin(), input.history.end());
+      all.insert(all.end(), fresh.begin(), fresh.end());
+      sort_by_key(all);
+      return TrainingOrder::shuffled(std::move(all), input.seed, input.joint_shuffle);
+    }
+  }
+  STREAK_CHECK(false, "build_training_order: unknown strategy");
+  return TrainingOrder::fixed({});
+}
+
+}  // namespace streak::learn
