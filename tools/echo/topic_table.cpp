@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: Apache-2.0
+// The topic table of streak-echo (see topic_table.hpp).
+#include "topic_table.hpp"
+
+#include "message_json.hpp"
+#include "streak/dds/reader.hpp"
+#include "streak/dds/topics.hpp"
+
+namespace streak::echo {
+namespace {
+
+template <class TypeSupportT>
+class TypedSubscription final : public Subscription {
+ public:
+  explicit TypedSubscription(std::unique_ptr<dds::Reader<TypeSupportT>> reader)
+      : reader_(std::move(reader)) {}
+  int matched() const override { return reader_->matched(); }
+
+ private:
+  std::unique_ptr<dds::Reader<TypeSupportT>> reader_;
+};
+
+template <class TypeSupportT>
+EchoTopic entry(const dds::TopicDef<TypeSupportT>& def) {
+  using Data = typename TypeSupportT::type;
+  EchoTopic topic;
+  topic.name = def.name;
+  topic.type_name = TypeSupportT().getName();
+  topic.qos = def.qos;
+  topic.summary = def.summary;
+  topic.subscribe = [def](dds::ServiceContext& ctx,
+                          JsonCallback on_json) -> Result<std::unique_ptr<Subscription>> {
+    auto reader = dds::Reader<TypeSupportT>::create(
+        ctx, def, [on_json = std::move(on_json)](Data&& data) { on_json(to_json(data)); });
+    if (!reader) return reader.error();
+    return std::unique_ptr<Subscription>(new TypedSubscription<TypeSupportT>(std::move(*reader)));
+  };
+  return topic;
+}
+
+}  // namespace
+
+const std::vector<EchoTopic>& echo_topics() {
+  namespace t = dds::topics;
+  static const std::vector<EchoTopic> table = {
+      entry(t::kRawObservations), entry(t::kObservations),     entry(t::kSessionEvents),
+      entry(t::kGraphDeltas),     entry(t::kGraphStates),      entry(t::kSamples),
+      entry(t::kSampleEvents),    entry(t::kTrainingSets),     entry(t::kModelSnapshots),
+      entry(t::kSampleFeatures),  entry(t::kTrainingProgress), entry(t::kPredictionRequests),
+      entry(t::kPredictions),     entry(t::kStatus),           entry(t::kRejects),
+  };
+  return table;
+}
+
+const EchoTopic* find_echo_topic(std::string_view name) {
+  for (const EchoTopic& topic : echo_topics()) {
+    if (name == topic.name) return &topic;
+  }
+  return nullptr;
+}
+
+const char* profile_name(dds::QosProfile profile) {
+  switch (profile) {
+    case dds::QosProfile::kStream: return "stream";
+    case dds::QosProfile::kDurableStream: return "durable-stream";
+    case dds::QosProfile::kControl: return "control";
+    case dds::QosProfile::kLatest: return "latest";
+    case dds::QosProfile::kReplayable: return "replayable";
+    case dds::QosProfile::kStatus: return "status";
+  }
+  return "?";
+}
+
+}  // namespace streak::echo
