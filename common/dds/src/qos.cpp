@@ -18,6 +18,9 @@ Policies policies_of(QosProfile profile) {
     case QosProfile::kStream:
       return {fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS,
               fdds::KEEP_ALL_HISTORY_QOS, kStreamDepth};
+    case QosProfile::kDurableStream:
+      return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
+              fdds::KEEP_LAST_HISTORY_QOS, kDurableDepth};
     case QosProfile::kControl:
       return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
               fdds::KEEP_ALL_HISTORY_QOS, kControlDepth};
@@ -71,6 +74,8 @@ fdds::DataReaderQos reader_qos(QosProfile profile) {
 const char* describe(QosProfile profile) {
   switch (profile) {
     case QosProfile::kStream: return "RELIABLE, VOLATILE, KEEP_ALL (max 1000 samples), heartbeat 100 ms";
+    case QosProfile::kDurableStream:
+      return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 65536, heartbeat 100 ms";
     case QosProfile::kControl: return "RELIABLE, TRANSIENT_LOCAL, KEEP_ALL (max 10000 samples)";
     case QosProfile::kLatest: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1";
     case QosProfile::kReplayable: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 512";

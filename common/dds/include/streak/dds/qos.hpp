@@ -13,6 +13,9 @@ enum class QosProfile {
   // KEEP_ALL bounded to kStreamDepth samples (a full writer blocks until readers acknowledge),
   // heartbeat 100 ms (the 3 s default collapses throughput).
   kStream,
+  // Streams a restarted consumer must get again (training samples): RELIABLE, TRANSIENT_LOCAL,
+  // KEEP_LAST kDurableDepth (a full HOMER run is ~33,000 samples), heartbeat 100 ms.
+  kDurableStream,
   // Session control and rejects: RELIABLE, TRANSIENT_LOCAL, KEEP_ALL bounded to kControlDepth, so
   // a late joiner (an operator's echo) sees what happened.
   kControl,
@@ -27,6 +30,7 @@ enum class QosProfile {
 };
 
 inline constexpr int kStreamDepth = 1000;
+inline constexpr int kDurableDepth = 65536;
 inline constexpr int kControlDepth = 10000;
 inline constexpr int kReplayDepth = 512;
 inline constexpr int kStatusDepth = 16;

@@ -41,7 +41,7 @@ inline constexpr TopicDef<msg::GraphDeltaPubSubType> kGraphDeltas{
 inline constexpr TopicDef<msg::GraphStatePubSubType> kGraphStates{
     "streak/graph/state", QosProfile::kStream, "graph state per dt tick"};
 inline constexpr TopicDef<msg::TrainingSamplePubSubType> kSamples{
-    "streak/samples", QosProfile::kStream, "training and test samples (G_t-dt, G_t, t)"};
+    "streak/samples", QosProfile::kDurableStream, "training and test samples (G_t-dt, G_t, t)"};
 inline constexpr TopicDef<msg::SessionEventPubSubType> kSampleEvents{
     "streak/samples/session", QosProfile::kControl, "session and day boundaries in sample seqs"};
 // buffer -> train
@@ -51,7 +51,7 @@ inline constexpr TopicDef<msg::TrainingSetPubSubType> kTrainingSets{
 inline constexpr TopicDef<msg::ModelSnapshotPubSubType> kModelSnapshots{
     "streak/model/snapshot", QosProfile::kLatest, "newest model parameters"};
 inline constexpr TopicDef<msg::SampleFeaturesPubSubType> kSampleFeatures{
-    "streak/model/features", QosProfile::kStream, "per-sample curation features"};
+    "streak/model/features", QosProfile::kReplayable, "curation features of a training set"};
 inline constexpr TopicDef<msg::TrainingProgressPubSubType> kTrainingProgress{
     "streak/train/progress", QosProfile::kStatus, "epoch, loss, ETA"};
 // predict <-> robot

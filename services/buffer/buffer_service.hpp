@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: Apache-2.0
+// BufferService: the pipeline's system of record for the datasets. Stores every sample from
+// streak-graph in SQLite (BufferStore; a redelivered sample is recognised), and when session k's
+// training data is complete publishes its training set (D_k, plus the memory M_{k-1} for STREAK or
+// D_0..D_{k-1} for joint) on streak/buffer/training_set. When the trainer's features of that set
+// arrive it rebuilds the memory to M_k with the learning core's BufferCurator on the store, in one
+// transaction. Everything it owns is in the database, so a restart resumes where it stopped.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <variant>
+
+#include "streak/dds/inbox.hpp"
+#include "streak/dds/reader.hpp"
+#include "streak/dds/status_reporter.hpp"
+#include "streak/dds/writer.hpp"
+#include "streak/learn/buffer_quota.hpp"
+#include "streak/learn/strategy.hpp"
+#include "streak/store/buffer_store.hpp"
+
+namespace streak::services {
+
+struct BufferServiceConfig {
+  std::string data_dir;                         // dataset: the vocabulary size N
+  std::string db_path = "streak-buffer.db";     // SQLite file (created if missing)
+  learn::Strategy strategy = learn::Strategy::kStreak;
+  learn::BufferConfig buffer;                   // quota rule and beta
+  std::uint32_t chunk_size = 64;                // samples per TrainingSet message
+};
+
+class BufferService {
+ public:
+  static Result<std::unique_ptr<BufferService>> create(dds::ServiceContext& ctx,
+                                                       const BufferServiceConfig& config);
+  Status run(const std::atomic<bool>& stop);
+
+  store::BufferStore& store() { return *store_; }
+  std::uint64_t n_rejected() const { return status_->n_rejected(); }
+
+ private:
+  using Item = std::variant<msg::TrainingSample, msg::SessionEvent, msg::SampleFeatures>;
+  BufferService(dds::ServiceContext& ctx, const BufferServiceConfig& config);
+  Status store_batch(std::vector<Item>& batch);
+  Status store_item(const Item& item);
+  // Moves sessions forward: complete -> training set published -> memory curated.
+  Status advance();
+  Status publish_training_set(const store::SessionRecord& session);
+  Status curate(std::int32_t session);
+
+  dds::ServiceContext& ctx_;
+  BufferServiceConfig config_;
+  std::int32_t n_nodes_ = 0;
+  std::unique_ptr<store::BufferStore> store_;
+  std::unique_ptr<dds::Reader<msg::TrainingSamplePubSubType>> samples_;
+  std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;
+  std::unique_ptr<dds::Reader<msg::SampleFeaturesPubSubType>> features_;
+  std::unique_ptr<dds::Writer<msg::TrainingSetPubSubType>> training_sets_;
+  std::unique_ptr<dds::StatusReporter> status_;
+  dds::Inbox<Item> inbox_;
+  std::uint64_t n_duplicates_ = 0;
+  std::uint64_t n_stored_ = 0;
+};
+
+}  // namespace streak::services

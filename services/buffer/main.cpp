@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: Apache-2.0
+// streak-buffer: the SQLite system of record for samples and the curated memory buffer.
+#include <iostream>
+
+#include "buffer_service.hpp"
+#include "streak/dds/service_main.hpp"
+
+namespace {
+
+// --inspect: the sessions and the memory after every rebuild, from the database alone.
+streak::Status inspect(const streak::services::BufferServiceConfig& config) {
+  auto store = streak::store::BufferStore::open(config.db_path, 0);
+  if (!store) return store.error();
+  auto sessions = (*store)->sessions();
+  if (!sessions) return sessions.error();
+  std::cout << "session  household       state          train samples\n";
+  for (const auto& s : *sessions) {
+    auto n = (*store)->count_samples(s.session, streak::scene::Split::kTrain);
+    if (!n) return n.error();
+    std::cout << fmt::format("{:>7}  {:<14}  {:<13}  {:>13}\n", s.session, s.household,
+                             streak::store::session_state_name(s.state), *n);
+  }
+  auto log = (*store)->memory_log();
+  if (!log) return log.error();
+  std::cout << "\nafter session  from session  kept  of |D_j|\n";
+  for (const auto& row : *log) {
+    std::cout << fmt::format("{:>13}  {:>12}  {:>4}  {:>8}\n", row.after_session, row.session,
+                             row.n_kept, row.n_source);
+  }
+  return streak::ok_status();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Stores samples in SQLite, publishes training sets, curates the memory buffer.",
+               "streak-buffer"};
+  streak::dds::CommonOptions common;
+  streak::services::BufferServiceConfig config;
+  std::string strategy = "streak";
+  std::string rule = "paper";
+  bool inspect_only = false;
+  streak::dds::add_common_options(app, common, "buffer");
+  app.add_option("--data", config.data_dir, "dataset directory (vocabulary)");
+  app.add_option("--db", config.db_path, "SQLite database file")->capture_default_str();
+  app.add_option("--strategy", strategy, "streak, finetuned or joint")->capture_default_str();
+  app.add_option("--buffer-rule", rule, "paper (eq. 7) or geometric")->capture_default_str();
+  app.add_option("--beta", config.buffer.beta, "buffer beta")->capture_default_str();
+  app.add_option("--chunk-size", config.chunk_size, "samples per training-set message")
+      ->capture_default_str();
+  app.add_flag("--inspect", inspect_only, "print the sessions and the memory per session, exit");
+  return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
+    if (auto applied = streak::dds::apply_common_options(common); !applied) return applied;
+    if (inspect_only) return inspect(config);
+    if (config.data_dir.empty()) {
+      return streak::make_error(streak::ErrorCode::kConfig, "--data is required");
+    }
+    auto parsed_strategy = streak::learn::parse_strategy(strategy);
+    if (!parsed_strategy) return parsed_strategy.error();
+    config.strategy = *parsed_strategy;
+    auto parsed_rule = streak::learn::parse_buffer_rule(rule);
+    if (!parsed_rule) return parsed_rule.error();
+    config.buffer.rule = *parsed_rule;
+    auto ctx = streak::dds::ServiceContext::create(common.dds);
+    if (!ctx) return ctx.error();
+    auto service = streak::services::BufferService::create(**ctx, config);
+    if (!service) return service.error();
+    return (*service)->run(streak::dds::stop_requested());
+  });
+}
