@@ -44,8 +44,36 @@ Result<SessionOutcome> StrategyRunner::run_session(
   const std::int32_t k = n_completed_;
   STREAK_CHECK(static_cast<std::int32_t>(sessions.size()) > k, "run_session: D_k is missing");
   const std::vector<SessionSample>& fresh = sessions[static_cast<std::size_t>(k)];
-  STREAK_CHECK(!fresh.empty(), "run_session: D_k has no samples");
 
+  std::vector<SessionSample> others;  // joint: D_0..D_{k-1}; streak: M_{k-1}
+  std::vector<MemorySample> memory;   // M_{k-1}: owned here while training
+  if (config_.strategy == Strategy::kJoint) {
+    for (std::int32_t j = 0; j < k; ++j) {
+      const auto& d = sessions[static_cast<std::size_t>(j)];
+      others.insert(others.end(), d.begin(), d.end());
+    }
+  } else if (config_.strategy == Strategy::kStreak) {
+    auto loaded = load_all(store_);
+    if (!loaded) return loaded.error();
+    memory = std::move(*loaded);
+    others.reserve(memory.size());
+    for (const MemorySample& m : memory) others.push_back(SessionSample{m.key, &m.sample});
+  }
+  auto outcome = train_given(fresh, others, progress);
+  if (!outcome || config_.strategy != Strategy::kStreak) return outcome;
+  // M_k under theta^k.
+  BufferCurator curator(store_, config_.buffer);
+  auto report = curator.rebuild(*model_, k, fresh);
+  if (!report) return report.error();
+  outcome->curation = std::move(*report);
+  return outcome;
+}
+
+Result<SessionOutcome> StrategyRunner::train_given(std::span<const SessionSample> fresh,
+                                                   std::span<const SessionSample> others,
+                                                   const ProgressFn& progress) {
+  const std::int32_t k = n_completed_;
+  STREAK_CHECK(!fresh.empty(), "train_given: D_k has no samples");
   SessionOutcome outcome;
   outcome.session = k;
   outcome.n_new_samples = static_cast<std::int64_t>(fresh.size());
@@ -55,33 +83,19 @@ Result<SessionOutcome> StrategyRunner::run_session(
   input.new_samples = fresh;
   input.seed = config_.seed;
   input.joint_shuffle = config_.joint_shuffle;
-  std::vector<SessionSample> history;
-  std::vector<MemorySample> memory;  // M_{k-1}: owned here while training
-  std::vector<SessionSample> replay;
   switch (config_.strategy) {
     case Strategy::kFinetuned:
       break;
     case Strategy::kJoint:
-      for (std::int32_t j = 0; j < k; ++j) {
-        const auto& d = sessions[static_cast<std::size_t>(j)];
-        history.insert(history.end(), d.begin(), d.end());
-      }
-      input.history = history;
+      input.history = others;
       reset_model();  // from scratch every session
       break;
-    case Strategy::kStreak: {
-      auto loaded = load_all(store_);
-      if (!loaded) return loaded.error();
-      memory = std::move(*loaded);
-      replay.reserve(memory.size());
-      for (const MemorySample& m : memory) replay.push_back(SessionSample{m.key, &m.sample});
-      input.replay = replay;
+    case Strategy::kStreak:
+      input.replay = others;
       break;
-    }
   }
   outcome.n_replay_samples =
-      static_cast<std::int64_t>(config_.strategy == Strategy::kJoint ? history.size()
-                                                                     : replay.size());
+      config_.strategy == Strategy::kFinetuned ? 0 : static_cast<std::int64_t>(others.size());
   TrainingOrder order = build_training_order(input);
   outcome.n_train_samples = static_cast<std::int64_t>(order.size());
 
@@ -90,15 +104,11 @@ Result<SessionOutcome> StrategyRunner::run_session(
       train_session(*trainer_, order, streak ? &consolidation_ : nullptr, config_.n_epochs, progress);
 
   if (streak) {
-    // F at theta^k over this session's training set, anchor theta^k, then M_k under theta^k.
+    // F at theta^k over this session's training set, anchor theta^k.
     const auto start = std::chrono::steady_clock::now();
     consolidation_.consolidate(compute_fisher(*model_, order.samples()), model_->params());
     outcome.fisher_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    BufferCurator curator(store_, config_.buffer);
-    auto report = curator.rebuild(*model_, k, fresh);
-    if (!report) return report.error();
-    outcome.curation = std::move(*report);
   }
   ++n_completed_;
   return outcome;

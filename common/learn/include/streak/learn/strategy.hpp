@@ -79,6 +79,13 @@ class StrategyRunner {
   // alive during the call. Errors: the store's.
   Result<SessionOutcome> run_session(std::span<const std::vector<SessionSample>> sessions,
                                      const ProgressFn& progress = {});
+  // The training half of run_session for a training set that comes from elsewhere (the DDS
+  // trainer gets it from the buffer service): D_k in stream order and `others` (joint:
+  // D_0..D_{k-1}, streak: M_{k-1}, both in key order; finetuned: unused). Trains LS_k and, for
+  // streak, sets the Fisher and anchor; the memory store is not touched (no curation).
+  Result<SessionOutcome> train_given(std::span<const SessionSample> fresh,
+                                     std::span<const SessionSample> others,
+                                     const ProgressFn& progress = {});
 
   // The state after the last completed session (kState if none completed).
   Result<StrategyCheckpoint> checkpoint() const;
