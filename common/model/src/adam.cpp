@@ -37,9 +37,8 @@ void AdamRule::update(Eigen::Ref<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> param
   const auto bias_correction2_sqrt = static_cast<Scalar>(std::sqrt(bias_correction2));
   const auto epsilon = static_cast<Scalar>(config_.epsilon);
 
-  // A plain loop (9,422 entries for HOMER, negligible next to a forward pass): it reads like the
-  // formula, and keeps Eigen's AVX-512 sqrt kernel out of it, which trips GCC 12's
-  // -Wmaybe-uninitialized inside its own intrinsics header with -march=native -Werror.
+  // A plain loop that reads like the formula (9,422 entries for HOMER: negligible next to a
+  // forward pass), in the order PyTorch applies the operations.
   for (Eigen::Index k = 0; k < params.size(); ++k) {
     const Scalar g = grad[k];
     state.m[k] = beta1 * state.m[k] + (Scalar(1) - beta1) * g;

@@ -28,11 +28,10 @@ Gtm<Scalar>::Gtm(DynamicMask mask, const Vector& params)
 }
 
 template <class Scalar>
-const GtmOutput<Scalar>& Gtm<Scalar>::forward(const Eigen::Ref<const Matrix>& edges,
-                                              double time_min) {
+GtmOutput<Scalar> Gtm<Scalar>::forward(const Eigen::Ref<const Matrix>& edges, double time_min) {
   STREAK_CHECK(params_.size() == layout_.n_params(), "params were resized");
-  detail::forward_pass(layout_, params_.data(), mask_, edges, time_min, workspace_, output_);
-  return output_;
+  detail::forward_pass(layout_, params_.data(), mask_, edges, time_min, workspace_);
+  return GtmOutput<Scalar>(workspace_);
 }
 
 template <class Scalar>
@@ -65,7 +64,7 @@ Scalar Gtm<Scalar>::loss_and_gradient(const Eigen::Ref<const Matrix>& edges,
 
 template <class Scalar>
 scene::ParentVector Gtm<Scalar>::predicted_parents() const {
-  return model::predicted_parents(output_.probabilities);
+  return model::predicted_parents(workspace_.probabilities);
 }
 
 template class Gtm<float>;

@@ -78,6 +78,23 @@ void weighted_messages(const ConstPairMap<Scalar>& weights, const MatrixX<Scalar
 
 namespace {
 
+// weighted_messages for a mostly-zero weight matrix: visits only the non-zero entries.
+template <class Scalar>
+void sparse_weighted_messages(const ConstPairMap<Scalar>& weights, const MatrixX<Scalar>& values,
+                              MatrixX<Scalar>& out, MatrixX<Scalar>& in) {
+  const Eigen::Index n = weights.rows();
+  out.setZero();
+  in.setZero();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const Scalar weight = weights(i, j);
+      if (weight == Scalar(0)) continue;
+      out.row(i) += weight * values.row(i * n + j);
+      in.row(j) += weight * values.row(i * n + j);
+    }
+  }
+}
+
 // Messages of x = h1 W2^T + b2 (N x h each) from those of h1 (out_h, in_h: N x h):
 // out = out_h W2^T + (w 1) b2^T and in = in_h W2^T + (w^T 1) b2^T.
 template <class Scalar, class W2Map, class B2Map>
@@ -95,7 +112,7 @@ void messages_of_x(const ConstPairMap<Scalar>& weights, const W2Map& w2, const B
 template <class Scalar>
 void forward_pass(const ParamLayout& layout, const Scalar* params, const DynamicMask& mask,
                   const Eigen::Ref<const MatrixX<Scalar>>& edges, double time_min,
-                  GtmWorkspace<Scalar>& ws, GtmOutput<Scalar>& out) {
+                  GtmWorkspace<Scalar>& ws) {
   const Eigen::Index n = layout.n_nodes();
   const Eigen::Index h = kHidden;
   STREAK_CHECK(edges.rows() == n && edges.cols() == n, "edges must be N x N");
@@ -120,7 +137,13 @@ void forward_pass(const ParamLayout& layout, const Scalar* params, const Dynamic
   }
 
   // 2. Messages with w = E; the per-pair products of both message layers in one GEMM on h1.
-  weighted_messages(edge_map, ws.h1, ws.out_he, ws.in_he, ws.scratch_row);
+  // A one-hot state has about N non-zero edges of N^2: sum only those.
+  const auto n_edges = (ws.edges.array() != Scalar(0)).count();
+  if (n_edges * 8 <= n * n) {
+    sparse_weighted_messages(edge_map, ws.h1, ws.out_he, ws.in_he);
+  } else {
+    weighted_messages(edge_map, ws.h1, ws.out_he, ws.in_he, ws.scratch_row);
+  }
   messages_of_x(edge_map, w.w2, w.b2, ws.out_he, ws.in_he, ws.out_e, ws.in_e);
   ws.w_pair.topRows(h) = w.v1.middleCols(kMsgPair, h);
   ws.w_pair.bottomRows(h) = w.u1.middleCols(kMsgPair, h);
@@ -153,16 +176,14 @@ void forward_pass(const ParamLayout& layout, const Scalar* params, const Dynamic
     const auto allowed = ws.mask.row(i).array() > Scalar(0);
     const Scalar top = allowed.select(logit_map.row(i).array(), kMinusInf).maxCoeff();
     auto row = ws.probabilities.row(i).array();
-    // select, not a product with the mask: a masked logit above `top` would give inf * 0.
-    row = allowed.select((logit_map.row(i).array() - top).exp(), Scalar(0));
+    // Masked entries: min(., 0) keeps exp finite (a masked logit may exceed `top`), the mask
+    // product zeroes them. Allowed entries are <= top, so min does not touch them. All
+    // vectorised (Eigen 3.4's select is not).
+    row = (logit_map.row(i).array() - top).min(Scalar(0)).exp() * ws.mask.row(i).array();
     const Scalar total = row.sum();
     row /= total;
     ws.log_normalizer[i] = top + std::log(total);
   }
-
-  out.probabilities = ws.probabilities;
-  out.importance = importance_map;
-  out.logits = logit_map;
 
   // Sample feature f(s) for the memory buffer (algorithm.md section 4), from this pass's
   // importance-stage messages m(E):
@@ -173,17 +194,17 @@ void forward_pass(const ParamLayout& layout, const Scalar* params, const Dynamic
   // Note: sum_i in_i = sum_i out_i = sum_ij E_ij x_ij, so the node part equals the edge part
   // times sum(E) / N: for one-hot states (fixed number of roots) the two blocks are the same
   // direction. Kept as specified; a consumer that wants more spread can reweight the blocks.
-  out.features.resize(kFeatureLength);
+  auto& features = ws.features;
   const auto total_out = ws.out_e.colwise().sum().transpose();
   const auto total_in = ws.in_e.colwise().sum().transpose();
-  out.features.head(h) = (total_out + total_in) / (Scalar(2) * static_cast<Scalar>(n));
+  features.head(h) = (total_out + total_in) / (Scalar(2) * static_cast<Scalar>(n));
   const Scalar edge_mass = ws.edges.sum();
   if (edge_mass > Scalar(0)) {
-    out.features.segment(h, h) = total_out / edge_mass;
+    features.segment(h, h) = total_out / edge_mass;
   } else {
-    out.features.segment(h, h).setZero();
+    features.segment(h, h).setZero();
   }
-  out.features.tail(kContext) = ws.context;
+  features.tail(kContext) = ws.context;
 }
 
 template <class Scalar>
@@ -204,7 +225,7 @@ Scalar loss_from_forward(const DynamicMask& mask, const scene::ParentVector& tar
 #define STREAK_INSTANTIATE_FORWARD(Scalar)                                                     \
   template void forward_pass<Scalar>(const ParamLayout&, const Scalar*, const DynamicMask&,    \
                                      const Eigen::Ref<const MatrixX<Scalar>>&, double,         \
-                                     GtmWorkspace<Scalar>&, GtmOutput<Scalar>&);               \
+                                     GtmWorkspace<Scalar>&);                                   \
   template Scalar loss_from_forward<Scalar>(const DynamicMask&, const scene::ParentVector&,    \
                                             const GtmWorkspace<Scalar>&);                      \
   template void weighted_messages<Scalar>(const ConstPairMap<Scalar>&, const MatrixX<Scalar>&, \

@@ -18,22 +18,28 @@
 
 namespace streak::model {
 
-// Length of the sample feature vector f(s) used to rank samples for the memory buffer.
-inline constexpr std::int32_t kFeatureLength = 2 * kHidden + kContext;  // 54
-
+// The result of a forward pass: read-only views into the model's workspace, valid until the
+// next forward pass on that model (copy what must outlive it). Matrices are N x N, stored
+// row-major (row i, the distribution of node i's parent, is contiguous).
 template <class Scalar>
 struct GtmOutput {
-  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
-  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  using MatrixView = Eigen::Map<const detail::RowMatrixX<Scalar>>;
+  using VectorView = Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>;
+
+  explicit GtmOutput(const detail::GtmWorkspace<Scalar>& ws)
+      : probabilities(ws.probabilities.data(), ws.n, ws.n),
+        importance(ws.importance.data(), ws.n, ws.n),
+        logits(ws.logits.data(), ws.n, ws.n),
+        features(ws.features.data(), ws.features.size()) {}
 
   // N x N. Row i of an evaluated node: softmax of z_i over the j with D[i][j] = 1 (0 elsewhere),
   // summing to 1. Any other row is a copy of the input row E_i.
-  Matrix probabilities;
-  Matrix importance;  // N x N, a_ij (raw importance, step 3)
-  Matrix logits;      // N x N, z_ij (computed for all pairs; only evaluated rows are used)
+  MatrixView probabilities;
+  MatrixView importance;  // N x N, a_ij (raw importance, step 3)
+  MatrixView logits;      // N x N, z_ij (computed for all pairs; only evaluated rows are used)
   // 54: f(s) = [ (1/N) sum_i (out_i + in_i) / 2 ; sum_ij E_ij x_ij / sum_ij E_ij ; c(t) ] with
   // out/in from the importance-stage messages m(E). See gtm_forward.cpp for the choice.
-  Vector features;
+  VectorView features;
 };
 
 template <class Scalar>
@@ -61,8 +67,10 @@ class Gtm {
   }
 
   // Forward pass on edges (N x N, entries in [0, 1], one-hot rows or probabilities) at grid time
-  // time_min. The reference stays valid until the next call on this model.
-  const GtmOutput<Scalar>& forward(const Eigen::Ref<const Matrix>& edges, double time_min);
+  // time_min. The views stay valid until the next forward pass on this model.
+  GtmOutput<Scalar> forward(const Eigen::Ref<const Matrix>& edges, double time_min);
+  // Views of the last forward pass's results.
+  GtmOutput<Scalar> output() const { return GtmOutput<Scalar>(workspace_); }
 
   // L_model of the last forward pass: the mean over evaluated nodes i of the cross-entropy of
   // the masked softmax of z_i against target[i]. target has size N; for an evaluated node its
@@ -89,7 +97,6 @@ class Gtm {
   DynamicMask mask_;
   Vector params_;
   detail::GtmWorkspace<Scalar> workspace_;
-  GtmOutput<Scalar> output_;
 };
 
 extern template class Gtm<float>;

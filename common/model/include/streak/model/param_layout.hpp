@@ -20,6 +20,7 @@ namespace streak::model {
 inline constexpr std::int32_t kHidden = 20;                     // h, every hidden width
 inline constexpr std::int32_t kContext = 14;                    // length of the time context c(t)
 inline constexpr std::int32_t kMessage = 5 * kHidden + kContext;  // 5h + 14 = 114, length of m_ij
+inline constexpr std::int32_t kFeatureLength = 2 * kHidden + kContext;  // 54, sample feature f(s)
 
 // Column ranges of V1 and U1 (h x 114): m_ij = [out_i ; in_i ; in_j ; out_j ; x_ij ; c].
 inline constexpr std::int32_t kMsgOutRow = 0 * kHidden;   // out_i, goes with row i

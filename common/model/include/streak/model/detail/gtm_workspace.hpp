@@ -40,6 +40,7 @@ struct GtmWorkspace {
         importance(n * n),
         logits(n * n),
         log_normalizer(n),
+        features(kFeatureLength),
         out_he(n, kHidden),
         in_he(n, kHidden),
         out_ha(n, kHidden),
@@ -84,6 +85,7 @@ struct GtmWorkspace {
   Vector importance;                 // N^2, a_ij
   Vector logits;                     // N^2, z_ij
   Vector log_normalizer;             // N, log sum_{j: D_ij} exp z_ij (evaluated rows)
+  Vector features;                   // 54, f(s)
   Matrix out_he, in_he;              // N x h, messages of h1 with w = E (row i = node i)
   Matrix out_ha, in_ha;              // N x h, messages of h1 with w = a
   Matrix out_e, in_e;                // N x h, out_i and in_i of x with w = E
