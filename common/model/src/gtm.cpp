@@ -12,8 +12,11 @@ namespace streak::model {
 
 template <class Scalar>
 Gtm<Scalar>::Gtm(DynamicMask mask, std::uint64_t seed)
-    : Gtm(std::move(mask), Vector()) {
-  params_ = init_params(layout_, seed).template cast<Scalar>();
+    : layout_(mask.n_nodes()),
+      mask_(std::move(mask)),
+      params_(init_params(layout_, seed).template cast<Scalar>()),
+      workspace_(layout_.n_nodes()) {
+  workspace_.mask = mask_.matrix().template cast<Scalar>();
 }
 
 template <class Scalar>
@@ -22,7 +25,6 @@ Gtm<Scalar>::Gtm(DynamicMask mask, const Vector& params)
       mask_(std::move(mask)),
       params_(params),
       workspace_(layout_.n_nodes()) {
-  if (params_.size() == 0) params_.setZero(layout_.n_params());  // the seeded constructor fills it
   STREAK_CHECK(params_.size() == layout_.n_params(), "params must have n_params entries");
   workspace_.mask = mask_.matrix().template cast<Scalar>();
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 #include "gtm_reference.hpp"
 #include "streak/model/edges.hpp"
@@ -82,6 +83,21 @@ TEST_F(GtmTest, EvaluatedRowsAreMaskedDistributionsAndOtherRowsCopyTheInput) {
     EXPECT_EQ(output.probabilities(i, i), 0.0f) << "a node is never its own parent";
     EXPECT_GT(output.probabilities.row(i).minCoeff(), -1e-12f);
   }
+}
+
+TEST_F(GtmTest, CustomMaskRestrictsTheSoftmaxSupport) {
+  DynamicMask::Matrix allowed = DynamicMask::Matrix::Zero(5, 5);
+  allowed(2, 0) = 1;
+  allowed(2, 4) = 1;
+  Gtm<double> sut(DynamicMask::from_matrix(allowed), 3);
+  ASSERT_EQ(sut.mask().evaluated_rows(), std::vector<std::int32_t>{2});
+  const Eigen::MatrixXd edges = one_hot_edges<double>({scene::kNoParent, 0, 1, 0, 3});
+  const auto output = sut.forward(edges, 30.0);
+  EXPECT_NEAR(output.probabilities(2, 0) + output.probabilities(2, 4), 1.0, 1e-15);
+  EXPECT_EQ(output.probabilities(2, 1), 0.0);
+  EXPECT_EQ(output.probabilities(2, 3), 0.0);
+  const auto ref = reference_forward<double>(sut.layout(), sut.params(), sut.mask(), edges, 30.0);
+  EXPECT_NEAR(output.probabilities(2, 4), ref.probabilities(2, 4), 1e-14);
 }
 
 TEST_F(GtmTest, HugeLogitsStillGiveFiniteProbabilities) {
