@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: Apache-2.0
+// Session-by-session training over DDS (see train_service.hpp).
+#include "train_service.hpp"
+
+#include <algorithm>
+#include <regex>
+
+#include <spdlog/spdlog.h>
+
+#include "streak/dds/wire.hpp"
+#include "streak/learn/curation.hpp"
+#include "streak/learn/model_mask.hpp"
+#include "streak/learn/strategy_checkpoint.hpp"
+#include "streak/model/param_layout.hpp"
+#include "streak/scene/dataset.hpp"
+
+namespace streak::services {
+namespace fs = std::filesystem;
+
+Result<std::unique_ptr<TrainService>> TrainService::create(dds::ServiceContext& ctx,
+                                                           const TrainServiceConfig& config) {
+  if (auto valid = learn::validate_strategy_config(config.strategy); !valid) return valid.error();
+  auto source = scene::DatasetSource::open(config.data_dir);
+  if (!source) return source.error();
+  std::unique_ptr<TrainService> self(new TrainService(ctx, config));
+  self->n_nodes_ = source->vocabulary().size();
+  self->mask_ = learn::model_mask(source->vocabulary());
+  self->runner_ =
+      std::make_unique<learn::StrategyRunner>(self->mask_, config.strategy, self->unused_store_);
+  std::error_code error;
+  fs::create_directories(config.checkpoint_dir, error);
+  if (error) {
+    return make_error(ErrorCode::kIo, "{}: cannot create: {}", config.checkpoint_dir.string(),
+                      error.message());
+  }
+  auto snapshots = dds::Writer<msg::ModelSnapshotPubSubType>::create(ctx, dds::topics::kModelSnapshots);
+  if (!snapshots) return snapshots.error();
+  self->snapshots_ = std::move(*snapshots);
+  auto features = dds::Writer<msg::SampleFeaturesPubSubType>::create(ctx, dds::topics::kSampleFeatures);
+  if (!features) return features.error();
+  self->features_ = std::move(*features);
+  auto progress =
+      dds::Writer<msg::TrainingProgressPubSubType>::create(ctx, dds::topics::kTrainingProgress);
+  if (!progress) return progress.error();
+  self->progress_ = std::move(*progress);
+  auto status = dds::StatusReporter::create(ctx, "train");
+  if (!status) return status.error();
+  self->status_ = std::move(*status);
+  if (auto resumed = self->resume_from_checkpoint(); !resumed) return resumed.error();
+  TrainService* owner = self.get();
+  auto sets = dds::Reader<msg::TrainingSetPubSubType>::create(
+      ctx, dds::topics::kTrainingSets, [owner](msg::TrainingSet&& m) { owner->inbox_.push(std::move(m)); });
+  if (!sets) return sets.error();
+  self->sets_ = std::move(*sets);
+  return self;
+}
+
+TrainService::TrainService(dds::ServiceContext& ctx, const TrainServiceConfig& config)
+    : ctx_(ctx), config_(config), mask_(model::DynamicMask::from_movable({true})) {}
+
+Status TrainService::resume_from_checkpoint() {
+  // The newest session_K.json (K = last completed session) holds everything to continue.
+  std::int32_t newest = -1;
+  const std::regex name(R"(session_(\d+)\.json)");
+  for (const auto& entry : fs::directory_iterator(config_.checkpoint_dir)) {
+    std::smatch match;
+    const std::string file = entry.path().filename().string();
+    if (std::regex_match(file, match, name)) newest = std::max(newest, std::stoi(match[1]));
+  }
+  if (newest < 0) return ok_status();
+  const fs::path base = config_.checkpoint_dir / fmt::format("session_{}", newest);
+  auto checkpoint = learn::load_strategy_checkpoint(base);
+  if (!checkpoint) return checkpoint.error();
+  if (auto restored = runner_->restore(*checkpoint, [](const learn::SampleKey&) { return nullptr; });
+      !restored) {
+    return make_error(restored.error().code, "{}: {}", base.string(), restored.error().message);
+  }
+  spdlog::info("train: resumed from {} (session {} done)", base.string(), newest);
+  return publish_snapshot(0.0);
+}
+
+Status TrainService::run(const std::atomic<bool>& stop) {
+  status_->heartbeat(msg::STATE_RUNNING, "waiting for training sets", true);
+  spdlog::info("train: {} strategy, {} epochs, lambda {}, seed {}; next session {}",
+               learn::strategy_name(config_.strategy.strategy), config_.strategy.n_epochs,
+               config_.strategy.consolidation.lambda, config_.strategy.seed,
+               runner_->n_completed_sessions());
+  while (!stop) {
+    auto chunk = inbox_.pop(std::chrono::milliseconds(100));
+    if (!chunk) {
+      status_->heartbeat(msg::STATE_IDLE, "");
+      continue;
+    }
+    receive(std::move(*chunk));
+    if (auto resent = resend_features(); !resent) return resent;
+    while (!stop) {
+      const std::int32_t next = runner_->n_completed_sessions();
+      auto ready = pending_.find(next);
+      if (ready == pending_.end() || !ready->second.complete()) break;
+      auto set = assemble(next, ready->second);
+      pending_.erase(ready);
+      if (!set) {
+        status_->reject(dds::topics::kTrainingSets.name, fmt::format("session {}", next),
+                        set.error().message);
+        continue;
+      }
+      if (auto trained = train(next, *set); !trained) return trained;
+    }
+  }
+  snapshots_->wait_for_acknowledgments(std::chrono::seconds(30));
+  features_->wait_for_acknowledgments(std::chrono::seconds(30));
+  spdlog::info("train: {} sessions trained", runner_->n_completed_sessions());
+  status_->heartbeat(msg::STATE_STOPPING, "done", true);
+  return ok_status();
+}
+
+void TrainService::receive(msg::TrainingSet&& chunk) {
+  status_->count_received();
+  const std::int32_t session = chunk.session();
+  const std::string source = fmt::format("session {} chunk {}", session, chunk.chunk());
+  if (chunk.n_chunks() == 0 || chunk.chunk() >= chunk.n_chunks()) {
+    status_->reject(dds::topics::kTrainingSets.name, source, "chunk index out of range");
+    return;
+  }
+  // A set for a session trained before is a redelivery (after a restart of either side): only the
+  // newest one matters, to send its features again in case the buffer did not get them.
+  if (session < runner_->n_completed_sessions() - 1) return;
+  PendingSet& pending = pending_[session];
+  if (pending.n_chunks != chunk.n_chunks()) {
+    // A republished set replaces a partial one.
+    pending = PendingSet{};
+    pending.n_chunks = chunk.n_chunks();
+  }
+  const std::uint32_t index = chunk.chunk();
+  pending.chunks[index] = std::move(chunk);
+  if (pending.complete()) {
+    spdlog::info("train: training set of session {} received ({} chunks){}", session,
+                 pending.n_chunks,
+                 session > runner_->n_completed_sessions() ? ", queued" : "");
+  }
+}
+
+Status TrainService::resend_features() {
+  const std::int32_t last = runner_->n_completed_sessions() - 1;
+  auto done = pending_.find(last);
+  if (last < 0 || done == pending_.end() || !done->second.complete()) return ok_status();
+  auto set = assemble(last, done->second);
+  pending_.erase(done);
+  if (!set || config_.strategy.strategy != learn::Strategy::kStreak) return ok_status();
+  spdlog::info("train: features of session {} sent again", last);
+  return publish_features(last, *set);
+}
+
+Result<TrainService::SessionSet> TrainService::assemble(std::int32_t session,
+                                                        const PendingSet& pending) const {
+  SessionSet set;
+  std::size_t n = 0;
+  for (const auto& [index, chunk] : pending.chunks) n += chunk.samples().size();
+  set.samples.reserve(n);  // SessionSample points into it: no reallocation below
+  for (const auto& [index, chunk] : pending.chunks) {
+    for (const msg::WeightedSample& weighted : chunk.samples()) {
+      auto before = dds::from_wire(weighted.before(), static_cast<std::size_t>(n_nodes_));
+      auto after = dds::from_wire(weighted.after(), static_cast<std::size_t>(n_nodes_));
+      if (!before || !after) {
+        return make_error(ErrorCode::kValidation, "sample ({}, {}, {}): {}",
+                          weighted.source_session(), weighted.day(), weighted.index_in_day(),
+                          (!before ? before.error() : after.error()).message);
+      }
+      set.samples.push_back(scene::Sample{weighted.time_min(), std::move(*before), std::move(*after)});
+      set.keys.push_back({weighted.source_session(), weighted.day(),
+                          static_cast<std::int32_t>(weighted.index_in_day())});
+    }
+  }
+  for (std::size_t i = 0; i < set.samples.size(); ++i) {
+    const learn::SessionSample item{set.keys[i], &set.samples[i]};
+    (set.keys[i].session == session ? set.fresh : set.others).push_back(item);
+  }
+  // The offline runner takes D_k in stream order and the others sessions ascending in key order.
+  const auto by_key = [](const learn::SessionSample& a, const learn::SessionSample& b) {
+    return a.key < b.key;
+  };
+  std::sort(set.fresh.begin(), set.fresh.end(), by_key);
+  std::sort(set.others.begin(), set.others.end(), by_key);
+  if (set.fresh.empty()) {
+    return make_error(ErrorCode::kValidation, "training set without samples of session {}", session);
+  }
+  return set;
+}
+
+Status TrainService::train(std::int32_t session, const SessionSet& set) {
+  spdlog::info("train: session {}: {} new + {} other samples, {} epochs", session, set.fresh.size(),
+               set.others.size(), config_.strategy.n_epochs);
+  status_->heartbeat(msg::STATE_BUSY, fmt::format("training session {}", session), true);
+  const auto report = [this, session](const learn::EpochProgress& p) {
+    spdlog::info("train: session {} epoch {}/{} loss {:.4f} ({:.0f} samples/s, ETA {:.0f} s)",
+                 session, p.epoch + 1, p.n_epochs, p.mean_loss, p.samples_per_s, p.eta_s);
+    msg::TrainingProgress progress;
+    progress.session(session);
+    progress.epoch(static_cast<std::uint32_t>(p.epoch + 1));
+    progress.n_epochs(static_cast<std::uint32_t>(p.n_epochs));
+    progress.n_samples(static_cast<std::uint32_t>(p.n_samples));
+    progress.loss(p.mean_loss);
+    progress.elapsed_seconds(p.elapsed_s);
+    progress.eta_seconds(p.eta_s);
+    progress.state("training");
+    (void)progress_->write(progress, std::chrono::seconds(1));
+  };
+  auto outcome = runner_->train_given(set.fresh, set.others, report);
+  if (!outcome) return outcome.error();
+  auto checkpoint = runner_->checkpoint();
+  if (!checkpoint) return checkpoint.error();
+  checkpoint->metadata["train_seconds"] = outcome->training.seconds;
+  const fs::path base = config_.checkpoint_dir / fmt::format("session_{}", session);
+  if (auto saved = learn::save_strategy_checkpoint(base, *checkpoint); !saved) return saved;
+  spdlog::info("train: session {} done in {:.1f} s, checkpoint {}", session,
+               outcome->training.seconds, base.string());
+  if (config_.strategy.strategy == learn::Strategy::kStreak) {
+    if (auto published = publish_features(session, set); !published) return published;
+  }
+  return publish_snapshot(outcome->training.seconds);
+}
+
+Status TrainService::publish_features(std::int32_t session, const SessionSet& set) {
+  std::vector<learn::SessionSample> all = set.fresh;
+  all.insert(all.end(), set.others.begin(), set.others.end());
+  const Eigen::MatrixXf features = learn::sample_features(runner_->model(), all);
+  const auto n = static_cast<std::uint32_t>(all.size());
+  const std::uint32_t n_chunks = (n + config_.feature_chunk_size - 1) / config_.feature_chunk_size;
+  for (std::uint32_t chunk = 0; chunk < n_chunks; ++chunk) {
+    msg::SampleFeatures message;
+    message.session(session);
+    message.chunk(chunk);
+    message.n_chunks(n_chunks);
+    message.n_features(n);
+    const std::uint32_t end = std::min(n, (chunk + 1) * config_.feature_chunk_size);
+    for (std::uint32_t i = chunk * config_.feature_chunk_size; i < end; ++i) {
+      msg::SampleFeature row;
+      row.source_session(all[i].key.session);
+      row.day(all[i].key.day);
+      row.index_in_day(static_cast<std::uint32_t>(all[i].key.index));
+      const auto column = features.col(static_cast<Eigen::Index>(i));
+      row.feature(std::vector<float>(column.data(), column.data() + column.size()));
+      message.features().push_back(std::move(row));
+    }
+    if (auto written = features_->write(message); !written) return written;
+  }
+  status_->count_published(n_chunks);
+  return ok_status();
+}
+
+Status TrainService::publish_snapshot(double train_seconds) {
+  msg::ModelSnapshot snapshot;
+  snapshot.version(static_cast<std::uint32_t>(runner_->n_completed_sessions()));
+  snapshot.session(runner_->n_completed_sessions() - 1);
+  snapshot.strategy(learn::strategy_name(config_.strategy.strategy));
+  snapshot.n_nodes(static_cast<std::uint32_t>(n_nodes_));
+  snapshot.hidden(static_cast<std::uint32_t>(model::kHidden));
+  const auto& params = runner_->model().params();
+  snapshot.parameters(std::vector<float>(params.data(), params.data() + params.size()));
+  snapshot.train_seconds(train_seconds);
+  if (auto written = snapshots_->write(snapshot); !written) return written;
+  status_->count_published();
+  spdlog::info("train: model version {} published", snapshot.version());
+  return ok_status();
+}
+
+}  // namespace streak::services

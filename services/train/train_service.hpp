@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: Apache-2.0
+// TrainService: trains one learning session at a time, when the buffer service has sent the
+// session's whole training set, with the learning core's StrategyRunner::train_given (the same
+// code streak-experiment runs offline, so equal inputs give equal weights). After each session it
+// checkpoints (weights, Adam state, Fisher, anchor, session), publishes a versioned model snapshot
+// (durable: a late predictor gets the newest), the curation features of the set under the new
+// model, and per-epoch progress. Sets that arrive while it trains queue up; a restart resumes after
+// the last checkpointed session.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "streak/dds/inbox.hpp"
+#include "streak/dds/reader.hpp"
+#include "streak/dds/status_reporter.hpp"
+#include "streak/dds/writer.hpp"
+#include "streak/learn/memory_store.hpp"
+#include "streak/learn/strategy.hpp"
+
+namespace streak::services {
+
+struct TrainServiceConfig {
+  std::string data_dir;                          // dataset: vocabulary and dynamic mask
+  std::filesystem::path checkpoint_dir = "checkpoints";
+  learn::StrategyConfig strategy;                // strategy, epochs, seed, lambda, ...
+  std::uint32_t feature_chunk_size = 256;        // features per SampleFeatures message
+};
+
+class TrainService {
+ public:
+  static Result<std::unique_ptr<TrainService>> create(dds::ServiceContext& ctx,
+                                                      const TrainServiceConfig& config);
+  Status run(const std::atomic<bool>& stop);
+
+  std::int32_t n_completed_sessions() const { return runner_->n_completed_sessions(); }
+  const learn::StrategyRunner& runner() const { return *runner_; }
+
+ private:
+  // A training set being received, chunk by chunk.
+  struct PendingSet {
+    std::uint32_t n_chunks = 0;
+    std::map<std::uint32_t, msg::TrainingSet> chunks;
+    bool complete() const { return n_chunks > 0 && chunks.size() == n_chunks; }
+  };
+  // The set as the learning core wants it: samples owned here, D_k and the others in key order.
+  struct SessionSet {
+    std::vector<scene::Sample> samples;
+    std::vector<learn::SampleKey> keys;
+    std::vector<learn::SessionSample> fresh;
+    std::vector<learn::SessionSample> others;
+  };
+
+  TrainService(dds::ServiceContext& ctx, const TrainServiceConfig& config);
+  Status resume_from_checkpoint();
+  void receive(msg::TrainingSet&& chunk);
+  Result<SessionSet> assemble(std::int32_t session, const PendingSet& pending) const;
+  Status train(std::int32_t session, const SessionSet& set);
+  Status publish_features(std::int32_t session, const SessionSet& set);
+  // A redelivered set of the last trained session: its features again (the buffer may lack them).
+  Status resend_features();
+  Status publish_snapshot(double train_seconds);
+
+  dds::ServiceContext& ctx_;
+  TrainServiceConfig config_;
+  model::DynamicMask mask_;
+  learn::InMemoryStore unused_store_;  // the memory lives in the buffer service
+  std::unique_ptr<learn::StrategyRunner> runner_;
+  std::unique_ptr<dds::Reader<msg::TrainingSetPubSubType>> sets_;
+  std::unique_ptr<dds::Writer<msg::ModelSnapshotPubSubType>> snapshots_;
+  std::unique_ptr<dds::Writer<msg::SampleFeaturesPubSubType>> features_;
+  std::unique_ptr<dds::Writer<msg::TrainingProgressPubSubType>> progress_;
+  std::unique_ptr<dds::StatusReporter> status_;
+  dds::Inbox<msg::TrainingSet> inbox_;
+  std::map<std::int32_t, PendingSet> pending_;
+  std::int32_t n_nodes_ = 0;
+};
+
+}  // namespace streak::services
