@@ -1,0 +1,420 @@
+// SPDX-License-Identifier: Apache-2.0
+// streak-predict in a test process over loopback, each test on its own domain (150-155), fed
+// synthetic graph states: one prediction per state tick (model version 0 and no relocations
+// before any model), the newest snapshot used as soon as it arrived, the relocations equal to a
+// rollout written here from algorithm.md with the model library (and to a hand-built model whose
+// one move is certain), requests answered with their id and n_steps, and bad states, requests
+// and snapshots rejected and counted while the service keeps answering.
+#include <algorithm>
+#include <set>
+
+#include "dds_test_support.hpp"
+#include "predict_service.hpp"
+#include "streak/dds/wire.hpp"
+#include "streak/model/edges.hpp"
+#include "streak/scene/dataset.hpp"
+#include "streak/scene/synthetic.hpp"
+
+namespace streak {
+namespace {
+
+using testing::Collector;
+using testing::wait_until;
+
+constexpr double kDt = 10.0;
+constexpr auto kWait = std::chrono::seconds(30);
+
+// The rollout of algorithm.md section 5, written out independently of the service: step s gets
+// the one-hot state (s = 0) or step s-1's probabilities at time tau + (s+1) dt; a node's move is
+// the first step whose argmax differs from its parent in the state with p > threshold.
+std::vector<msg::ObjectRelocation> reference_rollout(model::Gtm<float>& gtm,
+                                                     const scene::Vocabulary& vocabulary,
+                                                     const scene::ParentVector& state, double tau,
+                                                     int n_steps, double threshold) {
+  std::vector<msg::ObjectRelocation> moves;
+  std::vector<bool> moved(state.size(), false);
+  Eigen::MatrixXf edges = model::one_hot_edges<float>(state);
+  for (int step = 0; step < n_steps; ++step) {
+    auto out = gtm.forward(edges, tau + (step + 1) * kDt);
+    const scene::ParentVector argmax = model::predicted_parents(out.probabilities);
+    for (const std::int32_t i : gtm.mask().evaluated_rows()) {
+      const auto node = static_cast<std::size_t>(i);
+      const float p = out.probabilities(i, argmax[node]);
+      if (moved[node] || argmax[node] == state[node] || !(p > threshold)) continue;
+      moved[node] = true;
+      msg::ObjectRelocation move;
+      move.node(i);
+      move.object_id(vocabulary.node(i).id);
+      move.from_node(state[node]);
+      move.to_node(argmax[node]);
+      move.probability(p);
+      move.step(static_cast<std::uint32_t>(step));
+      move.minutes_ahead(static_cast<float>((step + 1) * kDt));
+      moves.push_back(move);
+    }
+    edges = out.probabilities;
+  }
+  return moves;
+}
+
+class PredictServiceTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scene::SyntheticConfig config;
+    config.n_households = 1;
+    config.n_train_days = 1;
+    config.n_test_days = 0;
+    ASSERT_TRUE(scene::write_synthetic_dataset(data_.path(), config).ok());
+    auto dataset = scene::load_dataset(data_.path());
+    ASSERT_TRUE(dataset.ok()) << dataset.error().message;
+    vocabulary_ = dataset->vocabulary;
+    for (const scene::Sample& sample : dataset->households.front().train.front().samples) {
+      states_.push_back(sample.before);
+      times_.push_back(sample.time_min - kDt);  // the tick time of the input state
+    }
+    ASSERT_GE(states_.size(), 20u);
+    std::vector<bool> movable(static_cast<std::size_t>(vocabulary_.size()), false);
+    for (const auto i : vocabulary_.evaluated_nodes()) movable[static_cast<std::size_t>(i)] = true;
+    mask_ = std::make_unique<model::DynamicMask>(model::DynamicMask::from_movable(movable));
+  }
+
+  // Service and probe participants on `domain`, the probe's writers and collectors matched.
+  void start(int domain, services::PredictConfig config = {}) {
+    service_ctx_ = testing::loopback_context(domain, "test-predict");
+    probe_ctx_ = testing::loopback_context(domain, "test-probe");
+    ASSERT_TRUE(service_ctx_ && probe_ctx_);
+    predictions_ = std::make_unique<Collector<msg::RelocationPredictionPubSubType>>(
+        *probe_ctx_, dds::topics::kPredictions);
+    rejects_ = std::make_unique<Collector<msg::RejectPubSubType>>(*probe_ctx_,
+                                                                   dds::topics::kRejects);
+    ensure_snapshot_writer();
+    auto states = dds::Writer<msg::GraphStatePubSubType>::create(*probe_ctx_,
+                                                                 dds::topics::kGraphStates);
+    auto requests = dds::Writer<msg::PredictionRequestPubSubType>::create(
+        *probe_ctx_, dds::topics::kPredictionRequests);
+    ASSERT_TRUE(states.ok() && requests.ok());
+    states_writer_ = std::move(*states);
+    requests_writer_ = std::move(*requests);
+
+    config.data_dir = data_.path();
+    auto sut = services::PredictService::create(*service_ctx_, config);
+    ASSERT_TRUE(sut.ok()) << sut.error().message;
+    sut_ = std::move(*sut);
+    background_ = std::make_unique<testing::Background<services::PredictService>>(*sut_);
+    ASSERT_TRUE(states_writer_->wait_for_readers(1, kWait));
+    ASSERT_TRUE(requests_writer_->wait_for_readers(1, kWait));
+    ASSERT_TRUE(snapshots_->wait_for_readers(1, kWait));
+    ASSERT_TRUE(wait_until([&] { return predictions_->matched() > 0; }, kWait));
+  }
+
+  void TearDown() override {
+    if (background_) {
+      background_->stop();
+      EXPECT_TRUE(background_->ok());
+    }
+  }
+
+  // The snapshot writer can exist before the service does (a late-joining predictor).
+  void ensure_snapshot_writer() {
+    if (snapshots_) return;
+    if (!probe_ctx_) FAIL() << "no probe context";
+    auto snapshots = dds::Writer<msg::ModelSnapshotPubSubType>::create(
+        *probe_ctx_, dds::topics::kModelSnapshots);
+    ASSERT_TRUE(snapshots.ok());
+    snapshots_ = std::move(*snapshots);
+  }
+
+  model::Gtm<float> seeded_model(std::uint64_t seed) const { return {*mask_, seed}; }
+
+  // A seeded model whose logits get a bonus of 3 E_ij (influence unit 0 = E_ij, passed to logit
+  // unit 0 and on with weight 3), so objects first stay and then move at different steps as the
+  // soft edges spread: a rollout that exercises every step, not just step 0.
+  model::Gtm<float> sticky_model(std::uint64_t seed) const {
+    model::Gtm<float> gtm = seeded_model(seed);
+    auto blocks = gtm.blocks();
+    blocks.w1.row(0).setZero();
+    blocks.w1(0, 2 * vocabulary_.size()) = 1.0F;
+    blocks.b1(0) = 0.0F;
+    blocks.w2.row(0).setZero();
+    blocks.w2(0, 0) = 1.0F;
+    blocks.b2(0) = 0.0F;
+    blocks.u1.row(0).setZero();
+    blocks.u1(0, model::kMsgPair) = 1.0F;
+    blocks.u1_bias(0) = 0.0F;
+    blocks.u2(0, 0) = 3.0F;
+    return gtm;
+  }
+
+  void publish_model(std::uint32_t version, const Eigen::VectorXf& params,
+                     std::uint32_t n_nodes = 0) {
+    msg::ModelSnapshot snapshot;
+    snapshot.version(version);
+    snapshot.session(static_cast<std::int32_t>(version) - 1);
+    snapshot.strategy("streak");
+    snapshot.n_nodes(n_nodes != 0 ? n_nodes : static_cast<std::uint32_t>(vocabulary_.size()));
+    snapshot.hidden(model::kHidden);
+    snapshot.parameters(std::vector<float>(params.data(), params.data() + params.size()));
+    ASSERT_TRUE(snapshots_->write(snapshot).ok());
+  }
+
+  void publish_state(std::size_t k, std::vector<std::int16_t> parent = {}) {
+    msg::GraphState state;
+    state.household("household0");
+    state.session(0);
+    state.split(0);
+    state.day(3);
+    state.tick(static_cast<std::uint32_t>(k));
+    state.time_min(times_[k]);
+    state.seq(k + 1);
+    state.parent(parent.empty() ? dds::to_wire(states_[k]) : std::move(parent));
+    ASSERT_TRUE(states_writer_->write(state).ok());
+  }
+
+  void publish_request(std::uint64_t id, std::uint32_t n_steps, std::size_t k,
+                       std::vector<std::int16_t> parent = {}) {
+    msg::PredictionRequest request;
+    request.household("household0");
+    request.request_id(id);
+    request.time_min(times_[k]);
+    request.n_steps(n_steps);
+    request.parent(parent.empty() ? dds::to_wire(states_[k]) : std::move(parent));
+    ASSERT_TRUE(requests_writer_->write(request).ok());
+  }
+
+  bool wait_predictions(std::size_t n) {
+    return wait_until([&] { return predictions_->size() >= n; }, kWait);
+  }
+
+  static void expect_same(const std::vector<msg::ObjectRelocation>& expected,
+                          const std::vector<msg::ObjectRelocation>& actual) {
+    ASSERT_EQ(expected.size(), actual.size());
+    for (std::size_t m = 0; m < expected.size(); ++m) {
+      SCOPED_TRACE(m);
+      EXPECT_EQ(expected[m].node(), actual[m].node());
+      EXPECT_EQ(expected[m].object_id(), actual[m].object_id());
+      EXPECT_EQ(expected[m].from_node(), actual[m].from_node());
+      EXPECT_EQ(expected[m].to_node(), actual[m].to_node());
+      EXPECT_EQ(expected[m].probability(), actual[m].probability());  // same floats, same code
+      EXPECT_EQ(expected[m].step(), actual[m].step());
+      EXPECT_EQ(expected[m].minutes_ahead(), actual[m].minutes_ahead());
+    }
+  }
+
+  testing::TempDir data_;
+  scene::Vocabulary vocabulary_;
+  std::unique_ptr<model::DynamicMask> mask_;
+  std::vector<scene::ParentVector> states_;
+  std::vector<double> times_;
+  std::unique_ptr<dds::ServiceContext> service_ctx_;
+  std::unique_ptr<dds::ServiceContext> probe_ctx_;
+  std::unique_ptr<Collector<msg::RelocationPredictionPubSubType>> predictions_;
+  std::unique_ptr<Collector<msg::RejectPubSubType>> rejects_;
+  std::unique_ptr<dds::Writer<msg::ModelSnapshotPubSubType>> snapshots_;
+  std::unique_ptr<dds::Writer<msg::GraphStatePubSubType>> states_writer_;
+  std::unique_ptr<dds::Writer<msg::PredictionRequestPubSubType>> requests_writer_;
+  std::unique_ptr<services::PredictService> sut_;
+  std::unique_ptr<testing::Background<services::PredictService>> background_;
+};
+
+TEST_F(PredictServiceTest, EveryStateTickGetsOnePredictionEvenBeforeAnyModel) {
+  start(150);
+  const std::size_t n = 20;
+  for (std::size_t k = 0; k < n; ++k) publish_state(k);
+  ASSERT_TRUE(wait_predictions(n));
+  const auto predictions = predictions_->items();
+  ASSERT_EQ(predictions.size(), n);
+  for (std::size_t k = 0; k < n; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(predictions[k].household(), "household0");
+    EXPECT_EQ(predictions[k].request_id(), 0u);
+    EXPECT_EQ(predictions[k].day(), 3);
+    EXPECT_EQ(predictions[k].tick(), k);
+    EXPECT_EQ(predictions[k].time_min(), times_[k]);
+    EXPECT_EQ(predictions[k].model_version(), 0u);
+    EXPECT_TRUE(predictions[k].relocations().empty());
+  }
+  EXPECT_EQ(sut_->counts().n_states, n);
+  EXPECT_EQ(sut_->n_rejected(), 0u);
+}
+
+TEST_F(PredictServiceTest, RelocationsEqualARolloutOfTheModelLibrary) {
+  start(151);
+  model::Gtm<float> reference = sticky_model(3);
+  publish_model(1, reference.params());
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 1; }, kWait));
+  const std::size_t n = 12;
+  for (std::size_t k = 0; k < n; ++k) publish_state(k);
+  ASSERT_TRUE(wait_predictions(n));
+  const auto predictions = predictions_->items();
+  std::set<std::uint32_t> steps;
+  for (std::size_t k = 0; k < n; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(predictions[k].model_version(), 1u);
+    expect_same(reference_rollout(reference, vocabulary_, states_[k], times_[k], 12, 0.0),
+                predictions[k].relocations());
+    for (const auto& move : predictions[k].relocations()) steps.insert(move.step());
+  }
+  EXPECT_GE(steps.size(), 4u);  // the comparison covers moves at several rollout steps
+}
+
+TEST_F(PredictServiceTest, HandBuiltModelPredictsTheOneCertainMove) {
+  // Only the influence unit 0 of the pair (mug, target) fires: relu(10 + 10 - 15) = 5, which
+  // reaches the logit z = 10 relu(x_ij[0]) = 50 through U1's pair columns; every other logit is
+  // 0, so the mug moves to the target with p = 1 / (1 + (n_allowed - 1) e^-50) ~ 1 and every other
+  // node's best move has p = 1 / n_allowed < 0.5 = threshold.
+  services::PredictConfig config;
+  config.threshold = 0.5;
+  start(152, config);
+  const scene::ParentVector& state = states_[0];
+  const std::int32_t n = vocabulary_.size();
+  const std::int32_t mug = vocabulary_.evaluated_nodes().front();
+  std::int32_t target = 0;
+  while (target == mug || target == state[static_cast<std::size_t>(mug)]) ++target;
+  model::Gtm<float> hand(*mask_, Eigen::VectorXf::Zero(model::ParamLayout(n).n_params()));
+  auto blocks = hand.blocks();
+  blocks.w1(0, mug) = 10.0F;
+  blocks.w1(0, n + target) = 10.0F;
+  blocks.b1(0) = -15.0F;
+  blocks.w2(0, 0) = 1.0F;
+  blocks.u1(0, model::kMsgPair + 0) = 1.0F;
+  blocks.u2(0, 0) = 10.0F;
+  publish_model(1, hand.params());
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 1; }, kWait));
+  publish_state(0);
+  ASSERT_TRUE(wait_predictions(1));
+  const auto relocations = predictions_->items().front().relocations();
+  expect_same(reference_rollout(hand, vocabulary_, state, times_[0], 12, 0.5), relocations);
+  ASSERT_EQ(relocations.size(), 1u);
+  EXPECT_EQ(relocations[0].node(), mug);
+  EXPECT_EQ(relocations[0].object_id(), vocabulary_.node(mug).id);
+  EXPECT_EQ(relocations[0].from_node(), state[static_cast<std::size_t>(mug)]);
+  EXPECT_EQ(relocations[0].to_node(), target);
+  EXPECT_NEAR(relocations[0].probability(), 1.0F, 1e-6F);
+  EXPECT_EQ(relocations[0].step(), 0u);
+  EXPECT_EQ(relocations[0].minutes_ahead(), 10.0F);
+}
+
+TEST_F(PredictServiceTest, NewestModelIsUsedAsSoonAsItArrives) {
+  // v1 is published before the service exists: the late joiner gets it from the durable topic.
+  probe_ctx_ = testing::loopback_context(153, "test-probe");
+  ASSERT_TRUE(probe_ctx_);
+  ensure_snapshot_writer();
+  model::Gtm<float> v1 = sticky_model(11);
+  model::Gtm<float> v2 = sticky_model(12);
+  publish_model(1, v1.params());
+  auto probe = std::move(probe_ctx_);  // keep the writer's participant alive
+  start(153);
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 1; }, kWait));
+  for (std::size_t k = 0; k < 3; ++k) publish_state(k);
+  ASSERT_TRUE(wait_predictions(3));
+  publish_model(2, v2.params());
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 2; }, kWait));
+  for (std::size_t k = 3; k < 6; ++k) publish_state(k);
+  ASSERT_TRUE(wait_predictions(6));
+  const auto predictions = predictions_->items();
+  for (std::size_t k = 0; k < 6; ++k) {
+    SCOPED_TRACE(k);
+    model::Gtm<float>& used = k < 3 ? v1 : v2;
+    EXPECT_EQ(predictions[k].model_version(), k < 3 ? 1u : 2u);
+    expect_same(reference_rollout(used, vocabulary_, states_[k], times_[k], 12, 0.0),
+                predictions[k].relocations());
+  }
+  EXPECT_EQ(sut_->counts().n_models, 2u);
+  // The two models disagree on these states, so the versions above are not interchangeable.
+  std::size_t n_differ = 0;
+  for (std::size_t k = 3; k < 6; ++k) {
+    const auto a = reference_rollout(v1, vocabulary_, states_[k], times_[k], 12, 0.0);
+    const auto b = reference_rollout(v2, vocabulary_, states_[k], times_[k], 12, 0.0);
+    n_differ += a.size() != b.size() ||
+                !std::equal(a.begin(), a.end(), b.begin(), [](const auto& x, const auto& y) {
+                  return x.node() == y.node() && x.to_node() == y.to_node() &&
+                         x.step() == y.step();
+                });
+  }
+  EXPECT_GT(n_differ, 0u);
+}
+
+TEST_F(PredictServiceTest, RequestsAreAnsweredWithTheirIdAndSteps) {
+  start(154);
+  model::Gtm<float> reference = sticky_model(5);
+  publish_model(1, reference.params());
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 1; }, kWait));
+  publish_request(7, 3, 4);
+  publish_request(8, 12, 5);
+  publish_request(9, 1, 6);
+  ASSERT_TRUE(wait_predictions(3));
+  const auto predictions = predictions_->items();
+  const std::uint64_t ids[] = {7, 8, 9};
+  const int steps[] = {3, 12, 1};
+  for (std::size_t r = 0; r < 3; ++r) {
+    SCOPED_TRACE(r);
+    EXPECT_EQ(predictions[r].request_id(), ids[r]);
+    EXPECT_EQ(predictions[r].time_min(), times_[4 + r]);
+    EXPECT_EQ(predictions[r].model_version(), 1u);
+    expect_same(reference_rollout(reference, vocabulary_, states_[4 + r], times_[4 + r],
+                                  steps[r], 0.0),
+                predictions[r].relocations());
+    for (const auto& move : predictions[r].relocations()) {
+      EXPECT_LT(move.step(), static_cast<std::uint32_t>(steps[r]));
+    }
+  }
+  EXPECT_EQ(sut_->counts().n_requests, 3u);
+}
+
+TEST_F(PredictServiceTest, BadInputIsRejectedAndCountedAndTheServiceKeepsAnswering) {
+  start(155);
+  model::Gtm<float> good = seeded_model(9);
+  publish_model(1, good.params());
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 1; }, kWait));
+  const auto n = static_cast<std::int16_t>(vocabulary_.size());
+  std::vector<std::int16_t> short_state = dds::to_wire(states_[0]);
+  short_state.pop_back();
+  std::vector<std::int16_t> out_of_range = dds::to_wire(states_[0]);
+  out_of_range[3] = n;
+  std::vector<std::int16_t> parentless = dds::to_wire(states_[0]);
+  parentless[static_cast<std::size_t>(vocabulary_.evaluated_nodes().front())] = -1;
+  publish_state(0, short_state);
+  publish_state(0, out_of_range);
+  publish_state(0, parentless);
+  publish_request(1, 0, 0);
+  publish_request(2, 13, 0);
+  publish_request(0, 5, 0);
+  publish_request(3, 5, 0, short_state);
+  ASSERT_TRUE(wait_until([&] { return sut_->n_rejected() == 7; }, kWait));
+  // Snapshots of the wrong size: each rejected, the previous model stays in use.
+  Eigen::VectorXf too_short = good.params().head(good.params().size() - 1);
+  publish_model(2, too_short);
+  ASSERT_TRUE(wait_until([&] { return sut_->n_rejected() == 8; }, kWait));
+  publish_model(3, good.params(), static_cast<std::uint32_t>(n) + 1);
+  ASSERT_TRUE(wait_until([&] { return sut_->n_rejected() == 9; }, kWait));
+  EXPECT_EQ(sut_->model_version(), 1u);
+
+  publish_state(1);
+  publish_request(4, 2, 2);
+  ASSERT_TRUE(wait_predictions(2));
+  const auto predictions = predictions_->items();
+  ASSERT_EQ(predictions.size(), 2u);
+  EXPECT_EQ(predictions[0].request_id(), 0u);
+  EXPECT_EQ(predictions[0].model_version(), 1u);
+  EXPECT_EQ(predictions[1].request_id(), 4u);
+  expect_same(reference_rollout(good, vocabulary_, states_[1], times_[1], 12, 0.0),
+              predictions[0].relocations());
+
+  ASSERT_TRUE(wait_until([&] { return rejects_->size() == 9; }, kWait));
+  const char* reasons[] = {"entries, expected",   "outside [-1",       "has no parent",
+                           "n_steps 0 outside",   "n_steps 13 outside", "request_id 0",
+                           "entries, expected",   "parameters, expected", "n_nodes"};
+  const auto rejects = rejects_->items();
+  for (std::size_t r = 0; r < 9; ++r) {
+    SCOPED_TRACE(r);
+    EXPECT_EQ(rejects[r].service(), "predict");
+    EXPECT_NE(rejects[r].reason().find(reasons[r]), std::string::npos) << rejects[r].reason();
+    EXPECT_EQ(rejects[r].n_rejected(), r + 1);
+  }
+  EXPECT_EQ(rejects[0].topic(), dds::topics::kGraphStates.name);
+  EXPECT_EQ(rejects[3].topic(), dds::topics::kPredictionRequests.name);
+  EXPECT_EQ(rejects[7].topic(), dds::topics::kModelSnapshots.name);
+}
+
+}  // namespace
+}  // namespace streak
