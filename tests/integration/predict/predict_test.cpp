@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <set>
 
+#include <spdlog/spdlog.h>
+
 #include "dds_test_support.hpp"
 #include "predict_service.hpp"
 #include "streak/dds/wire.hpp"
@@ -264,6 +266,7 @@ TEST_F(PredictServiceTest, HandBuiltModelPredictsTheOneCertainMove) {
   // node's best move has p = 1 / n_allowed < 0.5 = threshold.
   services::PredictConfig config;
   config.threshold = 0.5;
+  spdlog::set_level(spdlog::level::debug);  // exercises the per-relocation log line
   start(152, config);
   const scene::ParentVector& state = states_[0];
   const std::int32_t n = vocabulary_.size();
@@ -292,6 +295,7 @@ TEST_F(PredictServiceTest, HandBuiltModelPredictsTheOneCertainMove) {
   EXPECT_NEAR(relocations[0].probability(), 1.0F, 1e-6F);
   EXPECT_EQ(relocations[0].step(), 0u);
   EXPECT_EQ(relocations[0].minutes_ahead(), 10.0F);
+  spdlog::set_level(spdlog::level::info);
 }
 
 TEST_F(PredictServiceTest, NewestModelIsUsedAsSoonAsItArrives) {
