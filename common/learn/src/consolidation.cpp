@@ -72,7 +72,7 @@ void Consolidation::restore(Eigen::VectorXf fisher, Eigen::VectorXf anchor) {
 double Consolidation::penalty(const Eigen::VectorXf& params) const {
   if (!active()) return 0.0;
   STREAK_CHECK(params.size() == anchor_.size(), "penalty: params must have n_params entries");
-  const Eigen::ArrayXd diff = (params - anchor_).cast<double>().array();
+  const Eigen::ArrayXd diff = params.cast<double>().array() - anchor_.cast<double>().array();
   return 0.5 * config_.lambda * (fisher_.cast<double>().array() * diff.square()).sum();
 }
 

@@ -81,9 +81,9 @@ class TrainingOrder {
 
 struct TrainingOrderInput {
   Strategy strategy = Strategy::kFinetuned;
-  std::span<const SessionSample> new_samples;  // D_k, stream order
-  std::span<const SessionSample> replay;       // streak: M_{k-1} (any order); else unused
-  std::span<const SessionSample> history;      // joint: D_0 .. D_{k-1} (any order); else unused
+  std::span<const SessionSample> new_samples = {};  // D_k, stream order
+  std::span<const SessionSample> replay = {};       // streak: M_{k-1} (any order); else unused
+  std::span<const SessionSample> history = {};      // joint: D_0 .. D_{k-1} (any order); else unused
   std::uint64_t seed = 1;                      // joint only
   JointShuffle joint_shuffle = JointShuffle::kEachEpoch;
 };

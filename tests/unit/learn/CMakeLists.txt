@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: Apache-2.0
+# Unit tests of streak_learn and streak-experiment on a tiny synthetic dataset: EWC penalty and
+# Fisher, buffer quotas (incl. the paper's Table V), curation ranking and rebuild, training
+# orders, strategy determinism and resume, checkpoints, and an end-to-end experiment.
+streak_add_gtest(NAME learn_tests
+  SOURCES
+    buffer_quota_test.cpp
+    consolidation_test.cpp
+    curation_test.cpp
+    experiment_test.cpp
+    strategy_test.cpp
+    training_order_test.cpp
+  DEPS streak_learn streak_experiment
+  LABELS unit)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND STREAK_ARCH)
+  target_compile_options(learn_tests PRIVATE -Wno-maybe-uninitialized)
+endif()

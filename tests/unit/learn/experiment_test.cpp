@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: Apache-2.0
+// streak-experiment end to end on a tiny synthetic dataset (2 households, 2 training days, 1 test
+// day, 1 epoch): `run` writes per-strategy results, checkpoints, the merged results.json and a
+// report.md with Tables I-V; a rerun skips the completed sessions; a rerun with other settings
+// is refused; `evaluate` scores a saved checkpoint.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "learn_fixture.hpp"
+#include "streak/experiment/experiment.hpp"
+
+namespace streak::experiment {
+namespace {
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+nlohmann::json read_doc(const std::filesystem::path& path) {
+  return nlohmann::json::parse(read_text(path));
+}
+
+class ExperimentTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    out_ = learn::testing::fresh_temp_dir("experiment");
+    const Status status = run_experiment(options());
+    ASSERT_TRUE(status.ok()) << status.error().message;
+  }
+  static RunOptions options() {
+    RunOptions o;
+    o.out_dir = out_;
+    o.synthetic = learn::testing::tiny_config();
+    o.n_epochs = 1;
+    o.beta = 4.0;
+    return o;
+  }
+  static std::filesystem::path out_;
+};
+std::filesystem::path ExperimentTest::out_;
+
+TEST_F(ExperimentTest, RunWritesResultsCheckpointsAndEveryTable) {
+  for (const char* strategy : {"finetuned", "joint", "streak"}) {
+    const auto dir = out_ / strategy;
+    EXPECT_TRUE(std::filesystem::exists(dir / "session_1.ckpt")) << strategy;
+    EXPECT_TRUE(std::filesystem::exists(dir / "session_1.json")) << strategy;
+    const auto doc = read_doc(dir / "results.json");
+    ASSERT_EQ(doc.at("sessions").size(), 2u) << strategy;
+    const auto& last = doc.at("sessions")[1];
+    EXPECT_EQ(last.at("evaluations").size(), 2u);
+    EXPECT_EQ(last.at("evaluations")[0].at("lookahead").size(), 12u);
+    EXPECT_GT(last.value("train_seconds", 0.0), 0.0);
+  }
+  const auto merged = read_doc(out_ / "results.json");
+  EXPECT_EQ(merged.at("strategies").size(), 3u);
+  EXPECT_EQ(merged.at("baselines").at("households").size(), 2u);
+  const std::string report = read_text(out_ / "report.md");
+  for (const char* table : {"## Table I", "## Table II", "## Table III", "## Table IV",
+                            "## Table V", "LastSeen+StaticSemantic", "FreMEn state-conditioned",
+                            "5693", "(44.35)"}) {
+    EXPECT_NE(report.find(table), std::string::npos) << table;
+  }
+  const auto streak = read_doc(out_ / "streak" / "results.json");
+  EXPECT_TRUE(streak.at("sessions")[1].contains("memory"));
+  EXPECT_GT(streak.at("sessions")[1].value("n_replay_samples", 0), 0);
+}
+
+TEST_F(ExperimentTest, RerunSkipsCompletedSessions) {
+  const auto before = read_doc(out_ / "streak" / "results.json");
+  RunOptions o = options();
+  o.strategies = {learn::Strategy::kStreak};
+  o.baselines = false;
+  ASSERT_TRUE(run_experiment(o).ok());
+  const auto after = read_doc(out_ / "streak" / "results.json");
+  EXPECT_EQ(before.at("sessions"), after.at("sessions"));  // timings included: nothing reran
+}
+
+TEST_F(ExperimentTest, RerunWithOtherSettingsIsRefused) {
+  RunOptions o = options();
+  o.strategies = {learn::Strategy::kStreak};
+  o.baselines = false;
+  o.lambda = 80.0;
+  const Status sut = run_experiment(o);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kConfig);
+  EXPECT_NE(sut.error().message.find("lambda"), std::string::npos) << sut.error().message;
+}
+
+TEST_F(ExperimentTest, ReportRebuildsFromTheResultsFiles) {
+  std::filesystem::remove(out_ / "report.md");
+  ASSERT_TRUE(write_report({.out_dir = out_, .horizon_min = 20, .plots = false}).ok());
+  EXPECT_NE(read_text(out_ / "report.md").find("horizon 20 min"), std::string::npos);
+}
+
+TEST_F(ExperimentTest, EvaluateScoresASavedCheckpoint) {
+  EvaluateOptions o;
+  o.checkpoint = out_ / "streak" / "session_1";
+  o.data_dir = out_ / "data";
+  std::ostringstream out;
+  const Status sut = evaluate_checkpoint(o, out);
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  EXPECT_NE(out.str().find("household1"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("| mean |"), std::string::npos);
+  o.json = true;
+  std::ostringstream json_out;
+  ASSERT_TRUE(evaluate_checkpoint(o, json_out).ok());
+  EXPECT_EQ(nlohmann::json::parse(json_out.str()).at("evaluations").size(), 2u);
+}
+
+}  // namespace
+}  // namespace streak::experiment

@@ -1,0 +1,24 @@
+# SPDX-License-Identifier: Apache-2.0
+# streak-experiment: the paper's protocol (run), its tables and plots (report) and checkpoint
+# evaluation (evaluate). The commands live in the streak_experiment library so that tests can
+# run them in process; main.cpp is the CLI.
+streak_add_library(NAME experiment
+  SOURCES
+    src/evaluate.cpp
+    src/io.cpp
+    src/plots.cpp
+    src/protocol.cpp
+    src/report.cpp
+    src/report_data.cpp
+    src/settings.cpp
+  DEPS streak_learn streak_eval streak_model streak_scene nlohmann_json::nlohmann_json
+       spdlog::spdlog fmt::fmt)
+streak_add_executable(NAME streak-experiment
+  SOURCES main.cpp
+  DEPS streak_experiment CLI11::CLI11 spdlog::spdlog)
+# GCC 12 + -march=native: false -Wmaybe-uninitialized in avx512fintrin.h (see common/learn).
+foreach(target streak_experiment streak-experiment)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND STREAK_ARCH)
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
+endforeach()

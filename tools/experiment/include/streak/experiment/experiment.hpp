@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: Apache-2.0
+// streak-experiment's three commands as library functions (the executable is a thin CLI shell;
+// tests call these directly):
+//   run_experiment     the protocol of algorithm.md sections 4-5: sessions D_0 -> D_k in
+//                      household order; after each session a checkpoint, the evaluation on the
+//                      test days of every household seen so far, and the results written;
+//                      resumes after the last completed session of each strategy.
+//   write_report       OUT/results.json, OUT/report.md (Tables I-V beside the paper's) and the
+//                      PNG plots, merged from the per-strategy and baseline results files.
+//   evaluate_checkpoint  a saved session checkpoint on any dataset of the same vocabulary.
+//
+// Output layout: OUT/data (synthetic households when no --data), OUT/baselines/results.json,
+// OUT/<strategy>/{settings.json, results.json, session_K.ckpt, session_K.json},
+// OUT/results.json, OUT/report.md, OUT/plots/*.png. Each strategy is self-contained, so
+// strategies may run in separate processes into the same OUT.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <ostream>
+#include <vector>
+
+#include "streak/core/result.hpp"
+#include "streak/learn/buffer_quota.hpp"
+#include "streak/learn/consolidation.hpp"
+#include "streak/learn/training_order.hpp"
+#include "streak/scene/synthetic.hpp"
+
+namespace streak::experiment {
+
+struct RunOptions {
+  std::filesystem::path data_dir;  // empty: the embedded synthetic households, in OUT/data
+  std::filesystem::path out_dir = "experiment-out";
+  std::vector<learn::Strategy> strategies = {learn::Strategy::kFinetuned, learn::Strategy::kJoint,
+                                             learn::Strategy::kStreak};
+  std::int32_t n_epochs = 50;
+  double lambda = 200.0;
+  double beta = 10.0;
+  learn::BufferRule buffer_rule = learn::BufferRule::kPaper;
+  learn::FisherMode fisher_mode = learn::FisherMode::kReplace;
+  double gamma = 0.9;
+  learn::JointShuffle joint_shuffle = learn::JointShuffle::kEachEpoch;
+  double learning_rate = 1e-3;
+  std::int32_t horizon_min = 10;      // tables only: lookahead index horizon / 10 - 1
+  double threshold = 0.0;             // evaluation confidence threshold
+  std::uint64_t seed = 1;
+  bool baselines = true;
+  std::vector<std::int32_t> households;  // dataset household indices in session order; empty = all
+  scene::SyntheticConfig synthetic;      // used when data_dir is empty
+  bool report = true;                    // rebuild OUT/report.md after every session
+};
+
+// kConfig for an out-of-range option.
+Status validate_run_options(const RunOptions& options);
+// Errors: kConfig (options, a settings mismatch with an earlier run into the same OUT), kIo,
+// the dataset loader's and the checkpoint's errors.
+Status run_experiment(const RunOptions& options);
+
+struct ReportOptions {
+  std::filesystem::path out_dir;
+  std::int32_t horizon_min = 0;  // 0: the last run's --horizon-min (OUT/experiment.json), else 10
+  bool plots = true;
+};
+
+// Rebuilds OUT/results.json, OUT/report.md and OUT/plots from what OUT holds. kIo if nothing is
+// there to report.
+Status write_report(const ReportOptions& options);
+
+struct EvaluateOptions {
+  std::filesystem::path checkpoint;  // OUT/<strategy>/session_K (with or without .json/.ckpt)
+  std::filesystem::path data_dir;
+  std::vector<std::int32_t> households;  // dataset indices; empty = all
+  std::int32_t horizon_min = 10;
+  double threshold = 0.0;
+  bool json = false;  // JSON instead of Markdown
+};
+
+// Prints the evaluation tables (or JSON) of the checkpoint on the dataset's test days.
+Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out);
+
+}  // namespace streak::experiment

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: Apache-2.0
+// streak-experiment: `run` the continual-learning protocol, `report` the tables and plots,
+// `evaluate` a saved checkpoint. The work is in the streak_experiment library.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <map>
+#include <spdlog/spdlog.h>
+
+#include "streak/experiment/experiment.hpp"
+
+namespace {
+
+using namespace streak;
+
+// "finetuned,joint,streak" -> strategies.
+std::vector<learn::Strategy> parse_strategies(const std::vector<std::string>& names) {
+  std::vector<learn::Strategy> strategies;
+  for (const std::string& name : names) {
+    auto strategy = learn::parse_strategy(name);
+    if (!strategy) throw CLI::ValidationError("--strategies", strategy.error().message);
+    strategies.push_back(*strategy);
+  }
+  return strategies;
+}
+
+int finish(const Status& status) {
+  if (status.ok()) return 0;
+  spdlog::error("{}", status.error().message);
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  CLI::App app{"streak-experiment: STREAK's continual-learning protocol, report and evaluation"};
+  app.require_subcommand(1);
+
+  experiment::RunOptions run;
+  std::vector<std::string> strategies = {"finetuned", "joint", "streak"};
+  std::string buffer_rule = "paper";
+  std::string fisher = "replace";
+  std::string joint_shuffle = "epoch";
+  auto* run_cmd = app.add_subcommand("run", "train the strategies session by session, evaluate, "
+                                            "checkpoint, report (resumes in the same --out)");
+  run_cmd->add_option("--data", run.data_dir,
+                      "dataset directory (default: the embedded synthetic households, "
+                      "generated into OUT/data)");
+  run_cmd->add_option("--out", run.out_dir, "output directory")->capture_default_str();
+  run_cmd->add_option("--strategies", strategies, "finetuned, joint (complete), streak")
+      ->delimiter(',')
+      ->capture_default_str();
+  run_cmd->add_option("--epochs", run.n_epochs, "epochs per session")->capture_default_str();
+  run_cmd->add_option("--lambda", run.lambda, "consolidation weight")->capture_default_str();
+  run_cmd->add_option("--beta", run.beta, "buffer divisor")->capture_default_str();
+  run_cmd->add_option("--buffer-rule", buffer_rule, "paper (eq. 7) or geometric (Table V fit)")
+      ->check(CLI::IsMember({"paper", "geometric"}))
+      ->capture_default_str();
+  run_cmd->add_option("--fisher", fisher, "replace (paper) or online (F = gamma F_old + F_new)")
+      ->check(CLI::IsMember({"replace", "online"}))
+      ->capture_default_str();
+  run_cmd->add_option("--gamma", run.gamma, "online Fisher decay")->capture_default_str();
+  run_cmd->add_option("--joint-shuffle", joint_shuffle, "joint: reshuffle every epoch or once")
+      ->check(CLI::IsMember({"epoch", "once"}))
+      ->capture_default_str();
+  run_cmd->add_option("--lr", run.learning_rate, "Adam learning rate")->capture_default_str();
+  run_cmd->add_option("--horizon-min", run.horizon_min, "table horizon in minutes (10..120)")
+      ->capture_default_str();
+  run_cmd->add_option("--threshold", run.threshold, "confidence threshold of a predicted move")
+      ->capture_default_str();
+  run_cmd->add_option("--seed", run.seed, "model initialisation and joint shuffle seed")
+      ->capture_default_str();
+  run_cmd->add_flag("--baselines,!--no-baselines", run.baselines,
+                    "evaluate the five baselines too")
+      ->capture_default_str();
+  run_cmd->add_option("--households", run.households,
+                      "dataset household indices in session order (default: all)")
+      ->delimiter(',');
+  run_cmd->add_option("--synthetic-households", run.synthetic.n_households,
+                      "synthetic data (no --data): households")
+      ->capture_default_str();
+  run_cmd->add_option("--synthetic-train-days", run.synthetic.n_train_days,
+                      "synthetic data: training days per household")
+      ->capture_default_str();
+  run_cmd->add_option("--synthetic-test-days", run.synthetic.n_test_days,
+                      "synthetic data: test days per household")
+      ->capture_default_str();
+
+  experiment::ReportOptions report;
+  auto* report_cmd = app.add_subcommand("report", "rebuild OUT/results.json, OUT/report.md and "
+                                                  "the plots from the per-strategy results");
+  report_cmd->add_option("--out", report.out_dir, "output directory of a run")->required();
+  report_cmd->add_option("--horizon-min", report.horizon_min,
+                         "table horizon (default: the run's)");
+  report_cmd->add_flag("--plots,!--no-plots", report.plots, "draw the PNG plots with gnuplot")
+      ->capture_default_str();
+
+  experiment::EvaluateOptions evaluate;
+  auto* evaluate_cmd = app.add_subcommand("evaluate", "evaluate a saved session checkpoint on a "
+                                                      "dataset of the same vocabulary");
+  evaluate_cmd->add_option("--checkpoint", evaluate.checkpoint, "OUT/<strategy>/session_K")
+      ->required();
+  evaluate_cmd->add_option("--data", evaluate.data_dir, "dataset directory")->required();
+  evaluate_cmd->add_option("--households", evaluate.households,
+                           "dataset household indices (default: all)")
+      ->delimiter(',');
+  evaluate_cmd->add_option("--horizon-min", evaluate.horizon_min, "table horizon in minutes")
+      ->capture_default_str();
+  evaluate_cmd->add_option("--threshold", evaluate.threshold, "confidence threshold")
+      ->capture_default_str();
+  evaluate_cmd->add_flag("--json", evaluate.json, "print JSON instead of Markdown");
+
+  CLI11_PARSE(app, argc, argv);
+  if (run_cmd->parsed()) {
+    run.strategies = parse_strategies(strategies);
+    run.buffer_rule = *learn::parse_buffer_rule(buffer_rule);
+    run.fisher_mode = *learn::parse_fisher_mode(fisher);
+    run.joint_shuffle = *learn::parse_joint_shuffle(joint_shuffle);
+    return finish(experiment::run_experiment(run));
+  }
+  if (report_cmd->parsed()) return finish(experiment::write_report(report));
+  return finish(experiment::evaluate_checkpoint(evaluate, std::cout));
+} catch (const std::exception& e) {
+  spdlog::error("{}", e.what());
+  return 1;
+}

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: Apache-2.0
+// Atomic writes, JSON reading, durations (see io.hpp).
+#include "io.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include <fmt/format.h>
+
+namespace streak::experiment {
+
+Status write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::path tmp = path;
+  tmp += fmt::format(".tmp.{}", static_cast<long>(::getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return make_error(ErrorCode::kIo, "{}: cannot open for writing", tmp.string());
+    out << text;
+    out.flush();
+    if (!out) return make_error(ErrorCode::kIo, "{}: write failed", tmp.string());
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) return make_error(ErrorCode::kIo, "{}: rename failed: {}", path.string(), ec.message());
+  return ok_status();
+}
+
+Status write_json(const std::filesystem::path& path, const nlohmann::json& doc) {
+  return write_file_atomically(path, doc.dump(1) + "\n");
+}
+
+Result<nlohmann::json> read_json(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return make_error(ErrorCode::kIo, "{}: cannot open", path.string());
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  nlohmann::json doc = nlohmann::json::parse(buffer.str(), nullptr, /*allow_exceptions=*/false);
+  if (doc.is_discarded()) return make_error(ErrorCode::kParse, "{}: not valid JSON", path.string());
+  return doc;
+}
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const auto total = static_cast<long long>(std::llround(seconds));
+  const long long h = total / 3600;
+  const long long m = (total % 3600) / 60;
+  const long long s = total % 60;
+  if (h > 0) return fmt::format("{}h{:02}m", h, m);
+  if (m > 0) return fmt::format("{}m{:02}s", m, s);
+  return fmt::format("{}s", s);
+}
+
+}  // namespace streak::experiment

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: Apache-2.0
+// File helpers of streak-experiment: atomic writes (a per-process temporary file and a rename,
+// so parallel processes writing the same merged report never interleave) and JSON reading.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "streak/core/result.hpp"
+
+namespace streak::experiment {
+
+// Writes text to path through path + ".tmp.<pid>" and a rename. kIo on failure.
+Status write_file_atomically(const std::filesystem::path& path, const std::string& text);
+// write_file_atomically(path, doc.dump(1) + "\n").
+Status write_json(const std::filesystem::path& path, const nlohmann::json& doc);
+// kIo if the file cannot be read, kParse if it is not JSON.
+Result<nlohmann::json> read_json(const std::filesystem::path& path);
+// "1h02m", "12m05s", "42s".
+std::string format_duration(double seconds);
+
+}  // namespace streak::experiment
