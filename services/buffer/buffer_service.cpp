@@ -130,7 +130,7 @@ Status BufferService::store_item(const Item& item) {
     if (event->kind() == msg::SESSION_BEGIN) {
       return store_->upsert_session(event->session(), event->household());
     }
-    if (event->kind() == msg::SESSION_END) {
+    if (event->kind() == msg::TRAIN_END) {
       if (auto upserted = store_->upsert_session(event->session(), event->household()); !upserted) {
         return upserted;
       }

@@ -129,6 +129,9 @@ Status GraphService::on_event(const msg::SessionEvent& event) {
       day_.reset();
       return publish_sample_event(msg::DAY_END);
     }
+    case msg::TRAIN_END:
+      if (household_.empty()) return ok_status();
+      return publish_sample_event(msg::TRAIN_END);
     case msg::SESSION_END: {
       if (household_.empty()) return ok_status();
       const HouseholdCounts& counts = counts_[household_];

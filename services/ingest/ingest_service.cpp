@@ -42,6 +42,18 @@ Result<std::unique_ptr<IngestService>> IngestService::create(dds::ServiceContext
   auto status = dds::StatusReporter::create(ctx, "ingest");
   if (!status) return status.error();
   self->status_ = std::move(*status);
+  if (config.await_model) {
+    IngestService* owner = self.get();
+    auto snapshots = dds::Reader<msg::ModelSnapshotPubSubType>::create(
+        ctx, dds::topics::kModelSnapshots, [owner](msg::ModelSnapshot&& snapshot) {
+          std::uint32_t seen = owner->newest_model_;
+          while (snapshot.version() > seen &&
+                 !owner->newest_model_.compare_exchange_weak(seen, snapshot.version())) {
+          }
+        });
+    if (!snapshots) return snapshots.error();
+    self->snapshots_ = std::move(*snapshots);
+  }
   if (config.live) {
     IngestService* raw_owner = self.get();
     auto raw = dds::Reader<msg::ObservationPubSubType>::create(
@@ -102,7 +114,17 @@ Status IngestService::run_dataset(const std::atomic<bool>& stop) {
     if (auto begun = begin_session(name, n_train, n_test); !begun) return begun;
     for (const scene::DayLog& log : *logs) {
       if (stop) break;
-      if (log.split == scene::Split::kTest && !config_.include_test) continue;
+      if (log.split == scene::Split::kTest) {
+        if (!config_.include_test) continue;
+        if (!train_ended_) {
+          if (auto ended = end_training(); !ended) return ended;
+          if (config_.await_model) {
+            if (auto ready = wait_for_model(static_cast<std::uint32_t>(session_ + 1), stop); !ready) {
+              return ready;
+            }
+          }
+        }
+      }
       if (auto begun = begin_day(log.split, log.index, log.first_time_min); !begun) return begun;
       for (std::size_t row = 0; row < log.observations.size() && !stop; ++row) {
         pace(log.observations[row].time_min, stop);
@@ -169,6 +191,12 @@ Status IngestService::relay(const msg::Observation& message) {
     nodes_ = std::move(*nodes);
     if (auto begun = begin_session(message.household(), 0, 0); !begun) return begun;
   }
+  if (split == scene::Split::kTest && !train_ended_) {
+    if (validator_) {
+      if (auto ended = end_day(last_row_time_); !ended) return ended;
+    }
+    if (auto ended = end_training(); !ended) return ended;
+  }
   if (!validator_ || split != split_ || message.day() != day_) {
     if (validator_) {
       if (auto ended = end_day(last_row_time_); !ended) return ended;
@@ -191,6 +219,7 @@ Status IngestService::begin_session(const std::string& household, std::uint32_t 
                                     std::uint32_t n_test) {
   household_ = household;
   ++session_;
+  train_ended_ = false;
   n_train_days_ = n_train;
   n_test_days_ = n_test;
   spdlog::info("ingest: session {} = {} ({} train, {} test days)", session_, household, n_train,
@@ -203,7 +232,36 @@ Status IngestService::begin_session(const std::string& household, std::uint32_t 
   return publish_event(event);
 }
 
+Status IngestService::end_training() {
+  train_ended_ = true;
+  msg::SessionEvent event;
+  event.kind(msg::TRAIN_END);
+  event.n_train_days(n_train_days_);
+  event.last_seq(seq_ + 1);
+  return publish_event(event);
+}
+
+Status IngestService::wait_for_model(std::uint32_t version, const std::atomic<bool>& stop) {
+  spdlog::info("ingest: {} training days out; waiting for model version {}", household_, version);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<std::int64_t>(config_.await_timeout_s * 1000));
+  while (newest_model_ < version) {
+    if (stop) return ok_status();
+    if (std::chrono::steady_clock::now() > deadline) {
+      return make_error(ErrorCode::kState, "no model version {} after {} s (is streak-train up?)",
+                        version, config_.await_timeout_s);
+    }
+    status_->heartbeat(msg::STATE_IDLE, fmt::format("waiting for model {}", version));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  spdlog::info("ingest: model version {} is out; streaming {}'s test days", version, household_);
+  return ok_status();
+}
+
 Status IngestService::end_session() {
+  if (!train_ended_) {
+    if (auto ended = end_training(); !ended) return ended;
+  }
   msg::SessionEvent event;
   event.kind(msg::SESSION_END);
   event.n_train_days(n_train_days_);

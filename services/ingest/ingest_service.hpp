@@ -30,6 +30,10 @@ struct IngestConfig {
   int wait_readers = 1;                             // readers of observations to wait for
   double wait_timeout_s = 30.0;
   double live_idle_close_s = 2.0;                   // live: close a day after this much silence
+  // Before a household's test days, wait for the model trained on it (version session + 1), so
+  // the predictions on those days come from a model that has seen the household.
+  bool await_model = false;
+  double await_timeout_s = 3600.0;
 };
 
 class IngestService {
@@ -55,6 +59,9 @@ class IngestService {
   // One household's stream: session events around its days.
   Status begin_session(const std::string& household, std::uint32_t n_train, std::uint32_t n_test);
   Status end_session();
+  // TRAIN_END: the household's training days are out (once per session).
+  Status end_training();
+  Status wait_for_model(std::uint32_t version, const std::atomic<bool>& stop);
   Status begin_day(scene::Split split, std::int32_t day, double first_time_min);
   // Validates and publishes one row; a bad row is rejected (source names its place).
   Status offer(const scene::Observation& row, const std::string& source);
@@ -70,6 +77,9 @@ class IngestService {
   std::unique_ptr<dds::StatusReporter> status_;
   std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> raw_;
   dds::Inbox<msg::Observation> raw_inbox_;
+  std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
+  std::atomic<std::uint32_t> newest_model_{0};
+  bool train_ended_ = false;
 
   // The open session and day.
   std::string household_;

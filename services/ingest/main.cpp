@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   app.add_flag("!--no-test", config.include_test, "stream the training days only");
   app.add_option("--realtime", config.realtime_factor, "0 full speed, F = F x real time")
       ->capture_default_str();
+  app.add_flag("--await-model", config.await_model,
+               "wait for the model trained on a household before streaming its test days");
   app.add_option("--wait-readers", config.wait_readers, "readers to wait for before publishing")
       ->capture_default_str();
   app.add_option("--wait-timeout", config.wait_timeout_s, "seconds to wait for them")

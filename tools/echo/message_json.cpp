@@ -46,6 +46,7 @@ const char* enum_name(msg::SessionEventKind value) {
     case msg::DAY_BEGIN: return "DAY_BEGIN";
     case msg::DAY_END: return "DAY_END";
     case msg::SESSION_END: return "SESSION_END";
+    case msg::TRAIN_END: return "TRAIN_END";
   }
   return nullptr;
 }
