@@ -1,18 +1,19 @@
 // SPDX-License-Identifier: Apache-2.0
-// streak-launch: runs the pipeline's services as separate processes on this host, watches them
-// over DDS like any subscriber would (session progress, rejects), and stops and reaps every
-// process it started, whatever happens. deploy/run.sh calls it.
+// streak-launch: runs the five services as separate processes on this host, watches them over
+// DDS like any subscriber would, prints the predictions the robot would act on, stops and reaps
+// every process it started whatever happens, and ends with the evaluation tables of the models
+// the trainer checkpointed (streak-experiment evaluate) and the memory per session (SQLite).
+// deploy/run.sh calls it.
 #include <cstdlib>
-#include <mutex>
 #include <thread>
 
 #include <spdlog/spdlog.h>
 
 #include "child_process.hpp"
-#include "streak/dds/reader.hpp"
 #include "streak/dds/service_main.hpp"
 #include "streak/scene/dataset.hpp"
 #include "streak/scene/synthetic.hpp"
+#include "watcher.hpp"
 
 namespace {
 
@@ -22,56 +23,88 @@ namespace sdds = streak::dds;
 namespace launch = streak::launch;
 
 struct LaunchOptions {
-  fs::path bin_dir;                  // build tree holding the service executables
-  fs::path out_dir = "out/run";      // logs, databases, checkpoints, generated data
+  fs::path bin_dir;                  // build tree holding the executables
+  fs::path out_dir = "out/run";      // logs, database, checkpoints, generated data
   std::string data_dir;              // empty: generate the embedded synthetic households
   std::vector<std::string> households;
+  std::string strategy = "streak";
+  int epochs = 50;
+  double lambda = 200.0;
+  double beta = 10.0;
+  double realtime = 0.0;
+  int predictions_per_model = 5;
   sdds::CommonOptions common;
 };
 
-// The executable of a service under the build tree.
-fs::path executable(const LaunchOptions& options, const std::string& service) {
-  return options.bin_dir / "services" / service / ("streak-" + service);
+fs::path executable(const LaunchOptions& options, const std::string& dir, const std::string& name) {
+  return options.bin_dir / dir / name / ("streak-" + name);
 }
 
-std::vector<std::string> dds_args(const LaunchOptions& options) {
-  return {"--domain", std::to_string(options.common.dds.domain_id), "--transport",
-          options.common.transport};
+// Runs a command in the foreground with the launcher's stdout (the final tables).
+Status run_foreground(const std::vector<std::string>& argv) {
+  std::string command;
+  for (const auto& arg : argv) command += "'" + arg + "' ";
+  if (std::system(command.c_str()) != 0) {
+    return streak::make_error(streak::ErrorCode::kState, "failed: {}", command);
+  }
+  return streak::ok_status();
 }
 
-// Prints what the pipeline reports over DDS: one line per finished session, each reject.
-class Watcher {
+class Pipeline {
  public:
-  Status open(sdds::ServiceContext& ctx) {
-    auto events = sdds::Reader<streak::msg::SessionEventPubSubType>::create(
-        ctx, sdds::topics::kSampleEvents, [this](streak::msg::SessionEvent&& e) { on_event(e); });
-    if (!events) return events.error();
-    events_ = std::move(*events);
-    auto rejects = sdds::Reader<streak::msg::RejectPubSubType>::create(
-        ctx, sdds::topics::kRejects, [](streak::msg::Reject&& r) {
-          spdlog::warn("reject by {}: {}: {}", r.service(), r.source(), r.reason());
-        });
-    if (!rejects) return rejects.error();
-    rejects_ = std::move(*rejects);
+  explicit Pipeline(const LaunchOptions& options) : options_(options) {}
+  ~Pipeline() { stop_all(); }
+
+  Status start(const std::string& name, std::vector<std::string> args) {
+    std::vector<std::string> argv{executable(options_, "services", name).string()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    for (const std::string& arg :
+         {std::string("--domain"), std::to_string(options_.common.dds.domain_id),
+          std::string("--transport"), options_.common.transport}) {
+      argv.push_back(arg);
+    }
+    const fs::path log = options_.out_dir / "logs" / (name + ".log");
+    auto child = launch::ChildProcess::spawn(name, argv, log);
+    if (!child) return child.error();
+    spdlog::info("started streak-{} (pid {}), log {}", name, child->pid(), log.string());
+    children_.push_back(std::move(*child));
     return streak::ok_status();
   }
-  int n_sessions_done() const { return n_sessions_done_; }
+
+  // An error if a child failed; true once `name` exited 0.
+  streak::Result<bool> exited(const std::string& name) {
+    bool done = false;
+    for (auto& child : children_) {
+      const auto code = child.poll();
+      if (code && *code != 0) {
+        return streak::make_error(streak::ErrorCode::kState,
+                                  "streak-{} failed with exit code {} (see its log)", child.name(),
+                                  *code);
+      }
+      if (child.name() == name) done = code.has_value();
+    }
+    return done;
+  }
+
+  void stop_all() {
+    for (auto& child : children_) {
+      const int code = child.stop();
+      spdlog::info("streak-{} stopped (exit code {})", child.name(), code);
+    }
+    children_.clear();
+  }
 
  private:
-  void on_event(const streak::msg::SessionEvent& event) {
-    if (event.kind() == streak::msg::SESSION_END) {
-      spdlog::info("session {} ({}) streamed: {} train days, {} train samples", event.session(),
-                   event.household(), event.n_train_days(), event.n_items());
-      ++n_sessions_done_;
-    }
-  }
-  std::unique_ptr<sdds::Reader<streak::msg::SessionEventPubSubType>> events_;
-  std::unique_ptr<sdds::Reader<streak::msg::RejectPubSubType>> rejects_;
-  std::atomic<int> n_sessions_done_{0};
+  const LaunchOptions& options_;
+  std::vector<launch::ChildProcess> children_;
 };
 
 Status launch_pipeline(LaunchOptions& options) {
   if (auto applied = sdds::apply_common_options(options.common); !applied) return applied;
+  fs::remove_all(options.out_dir / "checkpoints");
+  fs::remove(options.out_dir / "buffer.db");
+  fs::remove(options.out_dir / "buffer.db-wal");
+  fs::remove(options.out_dir / "buffer.db-shm");
   fs::create_directories(options.out_dir / "logs");
   if (options.data_dir.empty()) {
     const fs::path generated = options.out_dir / "data";
@@ -85,80 +118,103 @@ Status launch_pipeline(LaunchOptions& options) {
   if (!source) return source.error();
   std::vector<std::string> households = options.households;
   if (households.empty()) households = source->household_names();
+  const auto n_sessions = static_cast<std::uint32_t>(households.size());
 
   auto ctx = sdds::ServiceContext::create(options.common.dds);
   if (!ctx) return ctx.error();
-  Watcher watcher;
+  launch::Watcher watcher(source->vocabulary(), options.predictions_per_model);
   if (auto opened = watcher.open(**ctx); !opened) return opened;
 
-  std::vector<launch::ChildProcess> children;
-  auto start = [&](const std::string& service, std::vector<std::string> args) -> Status {
-    std::vector<std::string> argv{executable(options, service).string()};
-    argv.insert(argv.end(), args.begin(), args.end());
-    const auto common = dds_args(options);
-    argv.insert(argv.end(), common.begin(), common.end());
-    auto child = launch::ChildProcess::spawn(service, argv,
-                                             options.out_dir / "logs" / (service + ".log"));
-    if (!child) return child.error();
-    spdlog::info("started streak-{} (pid {}), log {}", service, child->pid(),
-                 (options.out_dir / "logs" / (service + ".log")).string());
-    children.push_back(std::move(*child));
-    return streak::ok_status();
+  const auto started = std::chrono::steady_clock::now();
+  const std::string db = (options.out_dir / "buffer.db").string();
+  const std::string checkpoints = (options.out_dir / "checkpoints").string();
+  Pipeline pipeline(options);
+  std::vector<std::pair<std::string, std::vector<std::string>>> services = {
+      {"buffer", {"--data", options.data_dir, "--db", db, "--strategy", options.strategy,
+                  "--beta", std::to_string(options.beta)}},
+      {"train", {"--data", options.data_dir, "--checkpoints", checkpoints, "--strategy",
+                 options.strategy, "--epochs", std::to_string(options.epochs), "--lambda",
+                 std::to_string(options.lambda)}},
+      {"predict", {"--data", options.data_dir}},
+      {"graph", {"--data", options.data_dir, "--exit-after-sessions", std::to_string(n_sessions)}},
   };
-  std::string household_list;
-  for (const auto& h : households) household_list += (household_list.empty() ? "" : ",") + h;
-  const auto n_sessions = std::to_string(households.size());
-  if (auto s = start("graph", {"--data", options.data_dir, "--exit-after-sessions", n_sessions});
-      !s) {
-    return s;
-  }
-  std::vector<std::string> ingest_args{"--data", options.data_dir};
+  std::vector<std::string> ingest{"--data", options.data_dir, "--await-model", "--realtime",
+                                  std::to_string(options.realtime)};
   for (const auto& h : households) {
-    ingest_args.push_back("--households");
-    ingest_args.push_back(h);
+    ingest.push_back("--households");
+    ingest.push_back(h);
   }
-  if (auto s = start("ingest", ingest_args); !s) return s;
+  services.emplace_back("ingest", ingest);
+  for (auto& [name, args] : services) {
+    if (auto s = pipeline.start(name, args); !s) return s;
+  }
 
+  // Done when the stream is through and the model of the last session is out.
   const auto& stop = sdds::stop_requested();
-  Status result = streak::ok_status();
   while (!stop) {
-    bool all_done = true;
-    for (auto& child : children) {
-      const auto code = child.poll();
-      if (code && *code != 0) {
-        result = streak::make_error(streak::ErrorCode::kState, "streak-{} failed with exit code {}"
-                                    " (see its log)", child.name(), *code);
-      }
-      all_done = all_done && code.has_value();
-    }
-    if (all_done || !result) break;
+    auto ingest_done = pipeline.exited("ingest");
+    if (!ingest_done) return ingest_done.error();
+    if (*ingest_done && watcher.newest_model() >= n_sessions) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  for (auto& child : children) {
-    const int code = child.stop();
-    spdlog::info("streak-{} ended with exit code {}", child.name(), code);
+  // Let the last predictions arrive, then stop everything.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  pipeline.stop_all();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (stop) return streak::make_error(streak::ErrorCode::kState, "interrupted");
+  spdlog::info("pipeline done in {:.1f} s: {} sessions, model version {}, {} predictions, {} rejects",
+               seconds, watcher.n_sessions_streamed(), watcher.newest_model(),
+               watcher.n_predictions(), watcher.n_rejects());
+
+  std::printf("\n## Memory buffer per session (SQLite %s)\n\n", db.c_str());
+  std::fflush(stdout);
+  if (auto shown = run_foreground({executable(options, "services", "buffer").string(), "--inspect",
+                                   "--db", db});
+      !shown) {
+    return shown;
   }
-  spdlog::info("{} of {} sessions streamed through the pipeline", watcher.n_sessions_done(),
-               households.size());
-  return result;
+  // The evaluation tables after every session, on the test days of the households seen so far.
+  for (std::uint32_t k = 0; k < n_sessions; ++k) {
+    std::printf("\n## After learning session %u\n\n", k);
+    std::fflush(stdout);
+    std::vector<std::string> argv{
+        (options.bin_dir / "tools" / "experiment" / "streak-experiment").string(), "evaluate",
+        "--checkpoint", (options.out_dir / "checkpoints" / fmt::format("session_{}", k)).string(),
+        "--data", options.data_dir};
+    for (std::uint32_t j = 0; j <= k; ++j) {
+      argv.push_back("--households");
+      argv.push_back(std::to_string(j));
+    }
+    if (auto shown = run_foreground(argv); !shown) return shown;
+  }
+  return streak::ok_status();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Runs the STREAK services as separate processes and watches them over DDS.",
-               "streak-launch"};
+  CLI::App app{"Runs the five STREAK services as separate processes, watches them over DDS and "
+               "prints the evaluation tables.", "streak-launch"};
   LaunchOptions options;
   options.common.transport = "shm";
   sdds::add_common_options(app, options.common, "launch");
-  app.add_option("--bin", options.bin_dir, "build directory with the service executables")
-      ->required();
-  app.add_option("--out", options.out_dir, "logs, databases, checkpoints")->capture_default_str();
+  app.add_option("--bin", options.bin_dir, "build directory with the executables")->required();
+  app.add_option("--out", options.out_dir, "logs, database, checkpoints")->capture_default_str();
   app.add_option("--data", options.data_dir,
                  "dataset directory (default: generate the embedded synthetic households)");
   app.add_option("--households", options.households, "households in session order")
       ->delimiter(',');
-  const int code = sdds::run_main(app, argc, argv, [&] { return launch_pipeline(options); });
+  app.add_option("--strategy", options.strategy, "streak, finetuned or joint")
+      ->capture_default_str();
+  app.add_option("--epochs", options.epochs, "epochs per session")->capture_default_str();
+  app.add_option("--lambda", options.lambda, "consolidation weight")->capture_default_str();
+  app.add_option("--beta", options.beta, "buffer beta")->capture_default_str();
+  app.add_option("--realtime", options.realtime, "ingest pace: 0 full speed, F x real time")
+      ->capture_default_str();
+  app.add_option("--show-predictions", options.predictions_per_model,
+                 "predictions printed per model version")->capture_default_str();
+  const int code = streak::dds::run_main(app, argc, argv, [&] { return launch_pipeline(options); });
   // Segments of killed processes stay in /dev/shm; only zombie segments are removed.
   if (std::system("fastdds shm clean > /dev/null 2>&1") != 0) spdlog::debug("shm clean failed");
   return code;

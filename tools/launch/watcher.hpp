@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: Apache-2.0
+// Watcher: what the launcher shows while the pipeline runs, read over DDS like any subscriber:
+// finished session streams, training progress, new model versions, rejects, and a few of the
+// relocation predictions the robot would act on after each new model.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+
+#include "streak/dds/reader.hpp"
+#include "streak/scene/vocabulary.hpp"
+
+namespace streak::launch {
+
+class Watcher {
+ public:
+  // vocabulary names the objects in printed predictions; it must outlive the watcher.
+  Watcher(const scene::Vocabulary& vocabulary, int predictions_per_model)
+      : vocabulary_(vocabulary), predictions_per_model_(predictions_per_model) {}
+  Status open(dds::ServiceContext& ctx);
+
+  int n_sessions_streamed() const { return n_sessions_streamed_; }
+  std::uint32_t newest_model() const { return newest_model_; }
+  std::uint64_t n_predictions() const { return n_predictions_; }
+  std::uint64_t n_rejects() const { return n_rejects_; }
+
+ private:
+  void on_sample_event(const msg::SessionEvent& event);
+  void on_progress(const msg::TrainingProgress& progress);
+  void on_snapshot(const msg::ModelSnapshot& snapshot);
+  void on_prediction(const msg::RelocationPrediction& prediction);
+  std::string node_name(std::int32_t index) const;
+
+  const scene::Vocabulary& vocabulary_;
+  const int predictions_per_model_;
+  std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;
+  std::unique_ptr<dds::Reader<msg::TrainingProgressPubSubType>> progress_;
+  std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
+  std::unique_ptr<dds::Reader<msg::RelocationPredictionPubSubType>> predictions_;
+  std::unique_ptr<dds::Reader<msg::RejectPubSubType>> rejects_;
+  std::atomic<int> n_sessions_streamed_{0};
+  std::atomic<std::uint32_t> newest_model_{0};
+  std::atomic<std::uint64_t> n_predictions_{0};
+  std::atomic<std::uint64_t> n_rejects_{0};
+  std::mutex print_mutex_;
+  std::uint32_t printed_for_model_ = 0;
+  int n_printed_ = 0;
+};
+
+}  // namespace streak::launch
