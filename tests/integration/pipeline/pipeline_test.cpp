@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: Apache-2.0
+// The five services in one test process, each on its own participant, over loopback on a private
+// domain, on a small synthetic stream of three sessions: no sample lost or duplicated, the memory
+// per session equals the quotas, one model version per session, a prediction for every state tick,
+// and the final weights equal, bit for bit, those of the offline learning core (StrategyRunner on
+// the same data, seed and settings). Bad samples on the wire are rejected and counted.
+#include "buffer_service.hpp"
+#include "dds_test_support.hpp"
+#include "graph_service.hpp"
+#include "ingest_service.hpp"
+#include "predict_service.hpp"
+#include "streak/dds/wire.hpp"
+#include "streak/learn/model_mask.hpp"
+#include "streak/scene/dataset.hpp"
+#include "streak/scene/synthetic.hpp"
+#include "train_service.hpp"
+
+namespace streak {
+namespace {
+
+using testing::Collector;
+using testing::wait_until;
+
+constexpr int kDomain = 121;
+
+learn::StrategyConfig small_config() {
+  learn::StrategyConfig config;
+  config.strategy = learn::Strategy::kStreak;
+  config.n_epochs = 2;
+  config.seed = 3;
+  return config;
+}
+
+class PipelineTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scene::SyntheticConfig config;
+    config.n_households = 3;
+    config.n_train_days = 2;
+    config.n_test_days = 1;
+    ASSERT_TRUE(scene::write_synthetic_dataset(dir_.path() / "data", config).ok());
+    auto dataset = scene::load_dataset(dir_.path() / "data");
+    ASSERT_TRUE(dataset.ok()) << dataset.error().message;
+    dataset_ = std::move(*dataset);
+  }
+
+  std::string data() const { return (dir_.path() / "data").string(); }
+
+  testing::TempDir dir_;
+  scene::Dataset dataset_;
+};
+
+TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
+  auto probe = testing::loopback_context(kDomain, "probe");
+  ASSERT_TRUE(probe);
+  Collector<msg::ModelSnapshotPubSubType> snapshots(*probe, dds::topics::kModelSnapshots);
+  Collector<msg::GraphStatePubSubType> states(*probe, dds::topics::kGraphStates);
+  Collector<msg::RelocationPredictionPubSubType> predictions(*probe, dds::topics::kPredictions);
+  Collector<msg::RejectPubSubType> rejects(*probe, dds::topics::kRejects);
+
+  std::vector<std::unique_ptr<dds::ServiceContext>> contexts;
+  auto context = [&](const char* name) -> dds::ServiceContext& {
+    contexts.push_back(testing::loopback_context(kDomain, name));
+    return *contexts.back();
+  };
+  services::BufferServiceConfig buffer_config;
+  buffer_config.data_dir = data();
+  buffer_config.db_path = (dir_.path() / "buffer.db").string();
+  auto buffer = services::BufferService::create(context("buffer"), buffer_config);
+  ASSERT_TRUE(buffer.ok()) << buffer.error().message;
+  services::TrainServiceConfig train_config;
+  train_config.data_dir = data();
+  train_config.checkpoint_dir = dir_.path() / "checkpoints";
+  train_config.strategy = small_config();
+  auto train = services::TrainService::create(context("train"), train_config);
+  ASSERT_TRUE(train.ok()) << train.error().message;
+  services::PredictConfig predict_config;
+  predict_config.data_dir = data();
+  auto predict = services::PredictService::create(context("predict"), predict_config);
+  ASSERT_TRUE(predict.ok()) << predict.error().message;
+  services::GraphConfig graph_config;
+  graph_config.data_dir = data();
+  auto graph = services::GraphService::create(context("graph"), graph_config);
+  ASSERT_TRUE(graph.ok()) << graph.error().message;
+  services::IngestConfig ingest_config;
+  ingest_config.data_dir = data();
+  ingest_config.await_model = true;
+  auto sut = services::IngestService::create(context("ingest"), ingest_config);
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+
+  testing::Background buffer_thread(**buffer);
+  testing::Background train_thread(**train);
+  testing::Background predict_thread(**predict);
+  testing::Background graph_thread(**graph);
+  ASSERT_TRUE(wait_until([&] { return states.matched() > 0 && predictions.matched() > 0; }));
+  const std::atomic<bool> never{false};
+  ASSERT_TRUE((*sut)->run(never).ok());
+  ASSERT_TRUE(wait_until([&] { return snapshots.size() >= 3; }, std::chrono::seconds(300)));
+  ASSERT_TRUE(wait_until([&] {
+    std::uint64_t n_states = states.size();
+    return n_states > 0 && predictions.size() >= n_states;
+  }));
+  // The buffer curates M_2 after the last model; wait for it.
+  ASSERT_TRUE(wait_until([&] {
+    auto log = (*buffer)->store().memory_log();
+    return log.ok() && !log->empty() && log->back().after_session == 2;
+  }));
+  buffer_thread.stop();
+  train_thread.stop();
+  predict_thread.stop();
+  graph_thread.stop();
+  EXPECT_TRUE(buffer_thread.ok() && train_thread.ok() && predict_thread.ok() && graph_thread.ok());
+  EXPECT_EQ(rejects.size(), 0u);
+
+  // No sample lost or duplicated: the store holds exactly the library's samples.
+  std::vector<std::int64_t> session_sizes;
+  for (std::size_t k = 0; k < dataset_.households.size(); ++k) {
+    const auto& household = dataset_.households[k];
+    std::int64_t n_train = 0;
+    for (const auto& day : household.train) n_train += static_cast<std::int64_t>(day.samples.size());
+    session_sizes.push_back(n_train);
+    auto stored = (*buffer)->store().load_samples(static_cast<std::int32_t>(k), scene::Split::kTrain);
+    ASSERT_TRUE(stored.ok());
+    ASSERT_EQ(static_cast<std::int64_t>(stored->size()), n_train);
+    for (const auto& sample : *stored) {
+      const auto& expected = household.train[static_cast<std::size_t>(sample.key.day)]
+                                 .samples[static_cast<std::size_t>(sample.key.index)];
+      EXPECT_EQ(sample.sample.before, expected.before);
+      EXPECT_EQ(sample.sample.after, expected.after);
+      EXPECT_EQ(sample.sample.time_min, expected.time_min);
+    }
+  }
+
+  // Memory rows per session equal the quotas after every session.
+  auto log = (*buffer)->store().memory_log();
+  ASSERT_TRUE(log.ok());
+  ASSERT_EQ(log->size(), 6u);  // after 0: {0}; after 1: {0, 1}; after 2: {0, 1, 2}
+  for (const auto& row : *log) {
+    EXPECT_EQ(row.n_kept, learn::buffer_quota(buffer_config.buffer,
+                                              session_sizes[static_cast<std::size_t>(row.session)],
+                                              row.after_session - row.session + 1))
+        << "after session " << row.after_session << ", session " << row.session;
+  }
+
+  // One model version per session.
+  const auto models = snapshots.items();
+  ASSERT_EQ(models.size(), 3u);
+  for (std::uint32_t v = 0; v < 3; ++v) EXPECT_EQ(models[v].version(), v + 1);
+
+  // A prediction for every state tick.
+  std::size_t n_tick_predictions = 0;
+  for (const auto& prediction : predictions.items()) n_tick_predictions += prediction.request_id() == 0;
+  EXPECT_EQ(n_tick_predictions, states.size());
+
+  // The offline learning core on the same data, seed and settings.
+  learn::InMemoryStore memory;
+  learn::StrategyRunner offline(learn::model_mask(dataset_.vocabulary), small_config(), memory);
+  std::vector<std::vector<learn::SessionSample>> sessions;
+  for (std::size_t k = 0; k < dataset_.households.size(); ++k) {
+    sessions.push_back(learn::session_samples(dataset_.households[k], static_cast<std::int32_t>(k)));
+    ASSERT_TRUE(offline.run_session(sessions).ok());
+  }
+  const Eigen::VectorXf& expected = offline.model().params();
+  const auto& pipeline = models.back().parameters();
+  ASSERT_EQ(static_cast<Eigen::Index>(pipeline.size()), expected.size());
+  for (Eigen::Index i = 0; i < expected.size(); ++i) {
+    ASSERT_EQ(pipeline[static_cast<std::size_t>(i)], expected[i]) << "parameter " << i;
+  }
+  auto offline_memory = learn::load_all(memory);
+  auto pipeline_memory = learn::load_all((*buffer)->store());
+  ASSERT_TRUE(offline_memory.ok() && pipeline_memory.ok());
+  ASSERT_EQ(offline_memory->size(), pipeline_memory->size());
+  for (std::size_t i = 0; i < offline_memory->size(); ++i) {
+    EXPECT_EQ((*offline_memory)[i].key, (*pipeline_memory)[i].key);
+    EXPECT_EQ((*offline_memory)[i].rank, (*pipeline_memory)[i].rank);
+  }
+}
+
+TEST_F(PipelineTest, BadSamplesOnTheWireAreRejectedAndTheBufferKeepsRunning) {
+  auto probe = testing::loopback_context(kDomain + 1, "probe");
+  auto buffer_ctx = testing::loopback_context(kDomain + 1, "buffer");
+  ASSERT_TRUE(probe && buffer_ctx);
+  Collector<msg::RejectPubSubType> rejects(*probe, dds::topics::kRejects);
+  auto writer = dds::Writer<msg::TrainingSamplePubSubType>::create(*probe, dds::topics::kSamples);
+  ASSERT_TRUE(writer.ok());
+  services::BufferServiceConfig config;
+  config.data_dir = data();
+  config.db_path = (dir_.path() / "bad.db").string();
+  auto sut = services::BufferService::create(*buffer_ctx, config);
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  testing::Background thread(**sut);
+  ASSERT_TRUE((*writer)->wait_for_readers(1, std::chrono::seconds(30)));
+
+  const auto& sample = dataset_.households[0].train[0].samples[0];
+  const auto n = static_cast<std::int16_t>(dataset_.vocabulary.size());
+  auto message_of = [&](std::uint32_t index) {
+    msg::TrainingSample message;
+    message.household("household0");
+    message.session(0);
+    message.day(0);
+    message.index_in_day(index);
+    message.time_min(sample.time_min);
+    message.before(dds::to_wire(sample.before));
+    message.after(dds::to_wire(sample.after));
+    return message;
+  };
+  msg::TrainingSample out_of_range = message_of(0);
+  out_of_range.after()[3] = n;  // node index N does not exist
+  msg::TrainingSample too_short = message_of(1);
+  too_short.before().pop_back();
+  ASSERT_TRUE((*writer)->write(out_of_range).ok());
+  ASSERT_TRUE((*writer)->write(too_short).ok());
+  ASSERT_TRUE((*writer)->write(message_of(2)).ok());
+
+  ASSERT_TRUE(wait_until([&] { return rejects.size() == 2; }));
+  const auto reported = rejects.items();
+  EXPECT_NE(reported[0].reason().find("outside"), std::string::npos) << reported[0].reason();
+  EXPECT_NE(reported[1].reason().find("entries"), std::string::npos) << reported[1].reason();
+  ASSERT_TRUE(wait_until([&] {
+    auto count = (*sut)->store().count_samples(0, scene::Split::kTrain);
+    return count.ok() && *count == 1;
+  }));
+  EXPECT_EQ((*sut)->n_rejected(), 2u);
+  thread.stop();
+  EXPECT_TRUE(thread.ok());
+}
+
+}  // namespace
+}  // namespace streak
