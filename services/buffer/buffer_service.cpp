@@ -64,7 +64,15 @@ Status BufferService::run(const std::atomic<bool>& stop) {
   spdlog::info("buffer: {} ({} strategy, {} rule, beta {})", config_.db_path,
                learn::strategy_name(config_.strategy), learn::buffer_rule_name(config_.buffer.rule),
                config_.buffer.beta);
-  // A restart continues from the database: sessions already complete move on at once.
+  // A restart continues from the database. A training set published before the restart may not
+  // have reached the trainer (the writer's history died with the old process): send it again;
+  // the trainer ignores a set it already trained on.
+  auto sessions = store_->sessions();
+  if (!sessions) return sessions.error();
+  for (const store::SessionRecord& session : *sessions) {
+    if (session.state != store::SessionState::kSetPublished) continue;
+    if (auto published = publish_training_set(session); !published) return published;
+  }
   if (auto advanced = advance(); !advanced) return advanced;
   std::vector<Item> batch;
   while (!stop) {

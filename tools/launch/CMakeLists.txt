@@ -1,3 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-streak_add_executable(NAME streak-launch SOURCES main.cpp child_process.cpp watcher.cpp
-  DEPS streak_dds streak_scene)
+# ChildProcess is also what the restart tests use to start and SIGKILL services.
+streak_add_library(NAME child_process SOURCES child_process.cpp DEPS streak_core)
+target_include_directories(streak_child_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+streak_add_executable(NAME streak-launch SOURCES main.cpp watcher.cpp
+  DEPS streak_dds streak_scene streak_child_process)

@@ -51,6 +51,17 @@ ChildProcess::ChildProcess(ChildProcess&& other) noexcept
   other.pid_ = -1;
 }
 
+ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
+  if (this != &other) {
+    if (pid_ > 0 && !exit_code_) stop();
+    name_ = std::move(other.name_);
+    pid_ = other.pid_;
+    exit_code_ = other.exit_code_;
+    other.pid_ = -1;
+  }
+  return *this;
+}
+
 ChildProcess::~ChildProcess() {
   if (pid_ > 0 && !exit_code_) stop();
 }
@@ -75,6 +86,15 @@ int ChildProcess::stop(std::chrono::milliseconds grace) {
     waitpid(pid_, &status, 0);
     exit_code_ = exit_code_of(status);
   }
+  return *exit_code_;
+}
+
+int ChildProcess::kill_now() {
+  if (poll()) return *exit_code_;
+  kill(pid_, SIGKILL);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  exit_code_ = exit_code_of(status);
   return *exit_code_;
 }
 

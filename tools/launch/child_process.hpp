@@ -20,7 +20,7 @@ class ChildProcess {
   static Result<ChildProcess> spawn(const std::string& name, const std::vector<std::string>& argv,
                                     const std::filesystem::path& log_file);
   ChildProcess(ChildProcess&& other) noexcept;
-  ChildProcess& operator=(ChildProcess&&) = delete;
+  ChildProcess& operator=(ChildProcess&& other) noexcept;  // stops a child still running first
   ChildProcess(const ChildProcess&) = delete;
   ~ChildProcess();  // stops and reaps a child still running
 
@@ -28,6 +28,8 @@ class ChildProcess {
   std::optional<int> poll();
   // SIGTERM, wait up to grace, then SIGKILL; returns the exit code.
   int stop(std::chrono::milliseconds grace = std::chrono::seconds(5));
+  // SIGKILL at once (a crash, as the restart tests make one); returns the exit code.
+  int kill_now();
   const std::string& name() const { return name_; }
   pid_t pid() const { return pid_; }
 

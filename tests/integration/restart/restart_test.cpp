@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: Apache-2.0
+// Crash and restart: the services run as separate processes over loopback on a private domain.
+// The buffer service is SIGKILLed in the middle of a session's stream and restarted on its
+// database; the trainer is SIGKILLed during training and restarted on its checkpoints. The final
+// memory and weights must equal those of an uninterrupted run (the offline learning core, which
+// the in-process pipeline test shows the uninterrupted pipeline equals bit for bit).
+#include <thread>
+
+#include "child_process.hpp"
+#include "dds_test_support.hpp"
+#include "streak/learn/model_mask.hpp"
+#include "streak/learn/strategy.hpp"
+#include "streak/learn/strategy_checkpoint.hpp"
+#include "streak/scene/dataset.hpp"
+#include "streak/scene/synthetic.hpp"
+#include "streak/store/buffer_store.hpp"
+
+namespace streak {
+namespace {
+
+using testing::Collector;
+using testing::wait_until;
+
+constexpr int kDomain = 124;
+constexpr int kEpochs = 30;
+constexpr std::uint64_t kSeed = 5;
+
+class RestartTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scene::SyntheticConfig config;
+    config.n_households = 3;
+    config.n_train_days = 2;
+    config.n_test_days = 1;
+    ASSERT_TRUE(scene::write_synthetic_dataset(data_dir(), config).ok());
+    auto dataset = scene::load_dataset(data_dir());
+    ASSERT_TRUE(dataset.ok()) << dataset.error().message;
+    dataset_ = std::move(*dataset);
+  }
+
+  std::filesystem::path data_dir() const { return dir_.path() / "data"; }
+  std::string db() const { return (dir_.path() / "buffer.db").string(); }
+  std::string checkpoints() const { return (dir_.path() / "checkpoints").string(); }
+
+  launch::ChildProcess start(const std::string& name, const char* exe,
+                             std::vector<std::string> args) {
+    std::vector<std::string> argv{exe};
+    argv.insert(argv.end(), args.begin(), args.end());
+    for (const char* arg : {"--domain", "124", "--transport", "loopback"}) argv.emplace_back(arg);
+    auto child = launch::ChildProcess::spawn(
+        name, argv, dir_.path() / (name + "-" + std::to_string(++n_started_) + ".log"));
+    EXPECT_TRUE(child.ok());
+    return std::move(*child);
+  }
+  launch::ChildProcess start_buffer() {
+    return start("buffer", STREAK_BUFFER_EXE, {"--data", data_dir().string(), "--db", db()});
+  }
+  launch::ChildProcess start_train() {
+    return start("train", STREAK_TRAIN_EXE,
+                 {"--data", data_dir().string(), "--checkpoints", checkpoints(), "--epochs",
+                  std::to_string(kEpochs), "--seed", std::to_string(kSeed)});
+  }
+
+  testing::TempDir dir_;
+  scene::Dataset dataset_;
+  int n_started_ = 0;
+};
+
+TEST_F(RestartTest, KilledBufferAndTrainerResumeToTheUninterruptedResult) {
+  auto probe = testing::loopback_context(kDomain, "probe");
+  ASSERT_TRUE(probe);
+  Collector<msg::TrainingSamplePubSubType> samples(*probe, dds::topics::kSamples);
+  Collector<msg::ModelSnapshotPubSubType> snapshots(*probe, dds::topics::kModelSnapshots);
+  Collector<msg::TrainingProgressPubSubType> progress(*probe, dds::topics::kTrainingProgress);
+
+  auto buffer = start_buffer();
+  auto train = start_train();
+  auto graph = start("graph", STREAK_GRAPH_EXE, {"--data", data_dir().string()});
+  // About two seconds per household's training days, so the buffer dies mid-session.
+  auto ingest = start("ingest", STREAK_INGEST_EXE,
+                      {"--data", data_dir().string(), "--realtime", "60000", "--await-model",
+                       "--wait-readers", "1"});
+
+  // SIGKILL the buffer once session 0's stream is under way, and restart it on its database.
+  ASSERT_TRUE(wait_until([&] { return samples.size() >= 40; }));
+  buffer.kill_now();
+  const std::size_t seen_at_kill = samples.size();
+  buffer = start_buffer();
+
+  // SIGKILL the trainer during session 1's training, and restart it on its checkpoints.
+  auto in_session_1 = [&] {
+    for (const auto& p : progress.items()) {
+      if (p.session() == 1 && p.epoch() >= 3) return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(wait_until(in_session_1, std::chrono::seconds(120)));
+  train.kill_now();
+  train = start_train();
+
+  ASSERT_TRUE(wait_until([&] {
+    for (const auto& s : snapshots.items()) {
+      if (s.version() == 3) return true;
+    }
+    return false;
+  }, std::chrono::seconds(180)));
+  auto curated = [&] {
+    auto store = store::BufferStore::open(db(), dataset_.vocabulary.size());
+    if (!store) return false;
+    auto log = (*store)->memory_log();
+    return log.ok() && !log->empty() && log->back().after_session == 2;
+  };
+  ASSERT_TRUE(wait_until(curated, std::chrono::seconds(60)));
+  EXPECT_LT(seen_at_kill, samples.size()) << "the buffer was not killed mid-stream";
+  EXPECT_EQ(ingest.stop(), 0);
+  EXPECT_EQ(graph.stop(), 0);
+  EXPECT_EQ(train.stop(), 0);
+  EXPECT_EQ(buffer.stop(), 0);
+
+  // The uninterrupted result.
+  learn::StrategyConfig config;
+  config.n_epochs = kEpochs;
+  config.seed = kSeed;
+  learn::InMemoryStore memory;
+  learn::StrategyRunner offline(learn::model_mask(dataset_.vocabulary), config, memory);
+  std::vector<std::vector<learn::SessionSample>> sessions;
+  for (std::size_t k = 0; k < dataset_.households.size(); ++k) {
+    sessions.push_back(learn::session_samples(dataset_.households[k], static_cast<std::int32_t>(k)));
+    ASSERT_TRUE(offline.run_session(sessions).ok());
+  }
+  auto final_checkpoint = learn::load_strategy_checkpoint(dir_.path() / "checkpoints" / "session_2");
+  ASSERT_TRUE(final_checkpoint.ok()) << final_checkpoint.error().message;
+  const Eigen::VectorXf& weights = final_checkpoint->model.params;
+  ASSERT_EQ(weights.size(), offline.model().params().size());
+  EXPECT_TRUE((weights.array() == offline.model().params().array()).all())
+      << "max |difference| " << (weights - offline.model().params()).cwiseAbs().maxCoeff();
+
+  auto store = store::BufferStore::open(db(), dataset_.vocabulary.size());
+  ASSERT_TRUE(store.ok());
+  auto kept = learn::load_all(**store);
+  auto expected = learn::load_all(memory);
+  ASSERT_TRUE(kept.ok() && expected.ok());
+  ASSERT_EQ(kept->size(), expected->size());
+  for (std::size_t i = 0; i < kept->size(); ++i) {
+    EXPECT_EQ((*kept)[i].key, (*expected)[i].key);
+    EXPECT_EQ((*kept)[i].rank, (*expected)[i].rank);
+  }
+}
+
+}  // namespace
+}  // namespace streak
