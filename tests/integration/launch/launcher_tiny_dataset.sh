@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# launcher_tiny_dataset.sh BUILD_DIR STREAK_LAUNCH STREAK_DATASET
+set -euo pipefail
+build=$1 launch=$2 dataset=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$dataset" synth --out "$work/data" --households 2 --train-days 2 --test-days 1 --seed 11 >/dev/null
+"$launch" --bin "$build" --out "$work/out" --data "$work/data" --domain 131 --transport loopback \
+  --epochs 2 > "$work/launch.log" 2>&1 || { cat "$work/launch.log"; exit 1; }
+fail() { echo "launcher_tiny_dataset: $*"; cat "$work/launch.log"; exit 1; }
+grep -q "pipeline done" "$work/launch.log" || fail "no completion line"
+grep -q "model version 2" "$work/launch.log" || fail "no second model version"
+grep -q "## After learning session 1" "$work/launch.log" || fail "no final tables"
+grep -q "| household1 |" "$work/launch.log" || fail "no table row of household1"
+grep -Eq "^ +1 +1 +[0-9]+ +[0-9]+" "$work/launch.log" || fail "no memory row after session 1"
+for service in ingest graph buffer train predict; do
+  if pgrep -f "$work/out.*streak-$service|streak-$service.*$work" >/dev/null; then
+    fail "streak-$service still running"
+  fi
+done
+echo "launcher_tiny_dataset: ok"
