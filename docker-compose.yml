@@ -2,7 +2,9 @@
 # The STREAK pipeline as containers, one service per process, talking DDS over the compose
 # network (UDPv4 with initial peers: deploy/profiles/hosts.xml). Validate with
 # `docker-compose config -q`. Point DATA_DIR at a dataset (e.g. your HOMER download).
-# Optional Discovery Server: `docker-compose --profile discovery up` and set
+# The buffer's SQLite database and the trainer's checkpoints live in named volumes, so a restarted
+# container resumes where it stopped.
+# Optional Discovery Server: `docker-compose --profile discovery up` with
 # STREAK_PROFILE=/etc/streak/profiles/discovery-client.xml.
 version: "3.8"
 
@@ -21,6 +23,30 @@ x-streak-service: &streak-service
     - "${DATA_DIR:-./data}:/data:ro"
 
 services:
+  buffer:
+    <<: *streak-service
+    hostname: buffer
+    command: ["streak-buffer", "--data", "/data", "--db", "/var/lib/streak/db/buffer.db",
+              "--strategy", "${STREAK_STRATEGY:-streak}", "--beta", "${STREAK_BETA:-10}"]
+    volumes:
+      - "${DATA_DIR:-./data}:/data:ro"
+      - buffer-db:/var/lib/streak/db
+
+  train:
+    <<: *streak-service
+    hostname: train
+    command: ["streak-train", "--data", "/data", "--checkpoints", "/var/lib/streak/checkpoints",
+              "--strategy", "${STREAK_STRATEGY:-streak}", "--epochs", "${STREAK_EPOCHS:-50}",
+              "--lambda", "${STREAK_LAMBDA:-200}"]
+    volumes:
+      - "${DATA_DIR:-./data}:/data:ro"
+      - checkpoints:/var/lib/streak/checkpoints
+
+  predict:
+    <<: *streak-service
+    hostname: predict
+    command: ["streak-predict", "--data", "/data"]
+
   graph:
     <<: *streak-service
     hostname: graph
@@ -30,11 +56,16 @@ services:
     <<: *streak-service
     hostname: ingest
     restart: "no"
-    depends_on: [graph]
-    command: ["streak-ingest", "--data", "/data", "--realtime", "${STREAK_REALTIME:-0}"]
+    depends_on: [graph, buffer, train, predict]
+    command: ["streak-ingest", "--data", "/data", "--await-model",
+              "--realtime", "${STREAK_REALTIME:-0}"]
 
   discovery:
     image: streak:latest
     profiles: ["discovery"]
     hostname: discovery
     command: ["fast-discovery-server", "-i", "0", "-l", "0.0.0.0", "-p", "11811"]
+
+volumes:
+  buffer-db:
+  checkpoints:

@@ -18,7 +18,8 @@ RUN apt-get update -qq \
       libspdlog1.10 libfmt9 zlib1g gnuplot-nox fastdds-tools \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --create-home --uid 10001 streak \
- && mkdir -p /var/lib/streak /data && chown streak:streak /var/lib/streak
+  && mkdir -p /var/lib/streak/db /var/lib/streak/checkpoints /data \
+ && chown -R streak:streak /var/lib/streak
 COPY --from=build /out/bin/ /usr/local/bin/
 COPY deploy/profiles/ /etc/streak/profiles/
 USER streak
