@@ -43,7 +43,8 @@ void BM_CurationRankAndQuotas30k(benchmark::State& state) {
   std::int64_t kept = 0;
   for (auto _ : state) {
     for (std::int32_t s = 0; s < kSessions; ++s) {
-      const std::vector<std::int32_t> order = rank_by_centroid(features[static_cast<std::size_t>(s)]);
+      const std::vector<std::int32_t> order =
+          rank_by_centroid(features[static_cast<std::size_t>(s)]);
       const std::int32_t age = kSessions - s;
       kept = buffer_quota(paper, kSamplesPerSession, age) +
              buffer_quota(geometric, kSamplesPerSession, age);
@@ -61,7 +62,8 @@ struct Scene {
     std::mt19937_64 rng(7);
     for (std::int32_t i = 0; i < kChunk; ++i) samples.push_back(scene.random_sample(rng));
     for (std::int32_t i = 0; i < kChunk; ++i) {
-      items.push_back(SessionSample{SampleKey{0, i / 108, i % 108}, &samples[static_cast<std::size_t>(i)]});
+      items.push_back(
+          SessionSample{SampleKey{0, i / 108, i % 108}, &samples[static_cast<std::size_t>(i)]});
     }
   }
   model::DynamicMask mask() const { return model::DynamicMask::from_movable(scene.movable); }

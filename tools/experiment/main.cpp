@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-experiment: `run` the continual-learning protocol, `report` the tables and plots,
 // `evaluate` a saved checkpoint. The work is in the streak_experiment library.
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <map>
-#include <spdlog/spdlog.h>
 
 #include "streak/experiment/experiment.hpp"
 
@@ -40,8 +41,9 @@ int main(int argc, char** argv) try {
   std::string buffer_rule = "paper";
   std::string fisher = "replace";
   std::string joint_shuffle = "epoch";
-  auto* run_cmd = app.add_subcommand("run", "train the strategies session by session, evaluate, "
-                                            "checkpoint, report (resumes in the same --out)");
+  auto* run_cmd = app.add_subcommand("run",
+                                     "train the strategies session by session, evaluate, "
+                                     "checkpoint, report (resumes in the same --out)");
   run_cmd->add_option("--data", run.data_dir,
                       "dataset directory (default: the embedded synthetic households, "
                       "generated into OUT/data)");
@@ -69,39 +71,43 @@ int main(int argc, char** argv) try {
       ->capture_default_str();
   run_cmd->add_option("--seed", run.seed, "model initialisation and joint shuffle seed")
       ->capture_default_str();
-  run_cmd->add_flag("--baselines,!--no-baselines", run.baselines,
-                    "evaluate the five baselines too")
+  run_cmd->add_flag("--baselines,!--no-baselines", run.baselines, "evaluate the five baselines too")
       ->capture_default_str();
-  run_cmd->add_option("--households", run.households,
-                      "dataset household indices in session order (default: all)")
+  run_cmd
+      ->add_option("--households", run.households,
+                   "dataset household indices in session order (default: all)")
       ->delimiter(',');
-  run_cmd->add_option("--synthetic-households", run.synthetic.n_households,
-                      "synthetic data (no --data): households")
+  run_cmd
+      ->add_option("--synthetic-households", run.synthetic.n_households,
+                   "synthetic data (no --data): households")
       ->capture_default_str();
-  run_cmd->add_option("--synthetic-train-days", run.synthetic.n_train_days,
-                      "synthetic data: training days per household")
+  run_cmd
+      ->add_option("--synthetic-train-days", run.synthetic.n_train_days,
+                   "synthetic data: training days per household")
       ->capture_default_str();
-  run_cmd->add_option("--synthetic-test-days", run.synthetic.n_test_days,
-                      "synthetic data: test days per household")
+  run_cmd
+      ->add_option("--synthetic-test-days", run.synthetic.n_test_days,
+                   "synthetic data: test days per household")
       ->capture_default_str();
 
   experiment::ReportOptions report;
-  auto* report_cmd = app.add_subcommand("report", "rebuild OUT/results.json, OUT/report.md and "
-                                                  "the plots from the per-strategy results");
+  auto* report_cmd = app.add_subcommand("report",
+                                        "rebuild OUT/results.json, OUT/report.md and "
+                                        "the plots from the per-strategy results");
   report_cmd->add_option("--out", report.out_dir, "output directory of a run")->required();
-  report_cmd->add_option("--horizon-min", report.horizon_min,
-                         "table horizon (default: the run's)");
+  report_cmd->add_option("--horizon-min", report.horizon_min, "table horizon (default: the run's)");
   report_cmd->add_flag("--plots,!--no-plots", report.plots, "draw the PNG plots with gnuplot")
       ->capture_default_str();
 
   experiment::EvaluateOptions evaluate;
-  auto* evaluate_cmd = app.add_subcommand("evaluate", "evaluate a saved session checkpoint on a "
-                                                      "dataset of the same vocabulary");
+  auto* evaluate_cmd = app.add_subcommand("evaluate",
+                                          "evaluate a saved session checkpoint on a "
+                                          "dataset of the same vocabulary");
   evaluate_cmd->add_option("--checkpoint", evaluate.checkpoint, "OUT/<strategy>/session_K")
       ->required();
   evaluate_cmd->add_option("--data", evaluate.data_dir, "dataset directory")->required();
-  evaluate_cmd->add_option("--households", evaluate.households,
-                           "dataset household indices (default: all)")
+  evaluate_cmd
+      ->add_option("--households", evaluate.households, "dataset household indices (default: all)")
       ->delimiter(',');
   evaluate_cmd->add_option("--horizon-min", evaluate.horizon_min, "table horizon in minutes")
       ->capture_default_str();

@@ -11,8 +11,10 @@ namespace streak::learn {
 
 const char* buffer_rule_name(BufferRule rule) {
   switch (rule) {
-    case BufferRule::kPaper: return "paper";
-    case BufferRule::kGeometric: return "geometric";
+    case BufferRule::kPaper:
+      return "paper";
+    case BufferRule::kGeometric:
+      return "geometric";
   }
   return "?";
 }
@@ -46,7 +48,8 @@ std::int64_t buffer_quota(const BufferConfig& config, std::int64_t n_source, std
   // quota is applied to the integer kept count, as the buffer shrinks session by session.
   auto quota = static_cast<std::int64_t>(std::ceil(n / config.beta));
   for (std::int32_t a = 1; a < age; ++a) {
-    quota = static_cast<std::int64_t>(std::floor(config.geometric_keep * static_cast<double>(quota)));
+    quota =
+        static_cast<std::int64_t>(std::floor(config.geometric_keep * static_cast<double>(quota)));
   }
   return quota;
 }

@@ -90,8 +90,8 @@ BufferCurator::BufferCurator(MemoryStore& store, BufferConfig config)
 Result<CurationReport> BufferCurator::rebuild(model::Gtm<float>& model, std::int32_t session,
                                               std::span<const SessionSample> new_samples) {
   const FeatureSource from_model =
-      [&model](std::span<const SampleKey>, std::span<const scene::Sample* const> samples)
-      -> Result<Eigen::MatrixXf> {
+      [&model](std::span<const SampleKey>,
+               std::span<const scene::Sample* const> samples) -> Result<Eigen::MatrixXf> {
     Eigen::MatrixXf features(model::kFeatureLength, static_cast<Eigen::Index>(samples.size()));
     Eigen::MatrixXf edges;
     for (std::size_t s = 0; s < samples.size(); ++s) {
@@ -133,9 +133,9 @@ Result<CurationReport> BufferCurator::rebuild(const FeatureSource& features_of,
     std::vector<MemorySample> kept =
         keep_first(order, buffer_quota(config_, info.n_source, age), buffer_weight(config_, age),
                    [&](std::int32_t c) { return (*candidates)[static_cast<std::size_t>(c)]; });
-    report.sessions.push_back(CurationSessionReport{
-        info.session, info.n_source, static_cast<std::int64_t>(candidates->size()),
-        static_cast<std::int64_t>(kept.size())});
+    report.sessions.push_back(CurationSessionReport{info.session, info.n_source,
+                                                    static_cast<std::int64_t>(candidates->size()),
+                                                    static_cast<std::int64_t>(kept.size())});
     report.n_kept += static_cast<std::int64_t>(kept.size());
     if (Status status = store_.replace_session(info, std::move(kept)); !status) {
       return status.error();
@@ -153,21 +153,20 @@ Result<CurationReport> BufferCurator::rebuild(const FeatureSource& features_of,
   if (!features) return features.error();
   const std::vector<std::int32_t> order = rank_by_centroid(*features);
   const MemorySession info{session, static_cast<std::int64_t>(new_samples.size())};
-  std::vector<MemorySample> kept =
-      keep_first(order, buffer_quota(config_, info.n_source, 1), buffer_weight(config_, 1),
-                 [&](std::int32_t c) {
-                   const SessionSample& item = new_samples[static_cast<std::size_t>(c)];
-                   STREAK_CHECK(item.key.session == session, "rebuild: a sample of another session");
-                   return MemorySample{item.key, 0.0, 0, *item.sample};
-                 });
+  std::vector<MemorySample> kept = keep_first(
+      order, buffer_quota(config_, info.n_source, 1), buffer_weight(config_, 1),
+      [&](std::int32_t c) {
+        const SessionSample& item = new_samples[static_cast<std::size_t>(c)];
+        STREAK_CHECK(item.key.session == session, "rebuild: a sample of another session");
+        return MemorySample{item.key, 0.0, 0, *item.sample};
+      });
   report.sessions.push_back(CurationSessionReport{info.session, info.n_source, info.n_source,
                                                   static_cast<std::int64_t>(kept.size())});
   report.n_kept += static_cast<std::int64_t>(kept.size());
   if (Status status = store_.replace_session(info, std::move(kept)); !status) {
     return status.error();
   }
-  report.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }
 

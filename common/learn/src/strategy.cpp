@@ -100,8 +100,8 @@ Result<SessionOutcome> StrategyRunner::train_given(std::span<const SessionSample
   outcome.n_train_samples = static_cast<std::int64_t>(order.size());
 
   const bool streak = config_.strategy == Strategy::kStreak;
-  outcome.training =
-      train_session(*trainer_, order, streak ? &consolidation_ : nullptr, config_.n_epochs, progress);
+  outcome.training = train_session(*trainer_, order, streak ? &consolidation_ : nullptr,
+                                   config_.n_epochs, progress);
 
   if (streak) {
     // F at theta^k over this session's training set, anchor theta^k.
@@ -133,7 +133,8 @@ Result<StrategyCheckpoint> StrategyRunner::checkpoint() const {
   out.memory_sessions = *sessions;
   auto samples = load_all(store_);
   if (!samples) return samples.error();
-  for (const MemorySample& m : *samples) out.memory.push_back(MemoryRecord{m.key, m.weight, m.rank});
+  for (const MemorySample& m : *samples)
+    out.memory.push_back(MemoryRecord{m.key, m.weight, m.rank});
   return out;
 }
 

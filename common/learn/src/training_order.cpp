@@ -20,9 +20,12 @@ void sort_by_key(std::vector<SessionSample>& samples) {
 
 const char* strategy_name(Strategy strategy) {
   switch (strategy) {
-    case Strategy::kFinetuned: return "finetuned";
-    case Strategy::kJoint: return "joint";
-    case Strategy::kStreak: return "streak";
+    case Strategy::kFinetuned:
+      return "finetuned";
+    case Strategy::kJoint:
+      return "joint";
+    case Strategy::kStreak:
+      return "streak";
   }
   return "?";
 }
@@ -38,8 +41,10 @@ Result<Strategy> parse_strategy(std::string_view text) {
 
 const char* joint_shuffle_name(JointShuffle shuffle) {
   switch (shuffle) {
-    case JointShuffle::kEachEpoch: return "epoch";
-    case JointShuffle::kOnce: return "once";
+    case JointShuffle::kEachEpoch:
+      return "epoch";
+    case JointShuffle::kOnce:
+      return "once";
   }
   return "?";
 }

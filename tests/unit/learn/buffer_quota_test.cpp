@@ -2,12 +2,12 @@
 // Buffer quotas: the paper's formula n_j = floor(|D_j| / (beta (k - j + 1))), the geometric rule
 // and its exact reproduction of the paper's Table V, the weights, and the two growth laws
 // (harmonic vs bounded).
+#include "streak/learn/buffer_quota.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <vector>
-
-#include "streak/learn/buffer_quota.hpp"
 
 namespace streak::learn {
 namespace {

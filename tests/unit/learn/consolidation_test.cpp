@@ -2,13 +2,14 @@
 // Consolidation (EWC): the penalty's value against its formula, its gradient against central
 // finite differences, the replace and online Fisher modes; the Fisher against the mean of
 // squared per-sample gradients computed directly with the model.
+#include "streak/learn/consolidation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "learn_fixture.hpp"
-#include "streak/learn/consolidation.hpp"
 #include "streak/model/edges.hpp"
 #include "streak/model/gtm.hpp"
 

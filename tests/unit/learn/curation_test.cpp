@@ -3,13 +3,14 @@
 // features), ties keep sample order; the in-memory store; the rebuild with a real model keeps
 // each session's quota, shrinks older sessions from their previous kept set and records weight
 // and rank.
+#include "streak/learn/curation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
 
 #include "learn_fixture.hpp"
-#include "streak/learn/curation.hpp"
 #include "streak/learn/memory_store.hpp"
 
 namespace streak::learn {
@@ -20,8 +21,10 @@ class RankByCentroidTest : public ::testing::Test {};
 TEST_F(RankByCentroidTest, RanksSamplesByDistanceToTheMeanFeature) {
   // 2 x 5 features; mean = (2, 0). Distances: 0, 1, 3, 2, 4 (approximately by column).
   Eigen::MatrixXf features(2, 5);
+  // clang-format off
   features << 2, 3, 5, 0, -2,
               0, 0, 0, 0, 0;
+  // clang-format on
   // mean x = (2 + 3 + 5 + 0 - 2) / 5 = 1.6.
   const std::vector<std::int32_t> sut = rank_by_centroid(features);
   // |x - 1.6|: 0.4, 1.4, 3.4, 1.6, 3.6.
@@ -36,9 +39,11 @@ TEST_F(RankByCentroidTest, EqualDistancesKeepSampleOrder) {
 
 TEST_F(RankByCentroidTest, UsesEveryFeatureDimension) {
   Eigen::MatrixXf features(3, 3);
+  // clang-format off
   features << 0, 0, 0,
               0, 0, 3,
               1, -1, 0;
+  // clang-format on
   // mean (0, 1, 0): squared distances 2, 2, 4.
   EXPECT_EQ(rank_by_centroid(features), (std::vector<std::int32_t>{0, 1, 2}));
 }

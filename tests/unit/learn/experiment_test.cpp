@@ -3,15 +3,15 @@
 // day, 1 epoch): `run` writes per-strategy results, checkpoints, the merged results.json and a
 // report.md with Tables I-V; a rerun skips the completed sessions; a rerun with other settings
 // is refused; `evaluate` scores a saved checkpoint.
+#include "streak/experiment/experiment.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "learn_fixture.hpp"
-#include "streak/experiment/experiment.hpp"
 
 namespace streak::experiment {
 namespace {
@@ -62,9 +62,9 @@ TEST_F(ExperimentTest, RunWritesResultsCheckpointsAndEveryTable) {
   EXPECT_EQ(merged.at("strategies").size(), 3u);
   EXPECT_EQ(merged.at("baselines").at("households").size(), 2u);
   const std::string report = read_text(out_ / "report.md");
-  for (const char* table : {"## Table I", "## Table II", "## Table III", "## Table IV",
-                            "## Table V", "LastSeen+StaticSemantic", "FreMEn state-conditioned",
-                            "5693", "(44.35)"}) {
+  for (const char* table :
+       {"## Table I", "## Table II", "## Table III", "## Table IV", "## Table V",
+        "LastSeen+StaticSemantic", "FreMEn state-conditioned", "5693", "(44.35)"}) {
     EXPECT_NE(report.find(table), std::string::npos) << table;
   }
   const auto streak = read_doc(out_ / "streak" / "results.json");

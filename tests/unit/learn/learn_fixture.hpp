@@ -6,12 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "streak/learn/session_sample.hpp"
 #include "streak/model/dynamic_mask.hpp"

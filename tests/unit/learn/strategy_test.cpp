@@ -4,12 +4,13 @@
 // STREAK's second session trains on D_1 plus M_0 with the penalty active; the session loop
 // reports every epoch; the checkpoint files round-trip; the GTM adapter returns the model's
 // probabilities and runs through the shared evaluation.
+#include "streak/learn/strategy.hpp"
+
 #include <gtest/gtest.h>
 
 #include "learn_fixture.hpp"
 #include "streak/eval/evaluation.hpp"
 #include "streak/learn/gtm_predictor.hpp"
-#include "streak/learn/strategy.hpp"
 #include "streak/model/edges.hpp"
 
 namespace streak::learn {
@@ -26,7 +27,8 @@ StrategyConfig config_for(Strategy strategy) {
 
 const scene::Sample* lookup(const SampleKey& key) {
   const auto& households = testing::tiny_dataset().households;
-  if (key.session < 0 || key.session >= static_cast<std::int32_t>(households.size())) return nullptr;
+  if (key.session < 0 || key.session >= static_cast<std::int32_t>(households.size()))
+    return nullptr;
   return find_sample(households[static_cast<std::size_t>(key.session)], key);
 }
 
@@ -72,16 +74,19 @@ TEST_P(StrategyRunnerTest, ResumeAfterACheckpointGivesIdenticalWeights) {
   ASSERT_TRUE(sut.run_session(sessions_).ok());
 
   EXPECT_TRUE(testing::bitwise_equal(sut.model().params(), straight.model().params()));
-  EXPECT_TRUE(testing::bitwise_equal(sut.trainer().adam_state().v,
-                                     straight.trainer().adam_state().v));
+  EXPECT_TRUE(
+      testing::bitwise_equal(sut.trainer().adam_state().v, straight.trainer().adam_state().v));
   EXPECT_EQ(sut.trainer().adam_state().step, straight.trainer().adam_state().step);
-  EXPECT_TRUE(testing::bitwise_equal(sut.consolidation().fisher(), straight.consolidation().fisher()));
+  EXPECT_TRUE(
+      testing::bitwise_equal(sut.consolidation().fisher(), straight.consolidation().fisher()));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllStrategies, StrategyRunnerTest,
                          ::testing::Values(Strategy::kFinetuned, Strategy::kJoint,
                                            Strategy::kStreak),
-                         [](const ::testing::TestParamInfo<Strategy>& p) { return std::string(strategy_name(p.param)); });
+                         [](const ::testing::TestParamInfo<Strategy>& p) {
+                           return std::string(strategy_name(p.param));
+                         });
 
 class StreakSessionTest : public ::testing::Test {
  protected:

@@ -3,19 +3,20 @@
 // documented positions, joint is a seeded permutation of the union (reproducible, new every
 // epoch or repeated), and the hand-rolled shuffle is pinned to known values so that it stays
 // the same with every standard library.
+#include "streak/learn/training_order.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
-
-#include "streak/learn/training_order.hpp"
 
 namespace streak::learn {
 namespace {
 
 std::vector<SessionSample> keys(std::int32_t session, std::int32_t n) {
   std::vector<SessionSample> samples;
-  for (std::int32_t i = 0; i < n; ++i) samples.push_back(SessionSample{{session, i / 10, i % 10}, nullptr});
+  for (std::int32_t i = 0; i < n; ++i)
+    samples.push_back(SessionSample{{session, i / 10, i % 10}, nullptr});
   return samples;
 }
 
@@ -30,7 +31,8 @@ class TrainingOrderTest : public ::testing::Test {};
 
 TEST_F(TrainingOrderTest, FinetunedIsTheStreamOrderEveryEpoch) {
   const auto fresh = keys(2, 7);
-  TrainingOrder sut = build_training_order({.strategy = Strategy::kFinetuned, .new_samples = fresh});
+  TrainingOrder sut =
+      build_training_order({.strategy = Strategy::kFinetuned, .new_samples = fresh});
   for (std::int32_t epoch = 0; epoch < 3; ++epoch) {
     const auto& order = sut.epoch(epoch);
     ASSERT_EQ(order.size(), 7u);
@@ -52,8 +54,8 @@ TEST_F(TrainingOrderTest, StreakKeepsStreamOrderAndSortsReplayOldestSessionFirst
   std::vector<SessionSample> replay = keys(1, 2);
   const auto older = keys(0, 2);
   replay.insert(replay.end(), older.begin(), older.end());  // given newest first
-  TrainingOrder sut = build_training_order(
-      {.strategy = Strategy::kStreak, .new_samples = fresh, .replay = replay});
+  TrainingOrder sut =
+      build_training_order({.strategy = Strategy::kStreak, .new_samples = fresh, .replay = replay});
   const auto& order = sut.epoch(0);
   ASSERT_EQ(order.size(), 14u);
   std::vector<SampleKey> seen_new, seen_replay;
@@ -69,8 +71,8 @@ TEST_F(TrainingOrderTest, StreakKeepsStreamOrderAndSortsReplayOldestSessionFirst
 TEST_F(TrainingOrderTest, JointIsASeededPermutationOfTheUnion) {
   const auto fresh = keys(1, 30);
   const auto history = keys(0, 20);
-  const TrainingOrderInput input{.strategy = Strategy::kJoint, .new_samples = fresh,
-                                 .history = history, .seed = 42};
+  const TrainingOrderInput input{
+      .strategy = Strategy::kJoint, .new_samples = fresh, .history = history, .seed = 42};
   TrainingOrder sut = build_training_order(input);
   TrainingOrder twin = build_training_order(input);
   TrainingOrderInput other_input = input;
@@ -98,8 +100,10 @@ TEST_F(TrainingOrderTest, JointIsASeededPermutationOfTheUnion) {
 
 TEST_F(TrainingOrderTest, JointShuffleOnceRepeatsTheFirstPermutation) {
   const auto fresh = keys(0, 25);
-  TrainingOrder sut = build_training_order({.strategy = Strategy::kJoint, .new_samples = fresh,
-                                            .seed = 7, .joint_shuffle = JointShuffle::kOnce});
+  TrainingOrder sut = build_training_order({.strategy = Strategy::kJoint,
+                                            .new_samples = fresh,
+                                            .seed = 7,
+                                            .joint_shuffle = JointShuffle::kOnce});
   const auto epoch0 = sut.epoch(0);
   const auto epoch1 = sut.epoch(1);
   for (std::size_t i = 0; i < epoch0.size(); ++i) EXPECT_EQ(epoch0[i].key, epoch1[i].key);

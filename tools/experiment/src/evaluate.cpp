@@ -51,7 +51,8 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
   std::vector<bool> movable;
   for (const scene::Node& node : dataset->vocabulary.nodes()) movable.push_back(node.movable);
   const model::DynamicMask mask = model::DynamicMask::from_movable(movable);
-  if (Status status = model::check_checkpoint_layout(checkpoint->model, model::ParamLayout(mask.n_nodes()));
+  if (Status status =
+          model::check_checkpoint_layout(checkpoint->model, model::ParamLayout(mask.n_nodes()));
       !status) {
     return status;
   }
@@ -78,7 +79,8 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
   std::vector<Percentages> per_household;
   for (const std::int32_t h : households) {
     if (h < 0 || h >= n_households) {
-      return make_error(ErrorCode::kConfig, "--households: {} is not in 0..{}", h, n_households - 1);
+      return make_error(ErrorCode::kConfig, "--households: {} is not in 0..{}", h,
+                        n_households - 1);
     }
     const scene::Household& household = dataset->households[static_cast<std::size_t>(h)];
     const eval::EvaluationResult result =
@@ -89,9 +91,10 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
     const eval::OutcomeCounts& c = result.by_lookahead[l];
     const Percentages p = percentages(c);
     per_household.push_back(p);
-    table += fmt::format("| {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {} / {} / {} / {} / {} |\n",
-                         household.name, p[0], p[1], p[2], p[3], p[4], c.n_moved_correct,
-                         c.n_moved_wrong, c.n_moved_missed, c.n_unmoved_wrong, c.n_unmoved_correct);
+    table += fmt::format(
+        "| {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {} / {} / {} / {} / {} |\n",
+        household.name, p[0], p[1], p[2], p[3], p[4], c.n_moved_correct, c.n_moved_wrong,
+        c.n_moved_missed, c.n_unmoved_wrong, c.n_unmoved_correct);
   }
   const Percentages mean = mean_percentages(per_household);
   table += fmt::format("| mean | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | |\n", mean[0],

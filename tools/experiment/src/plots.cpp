@@ -4,10 +4,10 @@
 // session), Figure 4 (STREAK's training samples per session under both buffer rules, forecast to
 // 20 sessions at the mean |D|, beside the paper's values). Without gnuplot the data and script
 // are still written and the plots are skipped with a warning.
-#include <cstdlib>
-
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+
+#include <cstdlib>
 
 #include "io.hpp"
 #include "paper.hpp"
@@ -38,9 +38,11 @@ std::size_t last_index(const ReportData& data, const std::string& strategy) {
 }
 
 std::string fig3_data(const ReportData& data) {
-  std::string text = "# household finetuned streak joint (Moved Correct %, after each one's last session)\n";
+  std::string text =
+      "# household finetuned streak joint (Moved Correct %, after each one's last session)\n";
   for (std::size_t j = 0; j < data.households.size(); ++j) {
-    text += fmt::format("D{} {} {} {}\n", j, value_or_nan(data, "finetuned", last_index(data, "finetuned"), j),
+    text += fmt::format("D{} {} {} {}\n", j,
+                        value_or_nan(data, "finetuned", last_index(data, "finetuned"), j),
                         value_or_nan(data, "streak", last_index(data, "streak"), j),
                         value_or_nan(data, "joint", last_index(data, "joint"), j));
   }
@@ -117,10 +119,11 @@ std::string gnuplot_script(const ReportData& data) {
        "set style data linespoints\nset xlabel 'learning session'\nset xtics 1\n"
        "unset boxwidth\nset style fill empty\nplot ";
   for (std::size_t j = 0; j < n; ++j) {
-    s += fmt::format("'fig3_sessions.dat' using 1:{} with linespoints lt {} dt 1 title 'finetuned D{}', ",
-                     2 + j, j + 1, j);
-    s += fmt::format("'' using 1:{} with linespoints lt {} dt 2 title 'STREAK D{}'{}",
-                     2 + n + j, j + 1, j, j + 1 < n ? ", " : "\n");
+    s += fmt::format(
+        "'fig3_sessions.dat' using 1:{} with linespoints lt {} dt 1 title 'finetuned D{}', ", 2 + j,
+        j + 1, j);
+    s += fmt::format("'' using 1:{} with linespoints lt {} dt 2 title 'STREAK D{}'{}", 2 + n + j,
+                     j + 1, j, j + 1 < n ? ", " : "\n");
   }
   if (n == 0) s += "NaN notitle\n";
   s += "set output 'fig4_buffer.png'\n"

@@ -5,12 +5,12 @@
 // households of sessions 0..k, and rewrite OUT/<strategy>/results.json; the merged report is
 // rebuilt after every session. The baselines are fitted on each household's own training days
 // and evaluated once per household (OUT/baselines/results.json).
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <system_error>
-
-#include <spdlog/spdlog.h>
 
 #include "io.hpp"
 #include "settings.hpp"
@@ -75,9 +75,9 @@ json evaluation_json(const eval::EvaluationResult& result, const std::string& ho
 // Everything one process needs about the run's data.
 struct RunData {
   scene::Dataset dataset;
-  std::vector<std::int32_t> session_households;       // dataset indices, session order
+  std::vector<std::int32_t> session_households;             // dataset indices, session order
   std::vector<std::vector<learn::SessionSample>> sessions;  // D_k
-  Eigen::MatrixXf eval_mask;                          // N x N
+  Eigen::MatrixXf eval_mask;                                // N x N
   model::DynamicMask model_mask = model::DynamicMask::from_movable({true});
 
   const scene::Household& household(std::int32_t session) const {
@@ -132,11 +132,15 @@ Status run_baselines(const RunOptions& options, const RunData& data) {
 // Planned training samples per session (for the run ETA).
 std::vector<std::int64_t> planned_sizes(const learn::StrategyConfig& config, const RunData& data) {
   std::vector<std::int64_t> sizes;
-  for (const auto& session : data.sessions) sizes.push_back(static_cast<std::int64_t>(session.size()));
+  for (const auto& session : data.sessions)
+    sizes.push_back(static_cast<std::int64_t>(session.size()));
   switch (config.strategy) {
-    case learn::Strategy::kFinetuned: return sizes;
-    case learn::Strategy::kJoint: return learn::joint_training_sizes(sizes);
-    case learn::Strategy::kStreak: return learn::streak_training_sizes(config.buffer, sizes);
+    case learn::Strategy::kFinetuned:
+      return sizes;
+    case learn::Strategy::kJoint:
+      return learn::joint_training_sizes(sizes);
+    case learn::Strategy::kStreak:
+      return learn::streak_training_sizes(config.buffer, sizes);
   }
   return sizes;
 }
@@ -164,6 +168,7 @@ class StrategyRun {
       spdlog::info("{}: all {} sessions already completed in {}", name_, n_sessions, dir_.string());
     }
     planned_ = planned_sizes(config_, data_);
+    if (strategy_ == learn::Strategy::kStreak) log_buffer_rules();
     while (runner.n_completed_sessions() < n_sessions) {
       if (Status status = run_session(runner); !status) return status;
     }
@@ -176,7 +181,8 @@ class StrategyRun {
   // Settings check and the resume point: the last session with both a results record and a
   // checkpoint (later records are dropped and their sessions rerun).
   Status load_previous() {
-    const json wanted = strategy_settings(options_, strategy_, data_.dataset, data_.session_households);
+    const json wanted =
+        strategy_settings(options_, strategy_, data_.dataset, data_.session_households);
     results_ = json{{"format", kStrategyResultsFormat},
                     {"version", 1},
                     {"strategy", name_},
@@ -239,19 +245,38 @@ class StrategyRun {
     return ok_status();
   }
 
+  // Both buffer rules' training sizes for these sessions (the formula is the default; the
+  // geometric rule is what the paper's Table V fits).
+  void log_buffer_rules() const {
+    std::vector<std::int64_t> sizes;
+    for (const auto& session : data_.sessions) {
+      sizes.push_back(static_cast<std::int64_t>(session.size()));
+    }
+    for (const learn::BufferRule rule :
+         {learn::BufferRule::kPaper, learn::BufferRule::kGeometric}) {
+      learn::BufferConfig buffer = config_.buffer;
+      buffer.rule = rule;
+      spdlog::info("streak: training samples per session with the {} rule{}: {}",
+                   learn::buffer_rule_name(rule), rule == config_.buffer.rule ? " (used)" : "",
+                   fmt::join(learn::streak_training_sizes(buffer, sizes), ", "));
+    }
+  }
+
   void log_progress(std::int32_t k, const learn::EpochProgress& p) const {
     // Training ETA: the rest of this session plus the later sessions at the current throughput.
-    double remaining = static_cast<double>(p.n_epochs - p.epoch - 1) * static_cast<double>(p.n_samples);
+    double remaining =
+        static_cast<double>(p.n_epochs - p.epoch - 1) * static_cast<double>(p.n_samples);
     for (std::size_t j = static_cast<std::size_t>(k) + 1; j < planned_.size(); ++j) {
       remaining += static_cast<double>(planned_[j]) * config_.n_epochs;
     }
     const double run_eta = p.samples_per_s > 0 ? remaining / p.samples_per_s : 0.0;
-    spdlog::info("{} LS{} ({}) epoch {}/{} loss {:.5f}{} | {:.0f} samples/s | session ETA {} | "
-                 "run ETA {}",
-                 name_, k, data_.household(k).name, p.epoch + 1, p.n_epochs, p.mean_loss,
-                 strategy_ == learn::Strategy::kStreak ? fmt::format(" penalty {:.3g}", p.penalty)
-                                                       : std::string(),
-                 p.samples_per_s, format_duration(p.eta_s), format_duration(run_eta));
+    spdlog::info(
+        "{} LS{} ({}) epoch {}/{} loss {:.5f}{} | {:.0f} samples/s | session ETA {} | "
+        "run ETA {}",
+        name_, k, data_.household(k).name, p.epoch + 1, p.n_epochs, p.mean_loss,
+        strategy_ == learn::Strategy::kStreak ? fmt::format(" penalty {:.3g}", p.penalty)
+                                              : std::string(),
+        p.samples_per_s, format_duration(p.eta_s), format_duration(run_eta));
   }
 
   Status run_session(learn::StrategyRunner& runner) {
@@ -259,14 +284,13 @@ class StrategyRun {
     const scene::Household& household = data_.household(k);
     spdlog::info("{} LS{}: training on {} ({} new samples, {} epochs)", name_, k, household.name,
                  data_.sessions[static_cast<std::size_t>(k)].size(), config_.n_epochs);
-    auto outcome = runner.run_session(
-        data_.sessions, [&](const learn::EpochProgress& p) { log_progress(k, p); });
+    auto outcome = runner.run_session(data_.sessions,
+                                      [&](const learn::EpochProgress& p) { log_progress(k, p); });
     if (!outcome) return outcome.error();
 
     auto checkpoint = runner.checkpoint();
     if (!checkpoint) return checkpoint.error();
-    checkpoint->metadata = json{{"household", household.name},
-                                {"settings", results_["settings"]}};
+    checkpoint->metadata = json{{"household", household.name}, {"settings", results_["settings"]}};
     if (Status status = learn::save_strategy_checkpoint(session_base(k), *checkpoint); !status) {
       return status;
     }
@@ -353,7 +377,8 @@ Status validate_run_options(const RunOptions& options) {
                       options.horizon_min);
   }
   if (!(options.threshold >= 0.0 && options.threshold < 1.0)) {
-    return make_error(ErrorCode::kConfig, "--threshold must be in [0, 1), got {}", options.threshold);
+    return make_error(ErrorCode::kConfig, "--threshold must be in [0, 1), got {}",
+                      options.threshold);
   }
   if (options.out_dir.empty()) return make_error(ErrorCode::kConfig, "--out must not be empty");
   for (const learn::Strategy strategy : options.strategies) {
@@ -412,12 +437,14 @@ Status run_experiment(const RunOptions& options) {
   }
   data.eval_mask = data.dataset.vocabulary.dynamic_mask();
   data.model_mask = model::DynamicMask::from_movable(movable_nodes(data.dataset.vocabulary));
-  spdlog::info("{}: N = {}, {} evaluated nodes, loaded in {}", data_dir.string(),
-               data.dataset.vocabulary.size(), data.model_mask.n_evaluated(),
-               format_duration(std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                             load_start).count()));
+  spdlog::info(
+      "{}: N = {}, {} evaluated nodes, loaded in {}", data_dir.string(),
+      data.dataset.vocabulary.size(), data.model_mask.n_evaluated(),
+      format_duration(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count()));
 
-  json experiment{{"horizon_min", options.horizon_min}, {"data_dir", fs::absolute(data_dir).string()}};
+  json experiment{{"horizon_min", options.horizon_min},
+                  {"data_dir", fs::absolute(data_dir).string()}};
   if (Status status = write_json(options.out_dir / "experiment.json", experiment); !status) {
     return status;
   }

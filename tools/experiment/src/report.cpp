@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // report.md: the paper's Tables I-V laid out like the paper's, each cell "ours (paper)", plus the
 // raw counts, every horizon, the buffer contents and the figures; and the merged results.json.
-#include <cmath>
-#include <optional>
-
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <optional>
 
 #include "io.hpp"
 #include "paper.hpp"
@@ -72,13 +72,14 @@ std::string household_label(const ReportData& data, std::size_t j) {
 // Settings line of each strategy that ran.
 std::string settings_section(const ReportData& data) {
   std::string text = "## Settings\n\n";
-  text += fmt::format("Tables use horizon delta = {} min (lookahead index {}); every lookahead "
-                      "0-11 is in results.json. Sessions in order: ",
-                      data.horizon_min, data.lookahead);
+  text += fmt::format(
+      "Tables use horizon delta = {} min (lookahead index {}); every lookahead "
+      "0-11 is in results.json. Sessions in order: ",
+      data.horizon_min, data.lookahead);
   for (std::size_t k = 0; k < data.households.size(); ++k) {
-    text += fmt::format("{}{} = {} ({} samples)", k ? ", " : "", session_label(k),
-                        data.households[k],
-                        k < data.session_sizes.size() ? data.session_sizes[k] : 0);
+    text +=
+        fmt::format("{}{} = {} ({} samples)", k ? ", " : "", session_label(k), data.households[k],
+                    k < data.session_sizes.size() ? data.session_sizes[k] : 0);
   }
   text += ".\n\n";
   for (const auto& [name, doc] : data.strategies) {
@@ -87,14 +88,15 @@ std::string settings_section(const ReportData& data) {
                         name, doc.at("sessions").size(), n_sessions(data), s.value("n_epochs", 0),
                         s.value("learning_rate", 0.0), s.value("seed", 0));
     if (name == "streak") {
-      text += fmt::format(", lambda {}, Fisher {}, beta {}, buffer rule {}",
-                          s.value("lambda", 0.0), s.value("fisher_mode", std::string("?")),
-                          s.value("beta", 0.0), s.value("buffer_rule", std::string("?")));
+      text += fmt::format(", lambda {}, Fisher {}, beta {}, buffer rule {}", s.value("lambda", 0.0),
+                          s.value("fisher_mode", std::string("?")), s.value("beta", 0.0),
+                          s.value("buffer_rule", std::string("?")));
       if (s.contains("gamma")) text += fmt::format(", gamma {}", s.value("gamma", 0.0));
     }
     if (name == "joint") {
-      text += fmt::format(", shuffle every {}", s.value("joint_shuffle", std::string("epoch")) ==
-                                                        "once" ? "session" : "epoch");
+      text += fmt::format(
+          ", shuffle every {}",
+          s.value("joint_shuffle", std::string("epoch")) == "once" ? "session" : "epoch");
     }
     if (s.value("n_epochs", 0) != 50) text += " (**not the paper's 50 epochs**)";
     text += "\n";
@@ -126,7 +128,8 @@ std::optional<LastSession> last_session(const ReportData& data, const std::strin
 std::string table1(const ReportData& data) {
   std::string text = fmt::format(
       "## Table I: after the last session, mean over households (horizon {} min)\n\n"
-      "Each cell: ours (paper); the paper's values are for HOMER (compare only a HOMER run). Mean of the per-household percentages over the households seen. "
+      "Each cell: ours (paper); the paper's values are for HOMER (compare only a HOMER run). Mean "
+      "of the per-household percentages over the households seen. "
       "Baselines are fitted on each household's own training days (no paper values: the STREAK "
       "paper does not report them).\n\n",
       data.horizon_min);
@@ -145,8 +148,8 @@ std::string table1(const ReportData& data) {
     const Percentages mean = mean_percentages(last->per_household);
     const bool complete = last->session + 1 == n_sessions(data);
     std::vector<std::string> cells = {
-        display_name(name), fmt::format("{}{}", session_label(last->session),
-                                        complete ? "" : " (incomplete)")};
+        display_name(name),
+        fmt::format("{}{}", session_label(last->session), complete ? "" : " (incomplete)")};
     for (std::size_t i = 0; i < 5; ++i) {
       cells.push_back(cell(mean[i], (complete && n_sessions(data) == 5)
                                         ? std::optional<double>((*paper_row)[i])
@@ -184,8 +187,9 @@ std::string table1(const ReportData& data) {
 }
 
 // Moved Correct of a strategy after LS_k on household j, if present.
-std::optional<eval::OutcomeCounts> matrix_counts(const ReportData& data, const std::string& strategy,
-                                                 std::size_t k, std::size_t j) {
+std::optional<eval::OutcomeCounts> matrix_counts(const ReportData& data,
+                                                 const std::string& strategy, std::size_t k,
+                                                 std::size_t j) {
   const json* record = session_record(data, strategy, k);
   if (record == nullptr) return std::nullopt;
   const json* e = session_evaluation(*record, j);
@@ -242,8 +246,8 @@ std::string table3(const ReportData& data) {
       const auto counts = matrix_counts(data, name, k, k);
       const std::optional<double> paper_value =
           (paper_row && k < 5) ? std::optional<double>((*paper_row)[k]) : std::nullopt;
-      cells.push_back(counts ? fmt::format("{} [{}/{}]", cell(counts->moved_correct_percent(),
-                                                              paper_value),
+      cells.push_back(counts ? fmt::format("{} [{}/{}]",
+                                           cell(counts->moved_correct_percent(), paper_value),
                                            counts->n_moved_correct, counts->n_moved())
                              : cell(std::nullopt, paper_value));
     }
@@ -265,7 +269,8 @@ std::string table4(const ReportData& data) {
   for (const char* name : {"joint", "streak", "finetuned"}) {
     if (data.strategies.count(name) == 0) continue;
     std::vector<std::string> cells = {fmt::format("{} (ours, CPU)", display_name(name))};
-    std::vector<std::string> extra = {fmt::format("{} Fisher + curation (ours)", display_name(name))};
+    std::vector<std::string> extra = {
+        fmt::format("{} Fisher + curation (ours)", display_name(name))};
     double total = 0.0;
     double total_extra = 0.0;
     double steps = 0.0;
@@ -353,8 +358,10 @@ std::string table5(const ReportData& data) {
   }
   const std::vector<std::int64_t>& ours = data.session_sizes;
   text += sizes_row("Complete, our |D_k|", learn::joint_training_sizes(ours), n);
-  text += sizes_row("STREAK paper formula, our |D_k|", learn::streak_training_sizes(paper_rule, ours), n);
-  text += sizes_row("STREAK geometric rule, our |D_k|", learn::streak_training_sizes(geometric, ours), n);
+  text += sizes_row("STREAK paper formula, our |D_k|",
+                    learn::streak_training_sizes(paper_rule, ours), n);
+  text += sizes_row("STREAK geometric rule, our |D_k|",
+                    learn::streak_training_sizes(geometric, ours), n);
   const std::vector<std::int64_t> constant(5, paper::kMeanSessionSize);
   learn::BufferConfig paper10;
   learn::BufferConfig geometric10;
@@ -363,8 +370,10 @@ std::string table5(const ReportData& data) {
                     learn::streak_training_sizes(paper10, constant), n);
   text += sizes_row("STREAK geometric rule, |D| = 5175, beta 10",
                     learn::streak_training_sizes(geometric10, constant), n);
-  text += sizes_row("Complete (paper)", {paper::kTable5Complete.begin(), paper::kTable5Complete.end()}, n);
-  text += sizes_row("STREAK (paper)", {paper::kTable5Streak.begin(), paper::kTable5Streak.end()}, n);
+  text += sizes_row("Complete (paper)",
+                    {paper::kTable5Complete.begin(), paper::kTable5Complete.end()}, n);
+  text +=
+      sizes_row("STREAK (paper)", {paper::kTable5Streak.begin(), paper::kTable5Streak.end()}, n);
 
   // The buffer contents STREAK actually kept.
   if (const auto it = data.strategies.find("streak"); it != data.strategies.end()) {
@@ -374,9 +383,9 @@ std::string table5(const ReportData& data) {
       if (!record.contains("memory")) continue;
       std::string parts;
       for (const json& s : record.at("memory").at("sessions")) {
-        parts += fmt::format("{}j={}: {} / {} ({})", parts.empty() ? "" : ", ",
-                             s.value("session", 0), s.value("n_kept", 0),
-                             s.value("n_candidates", 0), s.value("n_source", 0));
+        parts +=
+            fmt::format("{}j={}: {} / {} ({})", parts.empty() ? "" : ", ", s.value("session", 0),
+                        s.value("n_kept", 0), s.value("n_candidates", 0), s.value("n_source", 0));
       }
       text += row({session_label(record.value("session", std::size_t{0})),
                    std::to_string(record.at("memory").value("n_kept", 0)), parts});
@@ -430,14 +439,15 @@ std::string render_report(const ReportData& data, bool with_figures) {
   text += table5(data);
   text += horizon_table(data);
   if (with_figures) {
-    text += "## Figures\n\n"
-            "Figure 3 (like the paper's): Moved Correct per household after the last session.\n\n"
-            "![Figure 3](plots/fig3_moved_correct.png)\n\n"
-            "Moved Correct on each household after every session (finetuned solid, STREAK "
-            "dashed).\n\n![Figure 3, per session](plots/fig3_per_session.png)\n\n"
-            "Figure 4 (like the paper's): STREAK training samples per session, |D| + |M_{k-1}|, "
-            "both rules forecast to 20 sessions at a constant mean |D|, with the paper's values.\n\n"
-            "![Figure 4](plots/fig4_buffer.png)\n\n";
+    text +=
+        "## Figures\n\n"
+        "Figure 3 (like the paper's): Moved Correct per household after the last session.\n\n"
+        "![Figure 3](plots/fig3_moved_correct.png)\n\n"
+        "Moved Correct on each household after every session (finetuned solid, STREAK "
+        "dashed).\n\n![Figure 3, per session](plots/fig3_per_session.png)\n\n"
+        "Figure 4 (like the paper's): STREAK training samples per session, |D| + |M_{k-1}|, "
+        "both rules forecast to 20 sessions at a constant mean |D|, with the paper's values.\n\n"
+        "![Figure 4](plots/fig4_buffer.png)\n\n";
   }
   return text;
 }
@@ -451,7 +461,8 @@ Status write_report(const ReportOptions& options) {
     }
   }
   if (horizon < 10 || horizon > 120 || horizon % 10 != 0) {
-    return make_error(ErrorCode::kConfig, "--horizon-min must be 10, 20, ..., 120, got {}", horizon);
+    return make_error(ErrorCode::kConfig, "--horizon-min must be 10, 20, ..., 120, got {}",
+                      horizon);
   }
   auto data = load_report_data(options.out_dir, horizon);
   if (!data) return data.error();
@@ -470,7 +481,8 @@ Status write_report(const ReportOptions& options) {
   const std::string text =
       "# STREAK experiment report\n\nGenerated by `streak-experiment` from the results files in "
       "this directory (`results.json` holds every raw count, all 12 lookaheads and the change-type "
-      "breakdown). Cells read \"ours (paper)\"; the paper's numbers come from the STREAK paper.\n\n" +
+      "breakdown). Cells read \"ours (paper)\"; the paper's numbers come from the STREAK "
+      "paper.\n\n" +
       render_report(*data, figures);
   return write_file_atomically(options.out_dir / "report.md", text);
 }

@@ -21,7 +21,8 @@ Result<ReportData> load_report_data(const fs::path& out_dir, std::int32_t horizo
     const json households = doc->value("households", json::array());
     if (households.size() > data.households.size()) {
       data.households = households.get<std::vector<std::string>>();
-      data.session_sizes = doc->value("session_sizes", json::array()).get<std::vector<std::int64_t>>();
+      data.session_sizes =
+          doc->value("session_sizes", json::array()).get<std::vector<std::int64_t>>();
     }
     data.strategies[name] = std::move(*doc);
   }
@@ -37,8 +38,10 @@ Result<ReportData> load_report_data(const fs::path& out_dir, std::int32_t horizo
     }
   }
   if (data.strategies.empty() && data.baselines.is_null()) {
-    return make_error(ErrorCode::kIo, "{}: no results to report (no <strategy>/results.json or "
-                      "baselines/results.json)", out_dir.string());
+    return make_error(ErrorCode::kIo,
+                      "{}: no results to report (no <strategy>/results.json or "
+                      "baselines/results.json)",
+                      out_dir.string());
   }
   return data;
 }

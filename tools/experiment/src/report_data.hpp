@@ -8,11 +8,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "streak/core/result.hpp"
 #include "streak/eval/evaluation.hpp"
@@ -24,11 +23,11 @@ using Percentages = std::array<double, 5>;
 
 struct ReportData {
   std::int32_t horizon_min = 10;
-  std::size_t lookahead = 0;                       // horizon_min / 10 - 1
+  std::size_t lookahead = 0;                         // horizon_min / 10 - 1
   std::map<std::string, nlohmann::json> strategies;  // "finetuned", "joint", "streak"
-  nlohmann::json baselines;                        // null if none
-  std::vector<std::string> households;             // session order (the longest run's)
-  std::vector<std::int64_t> session_sizes;         // |D_k|, same order
+  nlohmann::json baselines;                          // null if none
+  std::vector<std::string> households;               // session order (the longest run's)
+  std::vector<std::int64_t> session_sizes;           // |D_k|, same order
 };
 
 // Reads OUT. kIo if it holds neither strategy nor baseline results.

@@ -2,10 +2,10 @@
 // Strategy settings, dataset fingerprints and the resume compatibility check (see settings.hpp).
 #include "settings.hpp"
 
+#include <fmt/format.h>
+
 #include <bit>
 #include <cstring>
-
-#include <fmt/format.h>
 
 namespace streak::experiment {
 namespace {
@@ -87,8 +87,8 @@ nlohmann::json strategy_settings(const RunOptions& options, learn::Strategy stra
   nlohmann::json sessions = nlohmann::json::array();
   for (const std::int32_t h : session_households) {
     const scene::Household& household = dataset.households[static_cast<std::size_t>(h)];
-    sessions.push_back({{"household", household.name},
-                        {"fingerprint", household_fingerprint(household)}});
+    sessions.push_back(
+        {{"household", household.name}, {"fingerprint", household_fingerprint(household)}});
   }
   nlohmann::json doc{{"strategy", learn::strategy_name(strategy)},
                      {"n_epochs", config.n_epochs},

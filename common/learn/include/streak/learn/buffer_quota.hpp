@@ -12,10 +12,10 @@
 //
 // The geometric rule in integers reproduces Table V exactly for |D_j| = 5175 and beta = 10: the
 // newest session keeps ceil(517.5) = 518 (floor would give 517 and miss by one), then
-// 518 -> 345 -> 230 -> 153, so |M_0..M_3| = 518, 863, 1093, 1246 and the training sets of LS_0..LS_4
-// are 5175 + |M_{k-1}| = 5175, 5693, 6038, 6268, 6421. The paper's formula gives 5175, 5692, 5950,
-// 6122, 6251 (|M_k| = 517, 775, 947, 1076). The paper does not say how weights enter training:
-// here they only set the quota and are recorded with the kept samples (the replay loss is
+// 518 -> 345 -> 230 -> 153, so |M_0..M_3| = 518, 863, 1093, 1246 and the training sets of
+// LS_0..LS_4 are 5175 + |M_{k-1}| = 5175, 5693, 6038, 6268, 6421. The paper's formula gives 5175,
+// 5692, 5950, 6122, 6251 (|M_k| = 517, 775, 947, 1076). The paper does not say how weights enter
+// training: here they only set the quota and are recorded with the kept samples (the replay loss is
 // unweighted, like D_k's).
 #pragma once
 
@@ -38,7 +38,7 @@ Result<BufferRule> parse_buffer_rule(std::string_view text);
 
 struct BufferConfig {
   BufferRule rule = BufferRule::kPaper;
-  double beta = 10.0;              // the paper's best of 5, 10, 15
+  double beta = 10.0;                 // the paper's best of 5, 10, 15
   double geometric_keep = 2.0 / 3.0;  // kGeometric: fraction of an older session's quota kept
 };
 

@@ -14,12 +14,11 @@
 // option. Every vector here has n_params entries (ParamLayout::n_params()).
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "streak/core/result.hpp"
 #include "streak/learn/session_sample.hpp"
@@ -36,9 +35,9 @@ const char* fisher_mode_name(FisherMode mode);  // "replace", "online"
 Result<FisherMode> parse_fisher_mode(std::string_view text);
 
 struct ConsolidationConfig {
-  double lambda = 200.0;                  // weight of the penalty (paper's best of 80, 100, 200)
+  double lambda = 200.0;  // weight of the penalty (paper's best of 80, 100, 200)
   FisherMode fisher_mode = FisherMode::kReplace;
-  double gamma = 0.9;                     // online decay of the old Fisher, in [0, 1]
+  double gamma = 0.9;  // online decay of the old Fisher, in [0, 1]
 };
 
 // kConfig unless lambda >= 0 and finite, 0 <= gamma <= 1.

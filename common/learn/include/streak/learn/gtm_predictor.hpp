@@ -6,9 +6,8 @@
 // back as soft edges.
 #pragma once
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "streak/eval/predictor.hpp"
 #include "streak/model/gtm.hpp"

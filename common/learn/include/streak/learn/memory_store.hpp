@@ -17,10 +17,10 @@
 namespace streak::learn {
 
 struct MemorySample {
-  SampleKey key;            // source session, day, index in day
-  double weight = 0.0;      // buffer_weight at the last rebuild
-  std::int32_t rank = 0;    // 0 = nearest the session's mean feature at the last rebuild
-  scene::Sample sample;     // a copy: the store owns it
+  SampleKey key;          // source session, day, index in day
+  double weight = 0.0;    // buffer_weight at the last rebuild
+  std::int32_t rank = 0;  // 0 = nearest the session's mean feature at the last rebuild
+  scene::Sample sample;   // a copy: the store owns it
 };
 
 struct MemorySession {

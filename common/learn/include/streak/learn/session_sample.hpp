@@ -31,8 +31,7 @@ struct SessionSample {
 };
 
 // D_session: every training sample of household, in stream order, keyed with session.
-std::vector<SessionSample> session_samples(const scene::Household& household,
-                                           std::int32_t session);
+std::vector<SessionSample> session_samples(const scene::Household& household, std::int32_t session);
 
 // The sample a key names in household's training days, or nullptr if the key is out of range.
 const scene::Sample* find_sample(const scene::Household& household, const SampleKey& key);

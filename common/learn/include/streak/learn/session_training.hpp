@@ -16,14 +16,14 @@
 namespace streak::learn {
 
 struct EpochProgress {
-  std::int32_t epoch = 0;     // 0-based, just finished
+  std::int32_t epoch = 0;  // 0-based, just finished
   std::int32_t n_epochs = 0;
-  std::int64_t n_samples = 0;    // per epoch
-  double mean_loss = 0.0;        // mean L_model over the epoch (before each step's update)
-  double penalty = 0.0;          // consolidation penalty at the end of the epoch (0 if none)
-  double elapsed_s = 0.0;        // since the session started
-  double eta_s = 0.0;            // remaining epochs at the mean epoch time so far
-  double samples_per_s = 0.0;    // over the session so far
+  std::int64_t n_samples = 0;  // per epoch
+  double mean_loss = 0.0;      // mean L_model over the epoch (before each step's update)
+  double penalty = 0.0;        // consolidation penalty at the end of the epoch (0 if none)
+  double elapsed_s = 0.0;      // since the session started
+  double eta_s = 0.0;          // remaining epochs at the mean epoch time so far
+  double samples_per_s = 0.0;  // over the session so far
 };
 
 using ProgressFn = std::function<void(const EpochProgress&)>;
@@ -31,8 +31,8 @@ using ProgressFn = std::function<void(const EpochProgress&)>;
 struct SessionTrainingResult {
   std::vector<double> epoch_loss;  // n_epochs, mean L_model per epoch
   double final_penalty = 0.0;
-  std::int64_t n_steps = 0;        // Adam steps taken
-  double seconds = 0.0;            // wall time of the loop
+  std::int64_t n_steps = 0;  // Adam steps taken
+  double seconds = 0.0;      // wall time of the loop
 };
 
 // Trains trainer.model() for n_epochs (>= 1) over order (not empty): for each epoch, for each

@@ -38,11 +38,11 @@ namespace streak::learn {
 
 struct StrategyConfig {
   Strategy strategy = Strategy::kStreak;
-  std::int32_t n_epochs = 50;       // per session (paper)
-  std::uint64_t seed = 1;           // model initialisation, joint shuffle
-  model::AdamConfig adam;           // lr 1e-3
-  ConsolidationConfig consolidation;  // streak only
-  BufferConfig buffer;                // streak only
+  std::int32_t n_epochs = 50;                             // per session (paper)
+  std::uint64_t seed = 1;                                 // model initialisation, joint shuffle
+  model::AdamConfig adam;                                 // lr 1e-3
+  ConsolidationConfig consolidation;                      // streak only
+  BufferConfig buffer;                                    // streak only
   JointShuffle joint_shuffle = JointShuffle::kEachEpoch;  // joint only
 };
 
@@ -55,7 +55,7 @@ struct SessionOutcome {
   std::int64_t n_replay_samples = 0;  // streak: |M_{k-1}|; joint: |D_0..D_{k-1}|
   std::int64_t n_train_samples = 0;   // per epoch
   SessionTrainingResult training;
-  double fisher_seconds = 0.0;           // streak
+  double fisher_seconds = 0.0;             // streak
   std::optional<CurationReport> curation;  // streak: the rebuild to M_k
 };
 

@@ -16,10 +16,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "streak/core/result.hpp"
 #include "streak/learn/memory_store.hpp"
@@ -37,11 +36,11 @@ struct MemoryRecord {
 };
 
 struct StrategyCheckpoint {
-  std::string strategy;                       // strategy_name()
-  std::int32_t session = -1;                  // last completed session k
-  model::Checkpoint model;                    // params, Adam, Fisher + anchor
-  std::vector<MemorySession> memory_sessions;  // ascending
-  std::vector<MemoryRecord> memory;           // key order
+  std::string strategy;                                // strategy_name()
+  std::int32_t session = -1;                           // last completed session k
+  model::Checkpoint model;                             // params, Adam, Fisher + anchor
+  std::vector<MemorySession> memory_sessions;          // ascending
+  std::vector<MemoryRecord> memory;                    // key order
   nlohmann::json metadata = nlohmann::json::object();  // free-form, for the caller
 };
 

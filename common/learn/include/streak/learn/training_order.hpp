@@ -33,7 +33,7 @@ enum class Strategy : std::uint8_t {
   kStreak = 2,     // D_k + M_{k-1} from theta^{k-1} with the consolidation penalty
 };
 
-const char* strategy_name(Strategy strategy);  // "finetuned", "joint", "streak"
+const char* strategy_name(Strategy strategy);            // "finetuned", "joint", "streak"
 Result<Strategy> parse_strategy(std::string_view text);  // also accepts "complete" for joint
 
 enum class JointShuffle : std::uint8_t {
@@ -83,8 +83,8 @@ struct TrainingOrderInput {
   Strategy strategy = Strategy::kFinetuned;
   std::span<const SessionSample> new_samples = {};  // D_k, stream order
   std::span<const SessionSample> replay = {};       // streak: M_{k-1} (any order); else unused
-  std::span<const SessionSample> history = {};      // joint: D_0 .. D_{k-1} (any order); else unused
-  std::uint64_t seed = 1;                      // joint only
+  std::span<const SessionSample> history = {};  // joint: D_0 .. D_{k-1} (any order); else unused
+  std::uint64_t seed = 1;                       // joint only
   JointShuffle joint_shuffle = JointShuffle::kEachEpoch;
 };
 

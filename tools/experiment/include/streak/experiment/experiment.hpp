@@ -41,8 +41,8 @@ struct RunOptions {
   double gamma = 0.9;
   learn::JointShuffle joint_shuffle = learn::JointShuffle::kEachEpoch;
   double learning_rate = 1e-3;
-  std::int32_t horizon_min = 10;      // tables only: lookahead index horizon / 10 - 1
-  double threshold = 0.0;             // evaluation confidence threshold
+  std::int32_t horizon_min = 10;  // tables only: lookahead index horizon / 10 - 1
+  double threshold = 0.0;         // evaluation confidence threshold
   std::uint64_t seed = 1;
   bool baselines = true;
   std::vector<std::int32_t> households;  // dataset household indices in session order; empty = all
