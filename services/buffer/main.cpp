@@ -50,7 +50,6 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--inspect", inspect_only, "print the sessions and the memory per session, exit");
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
-    if (auto applied = streak::dds::apply_common_options(common); !applied) return applied;
     if (inspect_only) return inspect(config);
     if (config.data_dir.empty()) {
       return streak::make_error(streak::ErrorCode::kConfig, "--data is required");
@@ -61,10 +60,6 @@ int main(int argc, char** argv) {
     auto parsed_rule = streak::learn::parse_buffer_rule(rule);
     if (!parsed_rule) return parsed_rule.error();
     config.buffer.rule = *parsed_rule;
-    auto ctx = streak::dds::ServiceContext::create(common.dds);
-    if (!ctx) return ctx.error();
-    auto service = streak::services::BufferService::create(**ctx, config);
-    if (!service) return service.error();
-    return (*service)->run(streak::dds::stop_requested());
+    return streak::dds::run_service<streak::services::BufferService>(common, config);
   });
 }

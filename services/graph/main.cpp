@@ -17,14 +17,9 @@ int main(int argc, char** argv) {
                  "exit after this many sessions ended (0: run until SIGINT/SIGTERM)")
       ->capture_default_str();
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
-    if (auto applied = streak::dds::apply_common_options(common); !applied) return applied;
     auto parsed = streak::scene::parse_form(form);
     if (!parsed) return parsed.error();
     config.form = *parsed;
-    auto ctx = streak::dds::ServiceContext::create(common.dds);
-    if (!ctx) return ctx.error();
-    auto service = streak::services::GraphService::create(**ctx, config);
-    if (!service) return service.error();
-    return (*service)->run(streak::dds::stop_requested());
+    return streak::dds::run_service<streak::services::GraphService>(common, config);
   });
 }

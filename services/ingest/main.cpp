@@ -23,14 +23,9 @@ int main(int argc, char** argv) {
   app.add_option("--wait-timeout", config.wait_timeout_s, "seconds to wait for them")
       ->capture_default_str();
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
-    if (auto applied = streak::dds::apply_common_options(common); !applied) return applied;
     auto parsed = streak::scene::parse_form(form);
     if (!parsed) return parsed.error();
     config.form = *parsed;
-    auto ctx = streak::dds::ServiceContext::create(common.dds);
-    if (!ctx) return ctx.error();
-    auto service = streak::services::IngestService::create(**ctx, config);
-    if (!service) return service.error();
-    return (*service)->run(streak::dds::stop_requested());
+    return streak::dds::run_service<streak::services::IngestService>(common, config);
   });
 }

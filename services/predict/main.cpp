@@ -16,11 +16,6 @@ int main(int argc, char** argv) {
                  "a move counts only if its probability exceeds this")
       ->capture_default_str();
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
-    if (auto applied = streak::dds::apply_common_options(common); !applied) return applied;
-    auto ctx = streak::dds::ServiceContext::create(common.dds);
-    if (!ctx) return ctx.error();
-    auto service = streak::services::PredictService::create(**ctx, config);
-    if (!service) return service.error();
-    return (*service)->run(streak::dds::stop_requested());
+    return streak::dds::run_service<streak::services::PredictService>(common, config);
   });
 }

@@ -26,17 +26,12 @@ int main(int argc, char** argv) {
   app.add_option("--lr", config.strategy.adam.learning_rate, "Adam learning rate")
       ->capture_default_str();
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
-    if (auto applied = streak::dds::apply_common_options(common); !applied) return applied;
     auto parsed_strategy = streak::learn::parse_strategy(strategy);
     if (!parsed_strategy) return parsed_strategy.error();
     config.strategy.strategy = *parsed_strategy;
     auto parsed_fisher = streak::learn::parse_fisher_mode(fisher);
     if (!parsed_fisher) return parsed_fisher.error();
     config.strategy.consolidation.fisher_mode = *parsed_fisher;
-    auto ctx = streak::dds::ServiceContext::create(common.dds);
-    if (!ctx) return ctx.error();
-    auto service = streak::services::TrainService::create(**ctx, config);
-    if (!service) return service.error();
-    return (*service)->run(streak::dds::stop_requested());
+    return streak::dds::run_service<streak::services::TrainService>(common, config);
   });
 }

@@ -34,4 +34,16 @@ const std::atomic<bool>& stop_requested();
 // (0 ok, 1 runtime error, 2 usage error). Exceptions are caught here and only here.
 int run_main(CLI::App& app, int argc, char** argv, const std::function<Status()>& body);
 
+// The body every service's main shares (the "component main" of ROS 2): apply the common options,
+// create the participant, construct the service with its config, run it until SIGINT/SIGTERM.
+template <class Service, class Config>
+Status run_service(CommonOptions& common, const Config& config) {
+  if (auto applied = apply_common_options(common); !applied) return applied;
+  auto ctx = ServiceContext::create(common.dds);
+  if (!ctx) return ctx.error();
+  auto service = Service::create(**ctx, config);
+  if (!service) return service.error();
+  return (*service)->run(stop_requested());
+}
+
 }  // namespace streak::dds
