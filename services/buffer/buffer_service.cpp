@@ -232,6 +232,7 @@ Status BufferService::publish_training_set(const store::SessionRecord& session) 
   for (std::uint32_t chunk = 0; chunk < n_chunks; ++chunk) {
     msg::TrainingSet message;
     message.session(k);
+    message.household(session.household);
     message.chunk(chunk);
     message.n_chunks(n_chunks);
     message.n_samples(static_cast<std::uint32_t>(entries.size()));

@@ -154,6 +154,7 @@ Status TrainService::resend_features() {
 Result<TrainService::SessionSet> TrainService::assemble(std::int32_t session,
                                                         const PendingSet& pending) const {
   SessionSet set;
+  set.household = pending.chunks.begin()->second.household();
   std::size_t n = 0;
   for (const auto& [index, chunk] : pending.chunks) n += chunk.samples().size();
   set.samples.reserve(n);  // SessionSample points into it: no reallocation below
@@ -210,6 +211,7 @@ Status TrainService::train(std::int32_t session, const SessionSet& set) {
   auto checkpoint = runner_->checkpoint();
   if (!checkpoint) return checkpoint.error();
   checkpoint->metadata["train_seconds"] = outcome->training.seconds;
+  checkpoint->metadata["household"] = set.household;
   const fs::path base = config_.checkpoint_dir / fmt::format("session_{}", session);
   if (auto saved = learn::save_strategy_checkpoint(base, *checkpoint); !saved) return saved;
   spdlog::info("train: session {} done in {:.1f} s, checkpoint {}", session,

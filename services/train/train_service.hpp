@@ -51,6 +51,7 @@ class TrainService {
     std::vector<learn::SampleKey> keys;
     std::vector<learn::SessionSample> fresh;
     std::vector<learn::SessionSample> others;
+    std::string household;
   };
 
   TrainService(dds::ServiceContext& ctx, const TrainServiceConfig& config);

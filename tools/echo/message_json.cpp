@@ -126,7 +126,7 @@ json to_json(const msg::WeightedSample& m) {
 }
 
 json to_json(const msg::TrainingSet& m) {
-  return {{"session", m.session()},     {"chunk", m.chunk()},
+  return {{"session", m.session()},     {"household", m.household()}, {"chunk", m.chunk()},
           {"n_chunks", m.n_chunks()},   {"n_samples", m.n_samples()},
           {"n_replay", m.n_replay()},   {"samples", array_of(m.samples())}};
 }

@@ -104,7 +104,7 @@ TEST(MessageJsonTest, SamplesAndTrainingSetsNestTheirSamples) {
   set.n_replay(1);
   set.samples({weighted});
   const json t = to_json(set);
-  EXPECT_EQ(keys_of(t), (std::set<std::string>{"session", "chunk", "n_chunks", "n_samples",
+  EXPECT_EQ(keys_of(t), (std::set<std::string>{"session", "household", "chunk", "n_chunks", "n_samples",
                                                "n_replay", "samples"}));
   ASSERT_EQ(t["samples"].size(), 1u);
   EXPECT_EQ(t["samples"][0]["weight"], 0.5);
