@@ -4,6 +4,12 @@
 function(streak_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                            -Wno-sign-conversion)
+  # GCC 12's -Wmaybe-uninitialized gives false positives we cannot fix at the source: inside its
+  # own avx512fintrin.h (the `__m512 __Y = __Y;` idiom) wherever Eigen kernels are inlined under
+  # -march=native, and on std::optional<double> members at -O2/-O3. -Wuninitialized stays on.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   if(STREAK_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -6,6 +6,3 @@ streak_add_executable(NAME bench_learn
   SOURCES bench_learn.cpp
   DEPS streak_learn benchmark::benchmark)
 target_include_directories(bench_learn PRIVATE ${PROJECT_SOURCE_DIR}/tests/numeric/model)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND STREAK_ARCH)
-  target_compile_options(bench_learn PRIVATE -Wno-maybe-uninitialized)
-endif()

@@ -5,6 +5,3 @@ streak_add_executable(NAME bench_model
   SOURCES bench_model.cpp
   DEPS streak_model benchmark::benchmark)
 target_include_directories(bench_model PRIVATE ${PROJECT_SOURCE_DIR}/tests/numeric/model)
-if(COMMAND streak_model_arch_workaround)
-  streak_model_arch_workaround(bench_model)
-endif()

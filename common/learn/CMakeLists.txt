@@ -17,11 +17,3 @@ streak_add_library(NAME learn
     src/training_order.cpp
   DEPS streak_model streak_eval streak_scene streak_core Eigen3::Eigen nlohmann_json::nlohmann_json
        fmt::fmt)
-# GCC 12 with -march=native (AVX-512) reports -Wmaybe-uninitialized inside its own
-# avx512fintrin.h wherever Eigen kernels are inlined (a false positive, see common/model).
-function(streak_learn_arch_workaround target)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND STREAK_ARCH)
-    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
-  endif()
-endfunction()
-streak_learn_arch_workaround(streak_learn)

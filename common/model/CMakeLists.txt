@@ -15,13 +15,3 @@ streak_add_library(NAME model
     src/trainer.cpp
   DEPS streak_core Eigen3::Eigen)
 target_include_directories(streak_model PUBLIC ${PROJECT_SOURCE_DIR}/common/scene/include)
-# With -march=native (AVX-512), GCC 12 warns -Wmaybe-uninitialized inside its own
-# avx512fintrin.h (the `__m512 __Y = __Y;` idiom of _mm512_undefined_*) wherever Eigen's GEMM
-# kernels are inlined: a false positive in the compiler's header that -Werror turns into a build
-# failure. Silenced for the model's targets only when an architecture is set.
-function(streak_model_arch_workaround target)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND STREAK_ARCH)
-    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
-  endif()
-endfunction()
-streak_model_arch_workaround(streak_model)

@@ -16,9 +16,3 @@ streak_add_library(NAME experiment
 streak_add_executable(NAME streak-experiment
   SOURCES main.cpp
   DEPS streak_experiment CLI11::CLI11 spdlog::spdlog)
-# GCC 12 + -march=native: false -Wmaybe-uninitialized in avx512fintrin.h (see common/learn).
-foreach(target streak_experiment streak-experiment)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND STREAK_ARCH)
-    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
-  endif()
-endforeach()

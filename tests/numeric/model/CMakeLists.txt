@@ -11,6 +11,3 @@ streak_add_gtest(NAME model_tests
     trainer_test.cpp
   DEPS streak_model
   LABELS numeric)
-if(COMMAND streak_model_arch_workaround)
-  streak_model_arch_workaround(model_tests)
-endif()

@@ -12,6 +12,3 @@ streak_add_gtest(NAME learn_tests
     training_order_test.cpp
   DEPS streak_learn streak_experiment
   LABELS unit)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND STREAK_ARCH)
-  target_compile_options(learn_tests PRIVATE -Wno-maybe-uninitialized)
-endif()
