@@ -53,14 +53,15 @@ class BufferService {
   BufferServiceConfig config_;
   std::int32_t n_nodes_ = 0;
   std::unique_ptr<store::BufferStore> store_;
-  std::unique_ptr<dds::Reader<msg::TrainingSamplePubSubType>> samples_;
-  std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;
-  std::unique_ptr<dds::Reader<msg::SampleFeaturesPubSubType>> features_;
   std::unique_ptr<dds::Writer<msg::TrainingSetPubSubType>> training_sets_;
   std::unique_ptr<dds::StatusReporter> status_;
   dds::Inbox<Item> inbox_;
   std::uint64_t n_duplicates_ = 0;
   std::uint64_t n_stored_ = 0;
+  // Last, so they are destroyed first: their callbacks use the members above.
+  std::unique_ptr<dds::Reader<msg::TrainingSamplePubSubType>> samples_;
+  std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;
+  std::unique_ptr<dds::Reader<msg::SampleFeaturesPubSubType>> features_;
 };
 
 }  // namespace streak::services

@@ -59,8 +59,6 @@ class GraphService {
   dds::ServiceContext& ctx_;
   GraphConfig config_;
   std::unique_ptr<scene::DatasetSource> source_;
-  std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> observations_;
-  std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;
   std::unique_ptr<dds::Writer<msg::GraphStatePubSubType>> states_;
   std::unique_ptr<dds::Writer<msg::GraphDeltaPubSubType>> deltas_;
   std::unique_ptr<dds::Writer<msg::TrainingSamplePubSubType>> samples_;
@@ -83,6 +81,9 @@ class GraphService {
   scene::ParentVector previous_tick_;
   std::uint32_t day_samples_ = 0;
   std::uint64_t seq_ = 0;                           // last seq on the sample stream
+  // Last, so they are destroyed first: their callbacks use the members above.
+  std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> observations_;
+  std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;
 };
 
 }  // namespace streak::services

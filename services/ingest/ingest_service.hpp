@@ -75,9 +75,7 @@ class IngestService {
   std::unique_ptr<dds::Writer<msg::ObservationPubSubType>> observations_;
   std::unique_ptr<dds::Writer<msg::SessionEventPubSubType>> events_;
   std::unique_ptr<dds::StatusReporter> status_;
-  std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> raw_;
   dds::Inbox<msg::Observation> raw_inbox_;
-  std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
   std::atomic<std::uint32_t> newest_model_{0};
   bool train_ended_ = false;
 
@@ -94,6 +92,9 @@ class IngestService {
   std::uint64_t day_first_seq_ = 0;
   std::uint32_t day_rows_ = 0;
   std::uint64_t seq_ = 0;            // last seq used (observations and events share it)
+  // Last, so they are destroyed first: their callbacks use the members above.
+  std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> raw_;
+  std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
 };
 
 }  // namespace streak::services

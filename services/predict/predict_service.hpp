@@ -86,9 +86,6 @@ class PredictService {
   scene::Vocabulary vocabulary_;
   model::DynamicMask mask_;
   Eigen::Index n_params_ = 0;  // n_params for the vocabulary's N
-  std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
-  std::unique_ptr<dds::Reader<msg::GraphStatePubSubType>> states_;
-  std::unique_ptr<dds::Reader<msg::PredictionRequestPubSubType>> requests_;
   std::unique_ptr<dds::Writer<msg::RelocationPredictionPubSubType>> predictions_;
   std::unique_ptr<dds::StatusReporter> status_;
   dds::Inbox<Item> inbox_;
@@ -101,6 +98,10 @@ class PredictService {
   std::atomic<std::uint64_t> n_predictions_{0};
   mutable std::mutex counts_mutex_;
   PredictCounts counts_;
+  // Last, so they are destroyed first: their callbacks use the members above.
+  std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
+  std::unique_ptr<dds::Reader<msg::GraphStatePubSubType>> states_;
+  std::unique_ptr<dds::Reader<msg::PredictionRequestPubSubType>> requests_;
 };
 
 }  // namespace streak::services

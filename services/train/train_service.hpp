@@ -69,7 +69,6 @@ class TrainService {
   model::DynamicMask mask_;
   learn::InMemoryStore unused_store_;  // the memory lives in the buffer service
   std::unique_ptr<learn::StrategyRunner> runner_;
-  std::unique_ptr<dds::Reader<msg::TrainingSetPubSubType>> sets_;
   std::unique_ptr<dds::Writer<msg::ModelSnapshotPubSubType>> snapshots_;
   std::unique_ptr<dds::Writer<msg::SampleFeaturesPubSubType>> features_;
   std::unique_ptr<dds::Writer<msg::TrainingProgressPubSubType>> progress_;
@@ -77,6 +76,8 @@ class TrainService {
   dds::Inbox<msg::TrainingSet> inbox_;
   std::map<std::int32_t, PendingSet> pending_;
   std::int32_t n_nodes_ = 0;
+  // Last, so they are destroyed first: their callbacks use the members above.
+  std::unique_ptr<dds::Reader<msg::TrainingSetPubSubType>> sets_;
 };
 
 }  // namespace streak::services

@@ -34,11 +34,6 @@ class Watcher {
 
   const scene::Vocabulary& vocabulary_;
   const int predictions_per_model_;
-  std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;
-  std::unique_ptr<dds::Reader<msg::TrainingProgressPubSubType>> progress_;
-  std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
-  std::unique_ptr<dds::Reader<msg::RelocationPredictionPubSubType>> predictions_;
-  std::unique_ptr<dds::Reader<msg::RejectPubSubType>> rejects_;
   std::atomic<int> n_sessions_streamed_{0};
   std::atomic<std::uint32_t> newest_model_{0};
   std::atomic<std::uint64_t> n_predictions_{0};
@@ -46,6 +41,12 @@ class Watcher {
   std::mutex print_mutex_;
   std::uint32_t printed_for_model_ = 0;
   int n_printed_ = 0;
+  // Last, so they are destroyed first: their callbacks use the members above.
+  std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;
+  std::unique_ptr<dds::Reader<msg::TrainingProgressPubSubType>> progress_;
+  std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
+  std::unique_ptr<dds::Reader<msg::RelocationPredictionPubSubType>> predictions_;
+  std::unique_ptr<dds::Reader<msg::RejectPubSubType>> rejects_;
 };
 
 }  // namespace streak::launch

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 #include <cstring>
+#include <unistd.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,7 +23,8 @@ namespace streak::learn::testing {
 
 inline std::filesystem::path fresh_temp_dir(const std::string& name) {
   const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / ("streak_learn_" + name);
+      std::filesystem::path(::testing::TempDir()) /
+      ("streak_learn_" + name + "_" + std::to_string(::getpid()));  // ctest runs cases in parallel
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
