@@ -157,15 +157,21 @@ Status launch_pipeline(LaunchOptions& options) {
     if (*ingest_done && watcher.newest_model() >= n_sessions) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  // Let the last predictions arrive, then stop everything.
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // The predictor answers every state tick; with a model a tick costs a 12-step rollout, so it
+  // may still be working through the last test days.
+  const auto predictions_deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
+  while (!stop && watcher.n_predictions() < watcher.n_states() &&
+         std::chrono::steady_clock::now() < predictions_deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
   pipeline.stop_all();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (stop) return streak::make_error(streak::ErrorCode::kState, "interrupted");
-  spdlog::info("pipeline done in {:.1f} s: {} sessions, model version {}, {} predictions, {} rejects",
-               seconds, watcher.n_sessions_streamed(), watcher.newest_model(),
-               watcher.n_predictions(), watcher.n_rejects());
+  spdlog::info("pipeline done in {:.1f} s: {} sessions, model version {}, {} predictions for {} "
+               "state ticks, {} rejects", seconds, watcher.n_sessions_streamed(),
+               watcher.newest_model(), watcher.n_predictions(), watcher.n_states(),
+               watcher.n_rejects());
 
   std::printf("\n## Memory buffer per session (SQLite %s)\n\n", db.c_str());
   std::fflush(stdout);

@@ -35,6 +35,10 @@ Status Watcher::open(dds::ServiceContext& ctx) {
       [this](msg::RelocationPrediction&& p) { on_prediction(p); });
   if (!predictions) return predictions.error();
   predictions_ = std::move(*predictions);
+  auto states = dds::Reader<msg::GraphStatePubSubType>::create(
+      ctx, dds::topics::kGraphStates, [this](msg::GraphState&&) { ++n_states_; });
+  if (!states) return states.error();
+  states_ = std::move(*states);
   auto rejects = dds::Reader<msg::RejectPubSubType>::create(
       ctx, dds::topics::kRejects, [this](msg::Reject&& r) {
         ++n_rejects_;

@@ -23,6 +23,7 @@ class Watcher {
   int n_sessions_streamed() const { return n_sessions_streamed_; }
   std::uint32_t newest_model() const { return newest_model_; }
   std::uint64_t n_predictions() const { return n_predictions_; }
+  std::uint64_t n_states() const { return n_states_; }
   std::uint64_t n_rejects() const { return n_rejects_; }
 
  private:
@@ -37,6 +38,7 @@ class Watcher {
   std::atomic<int> n_sessions_streamed_{0};
   std::atomic<std::uint32_t> newest_model_{0};
   std::atomic<std::uint64_t> n_predictions_{0};
+  std::atomic<std::uint64_t> n_states_{0};
   std::atomic<std::uint64_t> n_rejects_{0};
   std::mutex print_mutex_;
   std::uint32_t printed_for_model_ = 0;
@@ -47,6 +49,7 @@ class Watcher {
   std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
   std::unique_ptr<dds::Reader<msg::RelocationPredictionPubSubType>> predictions_;
   std::unique_ptr<dds::Reader<msg::RejectPubSubType>> rejects_;
+  std::unique_ptr<dds::Reader<msg::GraphStatePubSubType>> states_;
 };
 
 }  // namespace streak::launch

@@ -10,6 +10,10 @@ trap 'rm -rf "$work"' EXIT
   --epochs 2 > "$work/launch.log" 2>&1 || { cat "$work/launch.log"; exit 1; }
 fail() { echo "launcher_tiny_dataset: $*"; cat "$work/launch.log"; exit 1; }
 grep -q "pipeline done" "$work/launch.log" || fail "no completion line"
+line=$(grep "pipeline done" "$work/launch.log")
+predictions=$(echo "$line" | sed -E 's/.* ([0-9]+) predictions for ([0-9]+) state ticks.*/\1/')
+ticks=$(echo "$line" | sed -E 's/.* ([0-9]+) predictions for ([0-9]+) state ticks.*/\2/')
+[ "$predictions" = "$ticks" ] && [ "$ticks" -gt 0 ] || fail "$predictions predictions for $ticks ticks"
 grep -q "model version 2" "$work/launch.log" || fail "no second model version"
 grep -q "## After learning session 1" "$work/launch.log" || fail "no final tables"
 grep -q "| household1 |" "$work/launch.log" || fail "no table row of household1"
