@@ -54,9 +54,9 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   auto probe = testing::loopback_context(kDomain, "probe");
   ASSERT_TRUE(probe);
   Collector<msg::ModelSnapshotPubSubType> snapshots(*probe, dds::topics::kModelSnapshots);
-  Collector<msg::GraphStatePubSubType> states(*probe, dds::topics::kGraphStates);
   Collector<msg::RelocationPredictionPubSubType> predictions(*probe, dds::topics::kPredictions);
   Collector<msg::RejectPubSubType> rejects(*probe, dds::topics::kRejects);
+  Collector<msg::SessionEventPubSubType> sample_events(*probe, dds::topics::kSampleEvents);
 
   std::vector<std::unique_ptr<dds::ServiceContext>> contexts;
   auto context = [&](const char* name) -> dds::ServiceContext& {
@@ -92,14 +92,20 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   testing::Background train_thread(**train);
   testing::Background predict_thread(**predict);
   testing::Background graph_thread(**graph);
-  ASSERT_TRUE(wait_until([&] { return states.matched() > 0 && predictions.matched() > 0; }));
+  ASSERT_TRUE(wait_until([&] { return predictions.matched() > 0; }));
   const std::atomic<bool> never{false};
   ASSERT_TRUE((*sut)->run(never).ok());
   ASSERT_TRUE(wait_until([&] { return snapshots.size() >= 3; }, std::chrono::seconds(300)));
+  // The graph service is done once it closed the three sessions (its ticks come before).
   ASSERT_TRUE(wait_until([&] {
-    std::uint64_t n_states = states.size();
-    return n_states > 0 && predictions.size() >= n_states;
+    int n = 0;
+    for (const auto& event : sample_events.items()) n += event.kind() == msg::SESSION_END;
+    return n == 3;
   }));
+  graph_thread.stop();
+  std::uint64_t n_ticks = 0;
+  for (const auto& [name, counts] : (*graph)->counts()) n_ticks += counts.n_ticks;
+  ASSERT_TRUE(wait_until([&] { return n_ticks > 0 && predictions.size() >= n_ticks; }));
   // The buffer curates M_2 after the last model; wait for it.
   ASSERT_TRUE(wait_until([&] {
     auto log = (*buffer)->store().memory_log();
@@ -108,7 +114,6 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   buffer_thread.stop();
   train_thread.stop();
   predict_thread.stop();
-  graph_thread.stop();
   EXPECT_TRUE(buffer_thread.ok() && train_thread.ok() && predict_thread.ok() && graph_thread.ok());
   EXPECT_EQ(rejects.size(), 0u);
 
@@ -147,10 +152,11 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   ASSERT_EQ(models.size(), 3u);
   for (std::uint32_t v = 0; v < 3; ++v) EXPECT_EQ(models[v].version(), v + 1);
 
-  // A prediction for every state tick.
-  std::size_t n_tick_predictions = 0;
+  // A prediction for every state tick the graph service published.
+  std::uint64_t n_tick_predictions = 0;
   for (const auto& prediction : predictions.items()) n_tick_predictions += prediction.request_id() == 0;
-  EXPECT_EQ(n_tick_predictions, states.size());
+  EXPECT_GT(n_ticks, 0u);
+  EXPECT_EQ(n_tick_predictions, n_ticks);
 
   // The offline learning core on the same data, seed and settings.
   learn::InMemoryStore memory;

@@ -211,6 +211,7 @@ class PredictServiceTest : public ::testing::Test {
   std::unique_ptr<dds::ServiceContext> probe_ctx_;
   std::unique_ptr<Collector<msg::RelocationPredictionPubSubType>> predictions_;
   std::unique_ptr<Collector<msg::RejectPubSubType>> rejects_;
+  std::unique_ptr<dds::ServiceContext> first_probe_ctx_;  // declared before the writer on it
   std::unique_ptr<dds::Writer<msg::ModelSnapshotPubSubType>> snapshots_;
   std::unique_ptr<dds::Writer<msg::GraphStatePubSubType>> states_writer_;
   std::unique_ptr<dds::Writer<msg::PredictionRequestPubSubType>> requests_writer_;
@@ -306,7 +307,7 @@ TEST_F(PredictServiceTest, NewestModelIsUsedAsSoonAsItArrives) {
   model::Gtm<float> v1 = sticky_model(11);
   model::Gtm<float> v2 = sticky_model(12);
   publish_model(1, v1.params());
-  auto probe = std::move(probe_ctx_);  // keep the writer's participant alive
+  first_probe_ctx_ = std::move(probe_ctx_);  // the snapshot writer's participant stays alive
   start(153);
   ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 1; }, kWait));
   for (std::size_t k = 0; k < 3; ++k) publish_state(k);
