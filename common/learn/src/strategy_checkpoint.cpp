@@ -3,6 +3,8 @@
 // the memory listing (see strategy_checkpoint.hpp).
 #include "streak/learn/strategy_checkpoint.hpp"
 
+#include "streak/core/atomic_file.hpp"
+
 #include <fstream>
 #include <system_error>
 
@@ -15,21 +17,6 @@ std::filesystem::path with_suffix(const std::filesystem::path& base, const char*
   std::filesystem::path path = base;
   path += suffix;
   return path;
-}
-
-Status write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = with_suffix(path, ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return make_error(ErrorCode::kIo, "{}: cannot open for writing", tmp.string());
-    out << text;
-    out.flush();
-    if (!out) return make_error(ErrorCode::kIo, "{}: write failed", tmp.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return make_error(ErrorCode::kIo, "{}: rename failed: {}", path.string(), ec.message());
-  return ok_status();
 }
 
 }  // namespace
@@ -66,7 +53,7 @@ Status save_strategy_checkpoint(const std::filesystem::path& base,
                            {"model_file", model_path.filename().string()},
                            {"metadata", checkpoint.metadata},
                            {"memory", {{"sessions", sessions}, {"samples", samples}}}};
-  return write_text_atomically(checkpoint_json_path(base), doc.dump(1));
+  return write_file_atomically(checkpoint_json_path(base), doc.dump(1));
 }
 
 Result<StrategyCheckpoint> load_strategy_checkpoint(const std::filesystem::path& base) {

@@ -12,22 +12,6 @@
 
 namespace streak::experiment {
 
-Status write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path tmp = path;
-  tmp += fmt::format(".tmp.{}", static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return make_error(ErrorCode::kIo, "{}: cannot open for writing", tmp.string());
-    out << text;
-    out.flush();
-    if (!out) return make_error(ErrorCode::kIo, "{}: write failed", tmp.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return make_error(ErrorCode::kIo, "{}: rename failed: {}", path.string(), ec.message());
-  return ok_status();
-}
-
 Status write_json(const std::filesystem::path& path, const nlohmann::json& doc) {
   return write_file_atomically(path, doc.dump(1) + "\n");
 }

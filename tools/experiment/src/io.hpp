@@ -7,12 +7,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "streak/core/atomic_file.hpp"
 #include "streak/core/result.hpp"
 
 namespace streak::experiment {
 
-// Writes text to path through path + ".tmp.<pid>" and a rename. kIo on failure.
-Status write_file_atomically(const std::filesystem::path& path, const std::string& text);
 // write_file_atomically(path, doc.dump(1) + "\n").
 Status write_json(const std::filesystem::path& path, const nlohmann::json& doc);
 // kIo if the file cannot be read, kParse if it is not JSON.
