@@ -50,7 +50,7 @@ services:
   graph:
     <<: *streak-service
     hostname: graph
-    command: ["streak-graph", "--data", "/data"]
+    command: ["streak-graph", "--data", "/data", "--wait-state-readers", "1"]
 
   ingest:
     <<: *streak-service

@@ -25,6 +25,10 @@ struct GraphConfig {
   scene::DatasetForm form = scene::DatasetForm::kAuto;
   double dt_min = scene::kDefaultDtMin;             // grid step
   int exit_after_sessions = 0;                      // > 0: return after this many SESSION_ENDs
+  // Take no observation before this many readers of streak/graph/state matched (the predictor,
+  // a watcher): the state stream is volatile, so a tick published before they match is lost to them.
+  int wait_state_readers = 0;
+  double wait_timeout_s = 60.0;
 };
 
 // Per household: what the samples of its sessions added up to (logged at SESSION_END).
@@ -55,6 +59,7 @@ class GraphService {
   Status on_observation(const msg::Observation& observation);
   Status publish(scene::AssembledSteps&& steps);
   Status publish_sample_event(msg::SessionEventKind kind);
+  Status wait_for_state_readers(const std::atomic<bool>& stop);
 
   dds::ServiceContext& ctx_;
   GraphConfig config_;

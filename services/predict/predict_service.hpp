@@ -60,6 +60,9 @@ class PredictService {
   std::uint64_t n_predictions() const { return n_predictions_; }
   std::uint64_t n_rejected() const { return status_->n_rejected(); }
   PredictCounts counts() const;
+  // Matched peers right now: graph-state writers (streak-graph) and prediction readers.
+  int n_state_writers() const { return states_->matched(); }
+  int n_prediction_readers() const { return predictions_->matched(); }
 
  private:
   // A new snapshot is not queued: it replaces pending_model_, and the wake-up item makes run()

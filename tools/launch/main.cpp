@@ -136,18 +136,29 @@ Status launch_pipeline(LaunchOptions& options) {
                  options.strategy, "--epochs", std::to_string(options.epochs), "--lambda",
                  std::to_string(options.lambda)}},
       {"predict", {"--data", options.data_dir}},
-      {"graph", {"--data", options.data_dir, "--exit-after-sessions", std::to_string(n_sessions)}},
   };
+  // The graph service holds the state stream until the predictor and our watcher read it, so
+  // every tick is both answered and counted.
+  const std::vector<std::string> graph{"--data", options.data_dir, "--exit-after-sessions",
+                                       std::to_string(n_sessions), "--wait-state-readers", "2"};
   std::vector<std::string> ingest{"--data", options.data_dir, "--await-model", "--realtime",
                                   std::to_string(options.realtime)};
   for (const auto& h : households) {
     ingest.push_back("--households");
     ingest.push_back(h);
   }
-  services.emplace_back("ingest", ingest);
   for (auto& [name, args] : services) {
     if (auto s = pipeline.start(name, args); !s) return s;
   }
+  // Predictions are volatile too: the watcher must see the predictor before the first state.
+  if (!watcher.wait_for_predictor(std::chrono::seconds(60))) {
+    return streak::make_error(streak::ErrorCode::kDds, "no streak-predict writer matched in 60 s");
+  }
+  if (auto s = pipeline.start("graph", graph); !s) return s;
+  if (!watcher.wait_for_graph(std::chrono::seconds(60))) {
+    return streak::make_error(streak::ErrorCode::kDds, "no streak-graph writer matched in 60 s");
+  }
+  if (auto s = pipeline.start("ingest", ingest); !s) return s;
 
   // Done when the stream is through and the model of the last session is out.
   const auto& stop = sdds::stop_requested();

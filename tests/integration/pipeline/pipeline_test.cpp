@@ -80,6 +80,7 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   ASSERT_TRUE(predict.ok()) << predict.error().message;
   services::GraphConfig graph_config;
   graph_config.data_dir = data();
+  graph_config.wait_state_readers = 1;  // the predictor: a prediction for every tick
   auto graph = services::GraphService::create(context("graph"), graph_config);
   ASSERT_TRUE(graph.ok()) << graph.error().message;
   services::IngestConfig ingest_config;
@@ -92,7 +93,12 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   testing::Background train_thread(**train);
   testing::Background predict_thread(**predict);
   testing::Background graph_thread(**graph);
-  ASSERT_TRUE(wait_until([&] { return predictions.matched() > 0; }));
+  // State ticks and predictions are volatile: both ends of both hops must have matched before
+  // the first tick, or a tick published in between is lost to the reader that did not match yet.
+  ASSERT_TRUE(wait_until([&] {
+    return (*predict)->n_state_writers() > 0 && (*predict)->n_prediction_readers() > 0 &&
+           predictions.matched() > 0;
+  }));
   const std::atomic<bool> never{false};
   ASSERT_TRUE((*sut)->run(never).ok());
   ASSERT_TRUE(wait_until([&] { return snapshots.size() >= 3; }, std::chrono::seconds(300)));
@@ -105,7 +111,11 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   graph_thread.stop();
   std::uint64_t n_ticks = 0;
   for (const auto& [name, counts] : (*graph)->counts()) n_ticks += counts.n_ticks;
-  ASSERT_TRUE(wait_until([&] { return n_ticks > 0 && predictions.size() >= n_ticks; }));
+  ASSERT_TRUE(wait_until([&] { return n_ticks > 0 && predictions.size() >= n_ticks; }))
+      << predictions.size() << " predictions for " << n_ticks << " ticks; first "
+      << (predictions.size() ? predictions.items().front().household() + " tick " +
+                                   std::to_string(predictions.items().front().tick())
+                             : std::string("none"));
   // The buffer curates M_2 after the last model; wait for it.
   ASSERT_TRUE(wait_until([&] {
     auto log = (*buffer)->store().memory_log();
