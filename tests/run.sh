@@ -13,8 +13,8 @@ cmake --build "$build" -j"$(nproc)"
 # Fast DDS segments of killed processes (restart tests SIGKILL services) are zombies by then.
 trap 'fastdds shm clean >/dev/null 2>&1 || true' EXIT
 # Serial: the DDS suites are timing-free but share the two cores with nothing else this way.
-# until-pass:2 guards against a discovery race we know of: a reader may see a writer match a few
-# ms before the writer sees the reader, and a VOLATILE sample written in between is not delivered.
-ctest --test-dir "$build" --output-on-failure --timeout 600 --repeat until-pass:2
+# No retries: tests on volatile topics wait until both ends matched (in-process delivery does not
+# resend a sample the reader's side had not matched yet).
+ctest --test-dir "$build" --output-on-failure --timeout 600
 docker-compose -f "$root/docker-compose.yml" config -q
 echo "docker-compose.yml: valid"

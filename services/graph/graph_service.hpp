@@ -51,6 +51,8 @@ class GraphService {
 
   const std::map<std::string, HouseholdCounts>& counts() const { return counts_; }
   std::uint64_t n_rejected() const { return status_->n_rejected(); }
+  // Observation writers (streak-ingest) matched right now.
+  int n_observation_writers() const { return observations_->matched(); }
 
  private:
   GraphService(dds::ServiceContext& ctx, const GraphConfig& config);

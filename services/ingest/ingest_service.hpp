@@ -47,6 +47,8 @@ class IngestService {
 
   std::uint64_t n_published() const { return status_->n_published(); }
   std::uint64_t n_rejected() const { return status_->n_rejected(); }
+  // Live mode: writers of raw observations (the robot) matched right now.
+  int n_raw_writers() const { return raw_ ? raw_->matched() : 0; }
 
  private:
   IngestService(dds::ServiceContext& ctx, const IngestConfig& config);

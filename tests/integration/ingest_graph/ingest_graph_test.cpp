@@ -104,7 +104,10 @@ TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
   ingest_config.data_dir = dirty_.path();
   auto sut = services::IngestService::create(*ingest_ctx, ingest_config);
   ASSERT_TRUE(sut.ok()) << sut.error().message;
-  ASSERT_TRUE(wait_until([&] { return samples.matched() > 0 && events.matched() > 0; }));
+  // Observations are volatile and in-process delivery does not resend: both ends must match.
+  ASSERT_TRUE(wait_until([&] {
+    return samples.matched() > 0 && events.matched() > 0 && (*graph)->n_observation_writers() > 0;
+  }));
   const std::atomic<bool> never{false};
   ASSERT_TRUE((*sut)->run(never).ok());
 
@@ -193,7 +196,11 @@ TEST_F(IngestGraphTest, LiveObservationsAreValidatedAndRelayed) {
   ASSERT_TRUE(sut.ok()) << sut.error().message;
   testing::Background ingest_thread(**sut);
   ASSERT_TRUE((*robot)->wait_for_readers(1, std::chrono::seconds(30)));
-  ASSERT_TRUE(wait_until([&] { return samples.matched() > 0 && events.matched() > 0; }));
+  // Both volatile hops matched at both ends (in-process delivery does not resend).
+  ASSERT_TRUE(wait_until([&] {
+    return samples.matched() > 0 && events.matched() > 0 && (*sut)->n_raw_writers() > 0 &&
+           (*graph)->n_observation_writers() > 0;
+  }));
 
   // Two training days as a robot would send them, with two bad messages in the first: a relation
   // outside the enum and an unknown location id. A live day ends at its last observation.

@@ -96,8 +96,8 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   // State ticks and predictions are volatile: both ends of both hops must have matched before
   // the first tick, or a tick published in between is lost to the reader that did not match yet.
   ASSERT_TRUE(wait_until([&] {
-    return (*predict)->n_state_writers() > 0 && (*predict)->n_prediction_readers() > 0 &&
-           predictions.matched() > 0;
+    return (*graph)->n_observation_writers() > 0 && (*predict)->n_state_writers() > 0 &&
+           (*predict)->n_prediction_readers() > 0 && predictions.matched() > 0;
   }));
   const std::atomic<bool> never{false};
   ASSERT_TRUE((*sut)->run(never).ok());

@@ -106,7 +106,11 @@ class PredictServiceTest : public ::testing::Test {
     ASSERT_TRUE(states_writer_->wait_for_readers(1, kWait));
     ASSERT_TRUE(requests_writer_->wait_for_readers(1, kWait));
     ASSERT_TRUE(snapshots_->wait_for_readers(1, kWait));
-    ASSERT_TRUE(wait_until([&] { return predictions_->matched() > 0; }, kWait));
+    // Volatile topics, in-process delivery: the service's ends must have matched too.
+    ASSERT_TRUE(wait_until([&] {
+      return predictions_->matched() > 0 && sut_->n_state_writers() > 0 &&
+             sut_->n_prediction_readers() > 0;
+    }, kWait));
   }
 
   void TearDown() override {

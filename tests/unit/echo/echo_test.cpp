@@ -36,8 +36,10 @@ TEST(EchoTest, PublishedSampleIsPrintedAsOneJsonLine) {
   std::ostringstream out;
   std::atomic<bool> stop{false};
   Result<std::uint64_t> n_lines = std::uint64_t{0};
+  std::atomic<bool> echoed{false};
   std::thread sut([&] {
     n_lines = run_echo(*echo_ctx, {"streak/predict/relocations", 1, 30.0}, out, stop);
+    echoed = true;
   });
   ASSERT_TRUE((*writer)->wait_for_readers(1, std::chrono::seconds(30)));
   msg::RelocationPrediction prediction;
@@ -49,7 +51,11 @@ TEST(EchoTest, PublishedSampleIsPrintedAsOneJsonLine) {
   move.to_node(3);
   move.probability(0.5F);
   prediction.relocations({move});
-  ASSERT_TRUE((*writer)->write(prediction).ok());
+  // The echo's reader is inside run_echo; the topic is volatile and in-process delivery drops a
+  // sample the reader's side has not matched yet, so publish until the echo printed its line.
+  while (!echoed && (*writer)->write(prediction).ok()) {
+    testing::wait_until([&] { return echoed.load(); }, std::chrono::milliseconds(200));
+  }
   sut.join();
 
   ASSERT_TRUE(n_lines.ok());
