@@ -14,6 +14,7 @@ streak_add_library(NAME scene
     src/household_nodes.cpp
     src/json_scan.cpp
     src/load_dataset.cpp
+    src/node_row.cpp
     src/observation.cpp
     src/raw_classes.cpp
     src/raw_routine.cpp

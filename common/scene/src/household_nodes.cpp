@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // A household's own node list (nodes.csv or the raw classes.json) mapped onto the vocabulary.
 #include "detail/csv_reader.hpp"
+#include "detail/node_row.hpp"
 #include "streak/scene/vocabulary.hpp"
 
 namespace streak::scene {
@@ -49,22 +50,9 @@ Result<HouseholdNodes> load_household_nodes(const std::filesystem::path& path,
     auto more = reader->next_row(5);
     if (!more) return more.error();
     if (!*more) break;
-    auto index = reader->integer(0, "index");
-    auto id = reader->integer(1, "id");
-    auto movable = reader->integer(4, "movable");
-    for (const auto* field : {&index, &id, &movable}) {
-      if (!*field) return field->error();
-    }
-    if (*index != static_cast<std::int32_t>(nodes.size())) {
-      return make_error(ErrorCode::kValidation, "{}: index {} out of order, expected {}",
-                        reader->where(), *index, nodes.size());
-    }
-    Node node;
-    node.id = *id;
-    node.class_name = std::string(reader->field(2));
-    node.category = std::string(reader->field(3));
-    node.movable = *movable != 0;
-    nodes.push_back(std::move(node));
+    auto node = detail::read_node_columns(*reader, nodes.size(), "index");
+    if (!node) return node.error();
+    nodes.push_back(std::move(*node));
     origins.push_back(reader->where());
   }
   return HouseholdNodes::create(vocabulary, std::move(nodes), origins);

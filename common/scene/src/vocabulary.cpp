@@ -4,6 +4,7 @@
 #include "streak/scene/vocabulary.hpp"
 
 #include "detail/csv_reader.hpp"
+#include "detail/node_row.hpp"
 #include "streak/scene/observation.hpp"
 
 namespace streak::scene {
@@ -76,28 +77,16 @@ Result<Vocabulary> load_vocabulary(const std::filesystem::path& path) {
     auto more = reader->next_row(8);
     if (!more) return more.error();
     if (!*more) break;
-    auto index = reader->integer(0, "union_index");
-    auto id = reader->integer(1, "id");
-    auto movable = reader->integer(4, "movable");
+    auto node = detail::read_node_columns(*reader, nodes.size(), "union_index");
+    if (!node) return node.error();
     auto location = reader->integer(6, "initial_location_id");
-    for (const auto* field : {&index, &id, &movable, &location}) {
-      if (!*field) return field->error();
-    }
-    if (*index != static_cast<std::int32_t>(nodes.size())) {
-      return make_error(ErrorCode::kValidation, "{}: union_index {} out of order, expected {}",
-                        reader->where(), *index, nodes.size());
-    }
+    if (!location) return location.error();
     const std::string_view relation = reader->field(5);
     if (!(relation == "NONE" && *location == -1) && !parse_relation(relation)) {
       return make_error(ErrorCode::kParse, "{}: unknown initial_relation '{}'", reader->where(),
                         relation);
     }
-    Node node;
-    node.id = *id;
-    node.class_name = std::string(reader->field(2));
-    node.category = std::string(reader->field(3));
-    node.movable = *movable != 0;
-    nodes.push_back(std::move(node));
+    nodes.push_back(std::move(*node));
     location_ids.push_back(*location);
     origins.push_back(reader->where());
   }
