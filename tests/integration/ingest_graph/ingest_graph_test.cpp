@@ -7,11 +7,11 @@
 #include <sstream>
 
 #include "dds_test_support.hpp"
+#include "synthetic_fixture.hpp"
 #include "graph_service.hpp"
 #include "ingest_service.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/scene/dataset.hpp"
-#include "streak/scene/synthetic.hpp"
 
 namespace streak {
 namespace {
@@ -49,13 +49,8 @@ std::string field_at(const std::filesystem::path& file, int line_number, int col
 class IngestGraphTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    scene::SyntheticConfig config;
-    config.n_households = 2;
-    config.n_train_days = 3;
-    config.n_test_days = 1;
-    ASSERT_TRUE(scene::write_synthetic_dataset(clean_.path(), config).ok());
-    ASSERT_TRUE(scene::write_synthetic_dataset(dirty_.path(), config).ok());
-    auto dataset = scene::load_dataset(clean_.path());
+    auto dataset = testing::write_synthetic(clean_.path(), 2, 3, 1);
+    ASSERT_TRUE(testing::write_synthetic(dirty_.path(), 2, 3, 1).ok());
     ASSERT_TRUE(dataset.ok()) << dataset.error().message;
     expected_ = std::move(*dataset);
   }

@@ -6,13 +6,13 @@
 // the same data, seed and settings). Bad samples on the wire are rejected and counted.
 #include "buffer_service.hpp"
 #include "dds_test_support.hpp"
+#include "synthetic_fixture.hpp"
 #include "graph_service.hpp"
 #include "ingest_service.hpp"
 #include "predict_service.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/learn/model_mask.hpp"
 #include "streak/scene/dataset.hpp"
-#include "streak/scene/synthetic.hpp"
 #include "train_service.hpp"
 
 namespace streak {
@@ -34,12 +34,7 @@ learn::StrategyConfig small_config() {
 class PipelineTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    scene::SyntheticConfig config;
-    config.n_households = 3;
-    config.n_train_days = 2;
-    config.n_test_days = 1;
-    ASSERT_TRUE(scene::write_synthetic_dataset(dir_.path() / "data", config).ok());
-    auto dataset = scene::load_dataset(dir_.path() / "data");
+    auto dataset = testing::write_synthetic(dir_.path() / "data", 3, 2, 1);
     ASSERT_TRUE(dataset.ok()) << dataset.error().message;
     dataset_ = std::move(*dataset);
   }

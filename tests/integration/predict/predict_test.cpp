@@ -11,11 +11,11 @@
 #include <spdlog/spdlog.h>
 
 #include "dds_test_support.hpp"
+#include "synthetic_fixture.hpp"
 #include "predict_service.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/model/edges.hpp"
 #include "streak/scene/dataset.hpp"
-#include "streak/scene/synthetic.hpp"
 
 namespace streak {
 namespace {
@@ -62,12 +62,7 @@ std::vector<msg::ObjectRelocation> reference_rollout(model::Gtm<float>& gtm,
 class PredictServiceTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    scene::SyntheticConfig config;
-    config.n_households = 1;
-    config.n_train_days = 1;
-    config.n_test_days = 0;
-    ASSERT_TRUE(scene::write_synthetic_dataset(data_.path(), config).ok());
-    auto dataset = scene::load_dataset(data_.path());
+    auto dataset = testing::write_synthetic(data_.path(), 1, 1, 0);
     ASSERT_TRUE(dataset.ok()) << dataset.error().message;
     vocabulary_ = dataset->vocabulary;
     for (const scene::Sample& sample : dataset->households.front().train.front().samples) {

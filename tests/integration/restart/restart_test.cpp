@@ -8,11 +8,11 @@
 
 #include "child_process.hpp"
 #include "dds_test_support.hpp"
+#include "synthetic_fixture.hpp"
 #include "streak/learn/model_mask.hpp"
 #include "streak/learn/strategy.hpp"
 #include "streak/learn/strategy_checkpoint.hpp"
 #include "streak/scene/dataset.hpp"
-#include "streak/scene/synthetic.hpp"
 #include "streak/store/buffer_store.hpp"
 
 namespace streak {
@@ -28,12 +28,7 @@ constexpr std::uint64_t kSeed = 5;
 class RestartTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    scene::SyntheticConfig config;
-    config.n_households = 3;
-    config.n_train_days = 2;
-    config.n_test_days = 1;
-    ASSERT_TRUE(scene::write_synthetic_dataset(data_dir(), config).ok());
-    auto dataset = scene::load_dataset(data_dir());
+    auto dataset = testing::write_synthetic(data_dir(), 3, 2, 1);
     ASSERT_TRUE(dataset.ok()) << dataset.error().message;
     dataset_ = std::move(*dataset);
   }
