@@ -7,10 +7,10 @@
 //   - one STREAK training step through train_session (forward, backward, penalty gradient,
 //     Adam), timed over a chunk of 540 samples; the counters extrapolate to one 50-epoch session
 //     over 5,400 samples. The real session wall times are in the experiment's Table IV.
-#include <benchmark/benchmark.h>
-
 #include <chrono>
 #include <random>
+
+#include <benchmark/benchmark.h>
 
 #include "streak/learn/buffer_quota.hpp"
 #include "streak/learn/consolidation.hpp"

@@ -3,9 +3,9 @@
 // every non-room node has one parent): one training step (forward + backward + Adam), one
 // forward pass, and a 12-step rollout that feeds each step's soft output back as edges
 // (algorithm.md section 5). Targets on the 2-vCPU machine: step <= 2 ms, forward <= 0.5 ms.
-#include <benchmark/benchmark.h>
-
 #include <random>
+
+#include <benchmark/benchmark.h>
 
 #include "streak/model/edges.hpp"
 #include "streak/model/gtm.hpp"

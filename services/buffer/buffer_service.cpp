@@ -41,11 +41,13 @@ Result<std::unique_ptr<BufferService>> BufferService::create(dds::ServiceContext
 
   BufferService* owner = self.get();
   auto samples = dds::Reader<msg::TrainingSamplePubSubType>::create(
-      ctx, dds::topics::kSamples, [owner](msg::TrainingSample&& m) { owner->inbox_.push(std::move(m)); });
+      ctx, dds::topics::kSamples,
+      [owner](msg::TrainingSample&& m) { owner->inbox_.push(std::move(m)); });
   if (!samples) return samples.error();
   self->samples_ = std::move(*samples);
   auto events = dds::Reader<msg::SessionEventPubSubType>::create(
-      ctx, dds::topics::kSampleEvents, [owner](msg::SessionEvent&& m) { owner->inbox_.push(std::move(m)); });
+      ctx, dds::topics::kSampleEvents,
+      [owner](msg::SessionEvent&& m) { owner->inbox_.push(std::move(m)); });
   if (!events) return events.error();
   self->events_ = std::move(*events);
   auto features = dds::Reader<msg::SampleFeaturesPubSubType>::create(
@@ -112,9 +114,9 @@ Status BufferService::store_batch(std::vector<Item>& batch) {
 Status BufferService::store_item(const Item& item) {
   status_->count_received();
   if (const auto* message = std::get_if<msg::TrainingSample>(&item)) {
-    const std::string source = fmt::format("{} session {} day {} sample {}", message->household(),
-                                           message->session(), message->day(),
-                                           message->index_in_day());
+    const std::string source =
+        fmt::format("{} session {} day {} sample {}", message->household(), message->session(),
+                    message->day(), message->index_in_day());
     auto sample = dds::from_msg(*message, static_cast<std::size_t>(n_nodes_));
     if (!sample) {
       status_->reject(dds::topics::kSamples.name, source, sample.error().message);
@@ -223,7 +225,8 @@ Status BufferService::publish_training_set(const store::SessionRecord& session) 
       auto old = store_->load_samples(j, scene::Split::kTrain);
       if (!old) return old.error();
       history.push_back(std::move(*old));
-      for (const auto& stored : history.back()) entries.push_back({stored.key, 1.0, &stored.sample});
+      for (const auto& stored : history.back())
+        entries.push_back({stored.key, 1.0, &stored.sample});
     }
   }
   const auto n_replay = static_cast<std::uint32_t>(entries.size() - fresh->size());
@@ -252,8 +255,10 @@ Status BufferService::publish_training_set(const store::SessionRecord& session) 
     if (auto written = training_sets_->write(message); !written) return written;
     status_->count_published();
   }
-  spdlog::info("buffer: training set of session {} published: {} samples ({} new, {} replay) in "
-               "{} chunks", k, entries.size(), fresh->size(), n_replay, n_chunks);
+  spdlog::info(
+      "buffer: training set of session {} published: {} samples ({} new, {} replay) in "
+      "{} chunks",
+      k, entries.size(), fresh->size(), n_replay, n_chunks);
   return ok_status();
 }
 
@@ -272,7 +277,8 @@ Status BufferService::curate(std::int32_t session) {
   const learn::BufferCurator::FeatureSource from_trainer =
       [this, session](std::span<const learn::SampleKey> keys,
                       std::span<const scene::Sample* const>) {
-        return store_->load_features(session, std::vector<learn::SampleKey>(keys.begin(), keys.end()));
+        return store_->load_features(session,
+                                     std::vector<learn::SampleKey>(keys.begin(), keys.end()));
       };
   auto transaction = store::Transaction::begin(store_->database());
   if (!transaction) return transaction.error();

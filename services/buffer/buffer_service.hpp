@@ -23,11 +23,11 @@
 namespace streak::services {
 
 struct BufferServiceConfig {
-  std::string data_dir;                         // dataset: the vocabulary size N
-  std::string db_path = "streak-buffer.db";     // SQLite file (created if missing)
+  std::string data_dir;                      // dataset: the vocabulary size N
+  std::string db_path = "streak-buffer.db";  // SQLite file (created if missing)
   learn::Strategy strategy = learn::Strategy::kStreak;
-  learn::BufferConfig buffer;                   // quota rule and beta
-  std::uint32_t chunk_size = 64;                // samples per TrainingSet message
+  learn::BufferConfig buffer;     // quota rule and beta
+  std::uint32_t chunk_size = 64;  // samples per TrainingSet message
 };
 
 class BufferService {

@@ -55,12 +55,15 @@ Status GraphService::wait_for_state_readers(const std::atomic<bool>& stop) {
   if (config_.wait_state_readers <= 0) return ok_status();
   spdlog::info("graph: waiting for {} reader(s) of {}", config_.wait_state_readers,
                states_->topic_name());
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::milliseconds(static_cast<std::int64_t>(config_.wait_timeout_s * 1000));
-  while (!stop && !states_->wait_for_readers(config_.wait_state_readers, std::chrono::milliseconds(100))) {
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::milliseconds(static_cast<std::int64_t>(config_.wait_timeout_s * 1000));
+  while (!stop &&
+         !states_->wait_for_readers(config_.wait_state_readers, std::chrono::milliseconds(100))) {
     status_->heartbeat(msg::STATE_IDLE, "waiting for graph-state readers");
     if (std::chrono::steady_clock::now() > deadline) {
-      return make_error(ErrorCode::kDds, "{} of {} reader(s) of {} after {} s (is streak-predict up?)",
+      return make_error(ErrorCode::kDds,
+                        "{} of {} reader(s) of {} after {} s (is streak-predict up?)",
                         states_->matched(), config_.wait_state_readers, states_->topic_name(),
                         config_.wait_timeout_s);
     }
@@ -93,7 +96,8 @@ Status GraphService::run(const std::atomic<bool>& stop) {
   states_->wait_for_acknowledgments(std::chrono::seconds(30));
   deltas_->wait_for_acknowledgments(std::chrono::seconds(30));
   std::uint64_t n_samples = 0;
-  for (const auto& [name, counts] : counts_) n_samples += counts.n_train_samples + counts.n_test_samples;
+  for (const auto& [name, counts] : counts_)
+    n_samples += counts.n_train_samples + counts.n_test_samples;
   spdlog::info("graph: {} households, {} samples published, {} rejected", counts_.size(), n_samples,
                status_->n_rejected());
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
@@ -153,10 +157,11 @@ Status GraphService::on_event(const msg::SessionEvent& event) {
     case msg::SESSION_END: {
       if (household_.empty()) return ok_status();
       const HouseholdCounts& counts = counts_[household_];
-      spdlog::info("graph: {} (session {}): {} train days, {} train samples; {} test days, {} "
-                   "test samples; {} ticks",
-                   household_, session_, counts.n_train_days, counts.n_train_samples,
-                   counts.n_test_days, counts.n_test_samples, counts.n_ticks);
+      spdlog::info(
+          "graph: {} (session {}): {} train days, {} train samples; {} test days, {} "
+          "test samples; {} ticks",
+          household_, session_, counts.n_train_days, counts.n_train_samples, counts.n_test_days,
+          counts.n_test_samples, counts.n_ticks);
       ++n_sessions_ended_;
       return publish_sample_event(msg::SESSION_END);
     }

@@ -21,12 +21,13 @@
 namespace streak::services {
 
 struct GraphConfig {
-  std::string data_dir;                             // dataset: vocabulary and household nodes
+  std::string data_dir;  // dataset: vocabulary and household nodes
   scene::DatasetForm form = scene::DatasetForm::kAuto;
-  double dt_min = scene::kDefaultDtMin;             // grid step
-  int exit_after_sessions = 0;                      // > 0: return after this many SESSION_ENDs
+  double dt_min = scene::kDefaultDtMin;  // grid step
+  int exit_after_sessions = 0;           // > 0: return after this many SESSION_ENDs
   // Take no observation before this many readers of streak/graph/state matched (the predictor,
-  // a watcher): the state stream is volatile, so a tick published before they match is lost to them.
+  // a watcher): the state stream is volatile, so a tick published before they match is lost to
+  // them.
   int wait_state_readers = 0;
   double wait_timeout_s = 60.0;
 };
@@ -80,14 +81,14 @@ class GraphService {
   std::string household_;
   std::int32_t session_ = -1;
   scene::HouseholdNodes nodes_;
-  scene::ParentVector home_;                        // empty until the first train day's first rows
+  scene::ParentVector home_;  // empty until the first train day's first rows
   std::unique_ptr<scene::DayAssembler> day_;
   scene::Split split_ = scene::Split::kTrain;
   std::int32_t day_index_ = 0;
   std::uint32_t tick_ = 0;
   scene::ParentVector previous_tick_;
   std::uint32_t day_samples_ = 0;
-  std::uint64_t seq_ = 0;                           // last seq on the sample stream
+  std::uint64_t seq_ = 0;  // last seq on the sample stream
   // Last, so they are destroyed first: their callbacks use the members above.
   std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> observations_;
   std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;

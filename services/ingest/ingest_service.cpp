@@ -14,8 +14,7 @@ namespace streak::services {
 namespace {
 
 double wall_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 msg::Relation relation_msg(scene::Relation relation) {
@@ -33,7 +32,8 @@ Result<std::unique_ptr<IngestService>> IngestService::create(dds::ServiceContext
   auto source = scene::DatasetSource::open(config.data_dir, config.form);
   if (!source) return source.error();
   self->source_ = std::make_unique<scene::DatasetSource>(std::move(*source));
-  auto observations = dds::Writer<msg::ObservationPubSubType>::create(ctx, dds::topics::kObservations);
+  auto observations =
+      dds::Writer<msg::ObservationPubSubType>::create(ctx, dds::topics::kObservations);
   if (!observations) return observations.error();
   self->observations_ = std::move(*observations);
   auto events = dds::Writer<msg::SessionEventPubSubType>::create(ctx, dds::topics::kSessionEvents);
@@ -119,7 +119,8 @@ Status IngestService::run_dataset(const std::atomic<bool>& stop) {
         if (!train_ended_) {
           if (auto ended = end_training(); !ended) return ended;
           if (config_.await_model) {
-            if (auto ready = wait_for_model(static_cast<std::uint32_t>(session_ + 1), stop); !ready) {
+            if (auto ready = wait_for_model(static_cast<std::uint32_t>(session_ + 1), stop);
+                !ready) {
               return ready;
             }
           }
@@ -166,10 +167,9 @@ Status IngestService::run_live(const std::atomic<bool>& stop) {
 
 Status IngestService::relay(const msg::Observation& message) {
   status_->count_received();
-  const std::string source =
-      fmt::format("{} {} day {} seq {}", message.household(),
-                  message.split() == msg::SPLIT_TRAIN ? "train" : "test", message.day(),
-                  message.seq());
+  const std::string source = fmt::format("{} {} day {} seq {}", message.household(),
+                                         message.split() == msg::SPLIT_TRAIN ? "train" : "test",
+                                         message.day(), message.seq());
   auto row = dds::from_msg(message);
   if (!row) {
     status_->reject(dds::topics::kRawObservations.name, source, row.error().message);
@@ -243,8 +243,9 @@ Status IngestService::end_training() {
 
 Status IngestService::wait_for_model(std::uint32_t version, const std::atomic<bool>& stop) {
   spdlog::info("ingest: {} training days out; waiting for model version {}", household_, version);
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::milliseconds(static_cast<std::int64_t>(config_.await_timeout_s * 1000));
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::milliseconds(static_cast<std::int64_t>(config_.await_timeout_s * 1000));
   while (newest_model_ < version) {
     if (stop) return ok_status();
     if (std::chrono::steady_clock::now() > deadline) {
@@ -330,7 +331,8 @@ Status IngestService::end_day(double last_time_min) {
 void IngestService::pace(double time_min, const std::atomic<bool>& stop) {
   if (config_.realtime_factor <= 0.0) return;
   // The gap to the previous row in simulated minutes, played at F x real time.
-  const double until = wall_seconds() + (time_min - last_row_time_) * 60.0 / config_.realtime_factor;
+  const double until =
+      wall_seconds() + (time_min - last_row_time_) * 60.0 / config_.realtime_factor;
   while (!stop && wall_seconds() < until) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

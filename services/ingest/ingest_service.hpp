@@ -21,15 +21,15 @@
 namespace streak::services {
 
 struct IngestConfig {
-  std::string data_dir;                             // dataset (both modes: vocabulary, nodes)
+  std::string data_dir;  // dataset (both modes: vocabulary, nodes)
   scene::DatasetForm form = scene::DatasetForm::kAuto;
-  bool live = false;                                // relay streak/observations/raw instead
-  std::vector<std::string> households;              // empty: all, in order (session k = k-th)
-  bool include_test = true;                         // also stream the test days
-  double realtime_factor = 0.0;                     // 0: full speed; F: F x real time
-  int wait_readers = 1;                             // readers of observations to wait for
+  bool live = false;                    // relay streak/observations/raw instead
+  std::vector<std::string> households;  // empty: all, in order (session k = k-th)
+  bool include_test = true;             // also stream the test days
+  double realtime_factor = 0.0;         // 0: full speed; F: F x real time
+  int wait_readers = 1;                 // readers of observations to wait for
   double wait_timeout_s = 30.0;
-  double live_idle_close_s = 2.0;                   // live: close a day after this much silence
+  double live_idle_close_s = 2.0;  // live: close a day after this much silence
   // Before a household's test days, wait for the model trained on it (version session + 1), so
   // the predictions on those days come from a model that has seen the household.
   bool await_model = false;
@@ -93,7 +93,7 @@ class IngestService {
   double last_row_time_ = 0.0;
   std::uint64_t day_first_seq_ = 0;
   std::uint32_t day_rows_ = 0;
-  std::uint64_t seq_ = 0;            // last seq used (observations and events share it)
+  std::uint64_t seq_ = 0;  // last seq used (observations and events share it)
   // Last, so they are destroyed first: their callbacks use the members above.
   std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> raw_;
   std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;

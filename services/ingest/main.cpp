@@ -4,7 +4,8 @@
 #include "streak/dds/service_main.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Validates observations and publishes them with session/day events.", "streak-ingest"};
+  CLI::App app{"Validates observations and publishes them with session/day events.",
+               "streak-ingest"};
   streak::dds::CommonOptions common;
   streak::services::IngestConfig config;
   std::string form = "auto";

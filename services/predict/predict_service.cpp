@@ -61,8 +61,8 @@ Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceConte
   if (!requests) return requests.error();
   self->requests_ = std::move(*requests);
   spdlog::info("predict: {} nodes ({} evaluated), {} steps of {} min, threshold {}",
-               self->vocabulary_.size(), self->mask_.n_evaluated(), config.n_steps,
-               config.dt_min, config.threshold);
+               self->vocabulary_.size(), self->mask_.n_evaluated(), config.n_steps, config.dt_min,
+               config.threshold);
   return self;
 }
 
@@ -110,10 +110,11 @@ Status PredictService::run(const std::atomic<bool>& stop) {
   }
   predictions_->wait_for_acknowledgments(std::chrono::seconds(10));
   const PredictCounts counts = this->counts();
-  spdlog::info("predict: {} states and {} requests answered, {} relocations predicted, {} models "
-               "adopted (newest v{}), {} rejected",
-               counts.n_states, counts.n_requests, counts.n_relocations, counts.n_models,
-               model_version_.load(), status_->n_rejected());
+  spdlog::info(
+      "predict: {} states and {} requests answered, {} relocations predicted, {} models "
+      "adopted (newest v{}), {} rejected",
+      counts.n_states, counts.n_requests, counts.n_relocations, counts.n_models,
+      model_version_.load(), status_->n_rejected());
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
   return ok_status();
 }
@@ -196,8 +197,8 @@ Status PredictService::on_state(const msg::GraphState& state) {
 }
 
 Status PredictService::on_request(const msg::PredictionRequest& request) {
-  const std::string source = fmt::format("{} request {}", request.household(),
-                                         request.request_id());
+  const std::string source =
+      fmt::format("{} request {}", request.household(), request.request_id());
   std::optional<std::string> reason;
   scene::ParentVector parent;
   if (request.request_id() == 0) {
@@ -225,7 +226,8 @@ Status PredictService::predict(const scene::ParentVector& state, std::int32_t n_
   prediction.model_version(model_ ? model_version_.load() : 0U);
   if (model_) {
     const RolloutOptions options{n_steps, config_.dt_min, config_.threshold};
-    for (const PredictedMove& move : rollout_moves(*model_, state, prediction.time_min(), options)) {
+    for (const PredictedMove& move :
+         rollout_moves(*model_, state, prediction.time_min(), options)) {
       msg::ObjectRelocation relocation;
       relocation.node(move.node);
       relocation.object_id(vocabulary_.node(move.node).id);
@@ -259,8 +261,7 @@ void PredictService::log_prediction(const msg::RelocationPrediction& prediction)
   }
   for (const msg::ObjectRelocation& r : prediction.relocations()) {
     spdlog::debug("{} {} {}: {} -> {} in {} min (p={:.2f})", prediction.household(), when,
-                  vocabulary_.node(r.node()).class_name,
-                  vocabulary_.node(r.from_node()).class_name,
+                  vocabulary_.node(r.node()).class_name, vocabulary_.node(r.from_node()).class_name,
                   vocabulary_.node(r.to_node()).class_name, r.minutes_ahead(), r.probability());
   }
 }

@@ -33,18 +33,18 @@
 namespace streak::services {
 
 struct PredictConfig {
-  std::string data_dir;     // dataset directory: the vocabulary (node ids, names, dynamic mask)
+  std::string data_dir;  // dataset directory: the vocabulary (node ids, names, dynamic mask)
   std::int32_t n_steps = kMaxRolloutSteps;  // rollout steps of dt for tick predictions, 1..12
-  double dt_min = 10.0;     // grid step in minutes
-  double threshold = 0.0;   // a move counts only if its probability exceeds it, [0, 1)
+  double dt_min = 10.0;                     // grid step in minutes
+  double threshold = 0.0;  // a move counts only if its probability exceeds it, [0, 1)
 };
 
 // What the service did, for the exit summary and tests.
 struct PredictCounts {
-  std::uint64_t n_states = 0;        // graph states answered
-  std::uint64_t n_requests = 0;      // requests answered
-  std::uint64_t n_relocations = 0;   // relocations over all published predictions
-  std::uint64_t n_models = 0;        // snapshots adopted
+  std::uint64_t n_states = 0;       // graph states answered
+  std::uint64_t n_requests = 0;     // requests answered
+  std::uint64_t n_relocations = 0;  // relocations over all published predictions
+  std::uint64_t n_models = 0;       // snapshots adopted
 };
 
 class PredictService {

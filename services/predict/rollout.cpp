@@ -19,9 +19,8 @@ Status validate_rollout_options(const RolloutOptions& options) {
   return ok_status();
 }
 
-std::vector<PredictedMove> rollout_moves(model::Gtm<float>& model,
-                                         const scene::ParentVector& state, double time_min,
-                                         const RolloutOptions& options) {
+std::vector<PredictedMove> rollout_moves(model::Gtm<float>& model, const scene::ParentVector& state,
+                                         double time_min, const RolloutOptions& options) {
   STREAK_CHECK(static_cast<std::int32_t>(state.size()) == model.n_nodes(),
                "state must have N entries");
   STREAK_CHECK(validate_rollout_options(options).ok(), "rollout options must be valid");

@@ -42,8 +42,7 @@ struct PredictedMove {
 // The predicted moves of the evaluated nodes for state (size N = model.n_nodes(), entries in
 // [-1, N), validated by the caller) at tick time time_min, ordered by step then node. Runs at
 // most options.n_steps forward passes (N x N edges each). options must be valid (checked).
-std::vector<PredictedMove> rollout_moves(model::Gtm<float>& model,
-                                         const scene::ParentVector& state, double time_min,
-                                         const RolloutOptions& options);
+std::vector<PredictedMove> rollout_moves(model::Gtm<float>& model, const scene::ParentVector& state,
+                                         double time_min, const RolloutOptions& options);
 
 }  // namespace streak::services

@@ -33,10 +33,12 @@ Result<std::unique_ptr<TrainService>> TrainService::create(dds::ServiceContext& 
     return make_error(ErrorCode::kIo, "{}: cannot create: {}", config.checkpoint_dir.string(),
                       error.message());
   }
-  auto snapshots = dds::Writer<msg::ModelSnapshotPubSubType>::create(ctx, dds::topics::kModelSnapshots);
+  auto snapshots =
+      dds::Writer<msg::ModelSnapshotPubSubType>::create(ctx, dds::topics::kModelSnapshots);
   if (!snapshots) return snapshots.error();
   self->snapshots_ = std::move(*snapshots);
-  auto features = dds::Writer<msg::SampleFeaturesPubSubType>::create(ctx, dds::topics::kSampleFeatures);
+  auto features =
+      dds::Writer<msg::SampleFeaturesPubSubType>::create(ctx, dds::topics::kSampleFeatures);
   if (!features) return features.error();
   self->features_ = std::move(*features);
   auto progress =
@@ -49,7 +51,8 @@ Result<std::unique_ptr<TrainService>> TrainService::create(dds::ServiceContext& 
   if (auto resumed = self->resume_from_checkpoint(); !resumed) return resumed.error();
   TrainService* owner = self.get();
   auto sets = dds::Reader<msg::TrainingSetPubSubType>::create(
-      ctx, dds::topics::kTrainingSets, [owner](msg::TrainingSet&& m) { owner->inbox_.push(std::move(m)); });
+      ctx, dds::topics::kTrainingSets,
+      [owner](msg::TrainingSet&& m) { owner->inbox_.push(std::move(m)); });
   if (!sets) return sets.error();
   self->sets_ = std::move(*sets);
   return self;
@@ -71,7 +74,8 @@ Status TrainService::resume_from_checkpoint() {
   const fs::path base = config_.checkpoint_dir / fmt::format("session_{}", newest);
   auto checkpoint = learn::load_strategy_checkpoint(base);
   if (!checkpoint) return checkpoint.error();
-  if (auto restored = runner_->restore(*checkpoint, [](const learn::SampleKey&) { return nullptr; });
+  if (auto restored =
+          runner_->restore(*checkpoint, [](const learn::SampleKey&) { return nullptr; });
       !restored) {
     return make_error(restored.error().code, "{}: {}", base.string(), restored.error().message);
   }
@@ -135,8 +139,7 @@ void TrainService::receive(msg::TrainingSet&& chunk) {
   pending.chunks[index] = std::move(chunk);
   if (pending.complete()) {
     spdlog::info("train: training set of session {} received ({} chunks){}", session,
-                 pending.n_chunks,
-                 session > runner_->n_completed_sessions() ? ", queued" : "");
+                 pending.n_chunks, session > runner_->n_completed_sessions() ? ", queued" : "");
   }
 }
 
@@ -167,7 +170,8 @@ Result<TrainService::SessionSet> TrainService::assemble(std::int32_t session,
                           weighted.source_session(), weighted.day(), weighted.index_in_day(),
                           (!before ? before.error() : after.error()).message);
       }
-      set.samples.push_back(scene::Sample{weighted.time_min(), std::move(*before), std::move(*after)});
+      set.samples.push_back(
+          scene::Sample{weighted.time_min(), std::move(*before), std::move(*after)});
       set.keys.push_back({weighted.source_session(), weighted.day(),
                           static_cast<std::int32_t>(weighted.index_in_day())});
     }
@@ -183,7 +187,8 @@ Result<TrainService::SessionSet> TrainService::assemble(std::int32_t session,
   std::sort(set.fresh.begin(), set.fresh.end(), by_key);
   std::sort(set.others.begin(), set.others.end(), by_key);
   if (set.fresh.empty()) {
-    return make_error(ErrorCode::kValidation, "training set without samples of session {}", session);
+    return make_error(ErrorCode::kValidation, "training set without samples of session {}",
+                      session);
   }
   return set;
 }

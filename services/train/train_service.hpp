@@ -23,10 +23,10 @@
 namespace streak::services {
 
 struct TrainServiceConfig {
-  std::string data_dir;                          // dataset: vocabulary and dynamic mask
+  std::string data_dir;  // dataset: vocabulary and dynamic mask
   std::filesystem::path checkpoint_dir = "checkpoints";
-  learn::StrategyConfig strategy;                // strategy, epochs, seed, lambda, ...
-  std::uint32_t feature_chunk_size = 256;        // features per SampleFeatures message
+  learn::StrategyConfig strategy;          // strategy, epochs, seed, lambda, ...
+  std::uint32_t feature_chunk_size = 256;  // features per SampleFeatures message
 };
 
 class TrainService {

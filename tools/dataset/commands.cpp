@@ -2,9 +2,9 @@
 // streak-dataset's subcommands on top of streak_scene.
 #include "commands.hpp"
 
-#include <fmt/format.h>
-
 #include <cstdio>
+
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 namespace streak::tools {

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-dataset: `stats`, `validate` and `synth` over STREAK datasets (HOMER compact or raw form,
 // or the synthetic households).
-#include <CLI/CLI.hpp>
 #include <map>
+
+#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 

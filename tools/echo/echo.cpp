@@ -16,8 +16,7 @@ Result<std::uint64_t> run_echo(dds::ServiceContext& ctx, const EchoOptions& opti
                                std::ostream& out, const std::atomic<bool>& stop) {
   const EchoTopic* topic = find_echo_topic(options.topic);
   if (topic == nullptr) {
-    return make_error(ErrorCode::kConfig, "unknown topic '{}' (--list names them)",
-                      options.topic);
+    return make_error(ErrorCode::kConfig, "unknown topic '{}' (--list names them)", options.topic);
   }
   if (options.timeout_s < 0.0) return make_error(ErrorCode::kConfig, "--timeout must be >= 0");
   dds::Inbox<std::string> lines;

@@ -15,9 +15,9 @@
 namespace streak::echo {
 
 struct EchoOptions {
-  std::string topic;          // a name of echo_topics()
-  std::uint64_t count = 0;    // return after this many samples; 0: no limit
-  double timeout_s = 0.0;     // return after this many seconds; 0: no limit
+  std::string topic;        // a name of echo_topics()
+  std::uint64_t count = 0;  // return after this many samples; 0: no limit
+  double timeout_s = 0.0;   // return after this many seconds; 0: no limit
 };
 
 // Subscribes to options.topic on ctx (with the topic's QoS) and writes each sample as one JSON

@@ -26,47 +26,65 @@ json array_of(const std::vector<T>& items) {
 
 const char* enum_name(msg::Relation value) {
   switch (value) {
-    case msg::RELATION_INSIDE: return "RELATION_INSIDE";
-    case msg::RELATION_ON: return "RELATION_ON";
+    case msg::RELATION_INSIDE:
+      return "RELATION_INSIDE";
+    case msg::RELATION_ON:
+      return "RELATION_ON";
   }
   return nullptr;
 }
 
 const char* enum_name(msg::Split value) {
   switch (value) {
-    case msg::SPLIT_TRAIN: return "SPLIT_TRAIN";
-    case msg::SPLIT_TEST: return "SPLIT_TEST";
+    case msg::SPLIT_TRAIN:
+      return "SPLIT_TRAIN";
+    case msg::SPLIT_TEST:
+      return "SPLIT_TEST";
   }
   return nullptr;
 }
 
 const char* enum_name(msg::SessionEventKind value) {
   switch (value) {
-    case msg::SESSION_BEGIN: return "SESSION_BEGIN";
-    case msg::DAY_BEGIN: return "DAY_BEGIN";
-    case msg::DAY_END: return "DAY_END";
-    case msg::SESSION_END: return "SESSION_END";
-    case msg::TRAIN_END: return "TRAIN_END";
+    case msg::SESSION_BEGIN:
+      return "SESSION_BEGIN";
+    case msg::DAY_BEGIN:
+      return "DAY_BEGIN";
+    case msg::DAY_END:
+      return "DAY_END";
+    case msg::SESSION_END:
+      return "SESSION_END";
+    case msg::TRAIN_END:
+      return "TRAIN_END";
   }
   return nullptr;
 }
 
 const char* enum_name(msg::ServiceState value) {
   switch (value) {
-    case msg::STATE_STARTING: return "STATE_STARTING";
-    case msg::STATE_RUNNING: return "STATE_RUNNING";
-    case msg::STATE_BUSY: return "STATE_BUSY";
-    case msg::STATE_IDLE: return "STATE_IDLE";
-    case msg::STATE_STOPPING: return "STATE_STOPPING";
+    case msg::STATE_STARTING:
+      return "STATE_STARTING";
+    case msg::STATE_RUNNING:
+      return "STATE_RUNNING";
+    case msg::STATE_BUSY:
+      return "STATE_BUSY";
+    case msg::STATE_IDLE:
+      return "STATE_IDLE";
+    case msg::STATE_STOPPING:
+      return "STATE_STOPPING";
   }
   return nullptr;
 }
 
 json to_json(const msg::Observation& m) {
-  return {{"household", m.household()}, {"seq", m.seq()},
-          {"split", enum_json(m.split())}, {"day", m.day()},
-          {"time_min", m.time_min()},     {"object_id", m.object_id()},
-          {"relation", enum_json(m.relation())}, {"location_id", m.location_id()}};
+  return {{"household", m.household()},
+          {"seq", m.seq()},
+          {"split", enum_json(m.split())},
+          {"day", m.day()},
+          {"time_min", m.time_min()},
+          {"object_id", m.object_id()},
+          {"relation", enum_json(m.relation())},
+          {"location_id", m.location_id()}};
 }
 
 json to_json(const msg::SessionEvent& m) {
@@ -92,15 +110,25 @@ json to_json(const msg::NodeChange& m) {
 }
 
 json to_json(const msg::GraphDelta& m) {
-  return {{"household", m.household()}, {"session", m.session()}, {"split", m.split()},
-          {"day", m.day()},             {"tick", m.tick()},       {"time_min", m.time_min()},
-          {"seq", m.seq()},             {"changes", array_of(m.changes())}};
+  return {{"household", m.household()},
+          {"session", m.session()},
+          {"split", m.split()},
+          {"day", m.day()},
+          {"tick", m.tick()},
+          {"time_min", m.time_min()},
+          {"seq", m.seq()},
+          {"changes", array_of(m.changes())}};
 }
 
 json to_json(const msg::GraphState& m) {
-  return {{"household", m.household()}, {"session", m.session()}, {"split", m.split()},
-          {"day", m.day()},             {"tick", m.tick()},       {"time_min", m.time_min()},
-          {"seq", m.seq()},             {"parent", m.parent()}};
+  return {{"household", m.household()},
+          {"session", m.session()},
+          {"split", m.split()},
+          {"day", m.day()},
+          {"tick", m.tick()},
+          {"time_min", m.time_min()},
+          {"seq", m.seq()},
+          {"parent", m.parent()}};
 }
 
 json to_json(const msg::TrainingSample& m) {
@@ -126,15 +154,19 @@ json to_json(const msg::WeightedSample& m) {
 }
 
 json to_json(const msg::TrainingSet& m) {
-  return {{"session", m.session()},     {"household", m.household()}, {"chunk", m.chunk()},
-          {"n_chunks", m.n_chunks()},   {"n_samples", m.n_samples()},
-          {"n_replay", m.n_replay()},   {"samples", array_of(m.samples())}};
+  return {
+      {"session", m.session()},          {"household", m.household()}, {"chunk", m.chunk()},
+      {"n_chunks", m.n_chunks()},        {"n_samples", m.n_samples()}, {"n_replay", m.n_replay()},
+      {"samples", array_of(m.samples())}};
 }
 
 json to_json(const msg::ModelSnapshot& m) {
-  return {{"version", m.version()},       {"session", m.session()},
-          {"strategy", m.strategy()},     {"n_nodes", m.n_nodes()},
-          {"hidden", m.hidden()},         {"parameters", m.parameters()},
+  return {{"version", m.version()},
+          {"session", m.session()},
+          {"strategy", m.strategy()},
+          {"n_nodes", m.n_nodes()},
+          {"hidden", m.hidden()},
+          {"parameters", m.parameters()},
           {"train_seconds", m.train_seconds()}};
 }
 
@@ -165,8 +197,10 @@ json to_json(const msg::TrainingProgress& m) {
 }
 
 json to_json(const msg::PredictionRequest& m) {
-  return {{"household", m.household()}, {"request_id", m.request_id()},
-          {"time_min", m.time_min()},   {"n_steps", m.n_steps()},
+  return {{"household", m.household()},
+          {"request_id", m.request_id()},
+          {"time_min", m.time_min()},
+          {"n_steps", m.n_steps()},
           {"parent", m.parent()}};
 }
 
@@ -192,9 +226,12 @@ json to_json(const msg::RelocationPrediction& m) {
 }
 
 json to_json(const msg::ServiceStatus& m) {
-  return {{"service", m.service()},       {"state", enum_json(m.state())},
-          {"uptime_ms", m.uptime_ms()},   {"n_received", m.n_received()},
-          {"n_published", m.n_published()}, {"n_rejected", m.n_rejected()},
+  return {{"service", m.service()},
+          {"state", enum_json(m.state())},
+          {"uptime_ms", m.uptime_ms()},
+          {"n_received", m.n_received()},
+          {"n_published", m.n_published()},
+          {"n_rejected", m.n_rejected()},
           {"detail", m.detail()}};
 }
 

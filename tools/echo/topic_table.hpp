@@ -28,8 +28,8 @@ class Subscription {
 };
 
 struct EchoTopic {
-  const char* name = "";        // "streak/graph/state"
-  std::string type_name;        // "streak::msg::GraphState"
+  const char* name = "";  // "streak/graph/state"
+  std::string type_name;  // "streak::msg::GraphState"
   dds::QosProfile qos = dds::QosProfile::kStream;
   const char* summary = "";
   std::function<Result<std::unique_ptr<Subscription>>(dds::ServiceContext&, JsonCallback)>

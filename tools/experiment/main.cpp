@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-experiment: `run` the continual-learning protocol, `report` the tables and plots,
 // `evaluate` a saved checkpoint. The work is in the streak_experiment library.
-#include <spdlog/spdlog.h>
-
-#include <CLI/CLI.hpp>
 #include <iostream>
 #include <map>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include "streak/experiment/experiment.hpp"
 

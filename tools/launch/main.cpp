@@ -23,9 +23,9 @@ namespace sdds = streak::dds;
 namespace launch = streak::launch;
 
 struct LaunchOptions {
-  fs::path bin_dir;                  // build tree holding the executables
-  fs::path out_dir = "out/run";      // logs, database, checkpoints, generated data
-  std::string data_dir;              // empty: generate the embedded synthetic households
+  fs::path bin_dir;              // build tree holding the executables
+  fs::path out_dir = "out/run";  // logs, database, checkpoints, generated data
+  std::string data_dir;          // empty: generate the embedded synthetic households
   std::vector<std::string> households;
   std::string strategy = "streak";
   int epochs = 50;
@@ -130,17 +130,22 @@ Status launch_pipeline(LaunchOptions& options) {
   const std::string checkpoints = (options.out_dir / "checkpoints").string();
   Pipeline pipeline(options);
   std::vector<std::pair<std::string, std::vector<std::string>>> services = {
-      {"buffer", {"--data", options.data_dir, "--db", db, "--strategy", options.strategy,
-                  "--beta", std::to_string(options.beta)}},
-      {"train", {"--data", options.data_dir, "--checkpoints", checkpoints, "--strategy",
-                 options.strategy, "--epochs", std::to_string(options.epochs), "--lambda",
-                 std::to_string(options.lambda)}},
+      {"buffer",
+       {"--data", options.data_dir, "--db", db, "--strategy", options.strategy, "--beta",
+        std::to_string(options.beta)}},
+      {"train",
+       {"--data", options.data_dir, "--checkpoints", checkpoints, "--strategy", options.strategy,
+        "--epochs", std::to_string(options.epochs), "--lambda", std::to_string(options.lambda)}},
       {"predict", {"--data", options.data_dir}},
   };
   // The graph service holds the state stream until the predictor and our watcher read it, so
   // every tick is both answered and counted.
-  const std::vector<std::string> graph{"--data", options.data_dir, "--exit-after-sessions",
-                                       std::to_string(n_sessions), "--wait-state-readers", "2"};
+  const std::vector<std::string> graph{"--data",
+                                       options.data_dir,
+                                       "--exit-after-sessions",
+                                       std::to_string(n_sessions),
+                                       "--wait-state-readers",
+                                       "2"};
   std::vector<std::string> ingest{"--data", options.data_dir, "--await-model", "--realtime",
                                   std::to_string(options.realtime)};
   for (const auto& h : households) {
@@ -179,15 +184,16 @@ Status launch_pipeline(LaunchOptions& options) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (stop) return streak::make_error(streak::ErrorCode::kState, "interrupted");
-  spdlog::info("pipeline done in {:.1f} s: {} sessions, model version {}, {} predictions for {} "
-               "state ticks, {} rejects", seconds, watcher.n_sessions_streamed(),
-               watcher.newest_model(), watcher.n_predictions(), watcher.n_states(),
-               watcher.n_rejects());
+  spdlog::info(
+      "pipeline done in {:.1f} s: {} sessions, model version {}, {} predictions for {} "
+      "state ticks, {} rejects",
+      seconds, watcher.n_sessions_streamed(), watcher.newest_model(), watcher.n_predictions(),
+      watcher.n_states(), watcher.n_rejects());
 
   std::printf("\n## Memory buffer per session (SQLite %s)\n\n", db.c_str());
   std::fflush(stdout);
-  if (auto shown = run_foreground({executable(options, "services", "buffer").string(), "--inspect",
-                                   "--db", db});
+  if (auto shown = run_foreground(
+          {executable(options, "services", "buffer").string(), "--inspect", "--db", db});
       !shown) {
     return shown;
   }
@@ -196,9 +202,12 @@ Status launch_pipeline(LaunchOptions& options) {
     std::printf("\n## After learning session %u\n\n", k);
     std::fflush(stdout);
     std::vector<std::string> argv{
-        (options.bin_dir / "tools" / "experiment" / "streak-experiment").string(), "evaluate",
-        "--checkpoint", (options.out_dir / "checkpoints" / fmt::format("session_{}", k)).string(),
-        "--data", options.data_dir};
+        (options.bin_dir / "tools" / "experiment" / "streak-experiment").string(),
+        "evaluate",
+        "--checkpoint",
+        (options.out_dir / "checkpoints" / fmt::format("session_{}", k)).string(),
+        "--data",
+        options.data_dir};
     for (std::uint32_t j = 0; j <= k; ++j) {
       argv.push_back("--households");
       argv.push_back(std::to_string(j));
@@ -211,8 +220,10 @@ Status launch_pipeline(LaunchOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Runs the five STREAK services as separate processes, watches them over DDS and "
-               "prints the evaluation tables.", "streak-launch"};
+  CLI::App app{
+      "Runs the five STREAK services as separate processes, watches them over DDS and "
+      "prints the evaluation tables.",
+      "streak-launch"};
   LaunchOptions options;
   options.common.transport = "shm";
   sdds::add_common_options(app, options.common, "launch");
@@ -220,8 +231,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", options.out_dir, "logs, database, checkpoints")->capture_default_str();
   app.add_option("--data", options.data_dir,
                  "dataset directory (default: generate the embedded synthetic households)");
-  app.add_option("--households", options.households, "households in session order")
-      ->delimiter(',');
+  app.add_option("--households", options.households, "households in session order")->delimiter(',');
   app.add_option("--strategy", options.strategy, "streak, finetuned or joint")
       ->capture_default_str();
   app.add_option("--epochs", options.epochs, "epochs per session")->capture_default_str();
@@ -230,7 +240,8 @@ int main(int argc, char** argv) {
   app.add_option("--realtime", options.realtime, "ingest pace: 0 full speed, F x real time")
       ->capture_default_str();
   app.add_option("--show-predictions", options.predictions_per_model,
-                 "predictions printed per model version")->capture_default_str();
+                 "predictions printed per model version")
+      ->capture_default_str();
   const int code = streak::dds::run_main(app, argc, argv, [&] { return launch_pipeline(options); });
   // Segments of killed processes stay in /dev/shm; only zombie segments are removed.
   if (std::system("fastdds shm clean > /dev/null 2>&1") != 0) spdlog::debug("shm clean failed");

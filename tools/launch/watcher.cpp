@@ -32,8 +32,7 @@ Status Watcher::open(dds::ServiceContext& ctx) {
   if (!snapshots) return snapshots.error();
   snapshots_ = std::move(*snapshots);
   auto predictions = dds::Reader<msg::RelocationPredictionPubSubType>::create(
-      ctx, dds::topics::kPredictions,
-      [this](msg::RelocationPrediction&& p) { on_prediction(p); });
+      ctx, dds::topics::kPredictions, [this](msg::RelocationPrediction&& p) { on_prediction(p); });
   if (!predictions) return predictions.error();
   predictions_ = std::move(*predictions);
   auto states = dds::Reader<msg::GraphStatePubSubType>::create(
@@ -74,8 +73,8 @@ bool Watcher::wait_for_graph(std::chrono::milliseconds timeout) const {
 
 void Watcher::on_sample_event(const msg::SessionEvent& event) {
   if (event.kind() == msg::TRAIN_END) {
-    spdlog::info("session {} ({}): {} training days streamed, {} training samples",
-                 event.session(), event.household(), event.n_train_days(), event.n_items());
+    spdlog::info("session {} ({}): {} training days streamed, {} training samples", event.session(),
+                 event.household(), event.n_train_days(), event.n_items());
   } else if (event.kind() == msg::SESSION_END) {
     ++n_sessions_streamed_;
   }
@@ -109,9 +108,9 @@ void Watcher::on_prediction(const msg::RelocationPrediction& prediction) {
   }
   if (n_printed_ >= predictions_per_model_) return;
   ++n_printed_;
-  std::string line = fmt::format("predict (model v{}) {} test day {} {}:", prediction.model_version(),
-                                 prediction.household(), prediction.day(),
-                                 clock_time(prediction.time_min()));
+  std::string line =
+      fmt::format("predict (model v{}) {} test day {} {}:", prediction.model_version(),
+                  prediction.household(), prediction.day(), clock_time(prediction.time_min()));
   const auto& moves = prediction.relocations();
   for (std::size_t i = 0; i < std::min<std::size_t>(moves.size(), 4); ++i) {
     const msg::ObjectRelocation& move = moves[i];

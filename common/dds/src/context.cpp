@@ -76,7 +76,8 @@ Result<std::unique_ptr<ServiceContext>> ServiceContext::create(const DdsConfig& 
     qos.name(config.participant_name);
     // A crashed peer is dropped after 3 s (default 20 s), so writers stop waiting for its
     // acknowledgments and a restarted service is matched afresh quickly.
-    qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(3, 0);
+    qos.wire_protocol().builtin.discovery_config.leaseDuration =
+        eprosima::fastrtps::Duration_t(3, 0);
     qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
         eprosima::fastrtps::Duration_t(1, 0);
     apply_transport(config.transport, qos);

@@ -34,8 +34,8 @@ Policies policies_of(QosProfile profile) {
       return {fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS,
               fdds::KEEP_LAST_HISTORY_QOS, kStatusDepth};
   }
-  return {fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS,
-          fdds::KEEP_ALL_HISTORY_QOS, kStreamDepth};
+  return {fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, fdds::KEEP_ALL_HISTORY_QOS,
+          kStreamDepth};
 }
 
 template <class Qos>
@@ -73,13 +73,18 @@ fdds::DataReaderQos reader_qos(QosProfile profile) {
 
 const char* describe(QosProfile profile) {
   switch (profile) {
-    case QosProfile::kStream: return "RELIABLE, VOLATILE, KEEP_ALL (max 1000 samples), heartbeat 100 ms";
+    case QosProfile::kStream:
+      return "RELIABLE, VOLATILE, KEEP_ALL (max 1000 samples), heartbeat 100 ms";
     case QosProfile::kDurableStream:
       return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 65536, heartbeat 100 ms";
-    case QosProfile::kControl: return "RELIABLE, TRANSIENT_LOCAL, KEEP_ALL (max 10000 samples)";
-    case QosProfile::kLatest: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1";
-    case QosProfile::kReplayable: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 512";
-    case QosProfile::kStatus: return "BEST_EFFORT, VOLATILE, KEEP_LAST 16";
+    case QosProfile::kControl:
+      return "RELIABLE, TRANSIENT_LOCAL, KEEP_ALL (max 10000 samples)";
+    case QosProfile::kLatest:
+      return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1";
+    case QosProfile::kReplayable:
+      return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 512";
+    case QosProfile::kStatus:
+      return "BEST_EFFORT, VOLATILE, KEEP_LAST 16";
   }
   return "?";
 }

@@ -28,10 +28,12 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
   options.transport = env_or("STREAK_TRANSPORT", options.transport);
   auto* group = app.add_option_group("DDS", "Fast DDS settings");
   group->add_option("--domain", options.dds.domain_id, "DDS domain id (env STREAK_DOMAIN_ID)")
-      ->capture_default_str()->check(CLI::Range(0, 232));
-  group->add_option("--transport", options.transport,
-                    "default (builtin or XML profile), loopback (127.0.0.1 only), shm "
-                    "(shared memory + loopback) (env STREAK_TRANSPORT)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
+  group
+      ->add_option("--transport", options.transport,
+                   "default (builtin or XML profile), loopback (127.0.0.1 only), shm "
+                   "(shared memory + loopback) (env STREAK_TRANSPORT)")
       ->capture_default_str();
   group->add_option("--profile", options.dds.profile_file,
                     "Fast DDS XML profiles file (also FASTRTPS_DEFAULT_PROFILES_FILE)");

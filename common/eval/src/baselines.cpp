@@ -33,9 +33,7 @@ Eigen::MatrixXf Baseline::step(const Eigen::MatrixXf& edges, double time_min) {
   return result;
 }
 
-Eigen::MatrixXf LastSeen::run(const Eigen::MatrixXf& edges, double /*time_min*/) {
-  return edges;
-}
+Eigen::MatrixXf LastSeen::run(const Eigen::MatrixXf& edges, double /*time_min*/) { return edges; }
 
 StaticSemantic::StaticSemantic(Eigen::MatrixXf dynamic_mask, Eigen::MatrixXf cooccurrence,
                                std::int32_t lanes)
@@ -59,8 +57,7 @@ LastSeenAndStaticSemantic::LastSeenAndStaticSemantic(Eigen::MatrixXf dynamic_mas
   check_square(cooccurrence_, n_nodes(), "LastSeenAndStaticSemantic: the prior must be N x N");
 }
 
-Eigen::MatrixXf LastSeenAndStaticSemantic::run(const Eigen::MatrixXf& edges,
-                                               double /*time_min*/) {
+Eigen::MatrixXf LastSeenAndStaticSemantic::run(const Eigen::MatrixXf& edges, double /*time_min*/) {
   // next_edges = edges * (1 - p); next_edges += p / N; return cooc * next_edges
   Eigen::ArrayXXf next_edges = edges.array() * keep_;
   next_edges += uniform_;

@@ -27,7 +27,8 @@ struct FirstChanges {
 std::vector<scene::NodeIndex> evaluated_rows(const Eigen::MatrixXf& dynamic_mask) {
   std::vector<scene::NodeIndex> rows;
   for (Eigen::Index i = 0; i < dynamic_mask.rows(); ++i) {
-    if ((dynamic_mask.row(i).array() != 0.0f).any()) rows.push_back(static_cast<scene::NodeIndex>(i));
+    if ((dynamic_mask.row(i).array() != 0.0f).any())
+      rows.push_back(static_cast<scene::NodeIndex>(i));
   }
   return rows;
 }
@@ -146,7 +147,7 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
               c.true_location = location_of(after);
               if (with_breakdown) {
                 c.true_change = day_change_types[static_cast<std::size_t>(s + i)]
-                                            [static_cast<std::size_t>(row)];
+                                                [static_cast<std::size_t>(row)];
               }
             }
           }
@@ -161,8 +162,7 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
 }
 
 EvaluationResult evaluate_household(RelocationPredictor& predictor,
-                                    const scene::Household& household,
-                                    std::int32_t household_index,
+                                    const scene::Household& household, std::int32_t household_index,
                                     const Eigen::MatrixXf& dynamic_mask,
                                     const EvaluationOptions& options) {
   EvaluationResult result =

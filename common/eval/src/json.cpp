@@ -32,14 +32,11 @@ void to_json(nlohmann::json& j, const EvaluationResult& result) {
     per_type["returns_home"] = cell[static_cast<std::size_t>(scene::ChangeType::kReturnsHome)];
     by_change_type.push_back(std::move(per_type));
   }
-  j = nlohmann::json{{"predictor", result.predictor},
-                     {"household", result.household},
-                     {"options", result.options},
-                     {"n_days", result.n_days},
-                     {"n_samples", result.n_samples},
-                     {"n_evaluated_nodes", result.n_evaluated_nodes},
-                     {"lookahead", result.by_lookahead},
-                     {"by_change_type", std::move(by_change_type)}};
+  j = nlohmann::json{
+      {"predictor", result.predictor},    {"household", result.household},
+      {"options", result.options},        {"n_days", result.n_days},
+      {"n_samples", result.n_samples},    {"n_evaluated_nodes", result.n_evaluated_nodes},
+      {"lookahead", result.by_lookahead}, {"by_change_type", std::move(by_change_type)}};
 }
 
 }  // namespace streak::eval

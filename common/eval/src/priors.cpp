@@ -94,8 +94,8 @@ std::vector<SpectralComponent> fit_spectral_components(std::span<const scene::Da
         const float magnitude = std::sqrt(r2 + i2);
         component.amplitude(i, j) = magnitude / n_float;
         // np.arctan2 on float32 arrays, taken as the correctly rounded float32 value.
-        component.phase(i, j) = static_cast<float>(std::atan2(static_cast<double>(im),
-                                                              static_cast<double>(r)));
+        component.phase(i, j) =
+            static_cast<float>(std::atan2(static_cast<double>(im), static_cast<double>(r)));
       }
     }
     components.push_back(std::move(component));

@@ -22,7 +22,8 @@ constexpr std::int64_t kNumLevels = 4;  // multi_row_sum's num_levels
 struct Lanes {
   std::array<float, kMaxLanes> v{};
   void add(const Lanes& o, std::int32_t lanes) {
-    for (std::int32_t k = 0; k < lanes; ++k) v[static_cast<std::size_t>(k)] += o.v[static_cast<std::size_t>(k)];
+    for (std::int32_t k = 0; k < lanes; ++k)
+      v[static_cast<std::size_t>(k)] += o.v[static_cast<std::size_t>(k)];
   }
 };
 
@@ -56,7 +57,8 @@ std::array<Lanes, kIlp> multi_row_sum(const float* x, std::int64_t row_stride,
   for (; i + level_step <= size;) {
     for (std::int64_t j = 0; j < level_step; ++j, ++i) {
       for (std::int64_t k = 0; k < kIlp; ++k) {
-        acc[0][static_cast<std::size_t>(k)].add(load(x, i * row_stride + k * col_stride, lanes), lanes);
+        acc[0][static_cast<std::size_t>(k)].add(load(x, i * row_stride + k * col_stride, lanes),
+                                                lanes);
       }
     }
     for (std::int64_t j = 1; j < kNumLevels; ++j) {
@@ -70,7 +72,8 @@ std::array<Lanes, kIlp> multi_row_sum(const float* x, std::int64_t row_stride,
   }
   for (; i < size; ++i) {
     for (std::int64_t k = 0; k < kIlp; ++k) {
-      acc[0][static_cast<std::size_t>(k)].add(load(x, i * row_stride + k * col_stride, lanes), lanes);
+      acc[0][static_cast<std::size_t>(k)].add(load(x, i * row_stride + k * col_stride, lanes),
+                                              lanes);
     }
   }
   for (std::size_t j = 1; j < kNumLevels; ++j) {
@@ -83,7 +86,8 @@ std::array<Lanes, kIlp> multi_row_sum(const float* x, std::int64_t row_stride,
 Lanes row_sum(const float* x, std::int64_t stride, std::int64_t size, std::int32_t lanes) {
   const std::int64_t size_ilp = size / kIlp;
   auto partial = multi_row_sum(x, stride * kIlp, stride, size_ilp, lanes);
-  for (std::int64_t i = size_ilp * kIlp; i < size; ++i) partial[0].add(load(x, i * stride, lanes), lanes);
+  for (std::int64_t i = size_ilp * kIlp; i < size; ++i)
+    partial[0].add(load(x, i * stride, lanes), lanes);
   for (std::size_t k = 1; k < kIlp; ++k) partial[0].add(partial[k], lanes);
   return partial[0];
 }

@@ -3,10 +3,10 @@
 // the memory listing (see strategy_checkpoint.hpp).
 #include "streak/learn/strategy_checkpoint.hpp"
 
-#include "streak/core/atomic_file.hpp"
-
 #include <fstream>
 #include <system_error>
+
+#include "streak/core/atomic_file.hpp"
 
 namespace streak::learn {
 namespace {

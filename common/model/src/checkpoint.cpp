@@ -85,7 +85,8 @@ class Reader {
 
  private:
   Error truncated(std::string_view field) const {
-    return make_error(ErrorCode::kParse, "truncated checkpoint {}: file ends at byte {} while reading {}",
+    return make_error(ErrorCode::kParse,
+                      "truncated checkpoint {}: file ends at byte {} while reading {}",
                       path_.string(), bytes_.size(), field);
   }
 

@@ -151,8 +151,8 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
   // Messages weighted by a. dh1 starts here: grad_h1 = a_ij (r_i + c_j).
   const ConstPairMap<Scalar> a_map(ws.importance.data(), n, n);
   Vector row_const(n), col_const(n);
-  messages_of_x_backward(a_map, w.w2, w.b2, ws.out_ha, ws.in_ha, ws.grad_out_a, ws.grad_in_a,
-                         g.w2, g.b2, ws, &row_const, &col_const);
+  messages_of_x_backward(a_map, w.w2, w.b2, ws.out_ha, ws.in_ha, ws.grad_out_a, ws.grad_in_a, g.w2,
+                         g.b2, ws, &row_const, &col_const);
   PairMap<Scalar> grad_a(ws.grad_importance.data(), n, n);
   for (Eigen::Index i = 0; i < n; ++i) {
     grad_a.row(i).array() = col_const.transpose().array() + row_const[i];
@@ -181,7 +181,8 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
   // are skipped.
   const ConstPairMap<Scalar> edge_map(ws.edges.data(), n, n);
   messages_of_x_backward(edge_map, w.w2, w.b2, ws.out_he, ws.in_he, ws.grad_out_e, ws.grad_in_e,
-                         g.w2, g.b2, ws, static_cast<Vector*>(nullptr), static_cast<Vector*>(nullptr));
+                         g.w2, g.b2, ws, static_cast<Vector*>(nullptr),
+                         static_cast<Vector*>(nullptr));
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j < n; ++j) {
       const Scalar e = edge_map(i, j);
@@ -193,7 +194,7 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
   // Pair blocks through W_eff = w_pair W2 and bias_eff = w_pair b2 (bias_eff's gradient is that
   // of v1 and u1, already in g): two GEMMs over the pairs, the rest is h x h.
   ws.grad_w_eff.noalias() = ws.grad_vu.transpose() * ws.h1;  // (2h x N^2) * (N^2 x h)
-  ws.grad_h1.noalias() += ws.grad_vu * ws.w_eff;              // (N^2 x 2h) * (2h x h)
+  ws.grad_h1.noalias() += ws.grad_vu * ws.w_eff;             // (N^2 x 2h) * (2h x h)
   g.v1.middleCols(kMsgPair, h).noalias() = ws.grad_w_eff.topRows(h) * w.w2.transpose();
   g.v1.middleCols(kMsgPair, h).noalias() += g.v1_bias * w.b2.transpose();
   g.u1.middleCols(kMsgPair, h).noalias() = ws.grad_w_eff.bottomRows(h) * w.w2.transpose();

@@ -2,9 +2,9 @@
 // zlib-based whole-file reading (see detail/gz_file.hpp).
 #include "detail/gz_file.hpp"
 
-#include <zlib.h>
-
 #include <memory>
+
+#include <zlib.h>
 
 namespace streak::scene::detail {
 

@@ -226,8 +226,9 @@ Result<Eigen::MatrixXf> BufferStore::load_features(
                         db_->path(), key.session, key.day, key.index, model_session);
     }
     const auto values = values_of<float>(statement->column_blob(0));
-    if (features.size() == 0) features.resize(static_cast<Eigen::Index>(values.size()),
-                                              static_cast<Eigen::Index>(keys.size()));
+    if (features.size() == 0)
+      features.resize(static_cast<Eigen::Index>(values.size()),
+                      static_cast<Eigen::Index>(keys.size()));
     if (static_cast<Eigen::Index>(values.size()) != features.rows()) {
       return make_error(ErrorCode::kStorage, "{}: feature of length {}, expected {}", db_->path(),
                         values.size(), features.rows());
@@ -247,8 +248,8 @@ Result<std::vector<learn::MemorySession>> BufferStore::list_sessions() const {
     auto row = statement->step();
     if (!row) return row.error();
     if (!*row) break;
-    sessions.push_back({static_cast<std::int32_t>(statement->column_int(0)),
-                        statement->column_int(1)});
+    sessions.push_back(
+        {static_cast<std::int32_t>(statement->column_int(0)), statement->column_int(1)});
   }
   return sessions;
 }
@@ -302,13 +303,16 @@ Status BufferStore::replace_session(const learn::MemorySession& info,
   auto erase = db_->prepare("DELETE FROM memory WHERE session = ?");
   if (!erase) return erase.error();
   if (auto done = erase->bind(1, std::int64_t{info.session}).run(); !done) return done;
-  auto session = db_->prepare("INSERT OR REPLACE INTO memory_sessions(session, n_source) VALUES (?, ?)");
+  auto session =
+      db_->prepare("INSERT OR REPLACE INTO memory_sessions(session, n_source) VALUES (?, ?)");
   if (!session) return session.error();
-  if (auto done = session->bind(1, std::int64_t{info.session}).bind(2, info.n_source).run(); !done) {
+  if (auto done = session->bind(1, std::int64_t{info.session}).bind(2, info.n_source).run();
+      !done) {
     return done;
   }
   auto insert = db_->prepare(
-      "INSERT INTO memory(session, day, idx, weight, rank, after_session) VALUES (?, ?, ?, ?, ?, ?)");
+      "INSERT INTO memory(session, day, idx, weight, rank, after_session) VALUES (?, ?, ?, ?, ?, "
+      "?)");
   if (!insert) return insert.error();
   for (const auto& kept : samples) {
     insert->bind(1, std::int64_t{kept.key.session})
@@ -335,8 +339,8 @@ Status BufferStore::clear() {
 }
 
 Result<std::vector<MemoryLogRow>> BufferStore::memory_log() const {
-  auto statement = db_->prepare(
-      "SELECT after_session, session, n_kept, n_source FROM memory_log ORDER BY 1, 2");
+  auto statement =
+      db_->prepare("SELECT after_session, session, n_kept, n_source FROM memory_log ORDER BY 1, 2");
   if (!statement) return statement.error();
   std::vector<MemoryLogRow> rows;
   while (true) {

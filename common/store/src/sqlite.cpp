@@ -24,18 +24,20 @@ Statement::~Statement() {
 }
 
 Statement& Statement::bind(int index, std::int64_t value) {
-  if (const int rc = sqlite3_bind_int64(statement_, index, value); rc != SQLITE_OK) bind_error_ = rc;
+  if (const int rc = sqlite3_bind_int64(statement_, index, value); rc != SQLITE_OK)
+    bind_error_ = rc;
   return *this;
 }
 
 Statement& Statement::bind(int index, double value) {
-  if (const int rc = sqlite3_bind_double(statement_, index, value); rc != SQLITE_OK) bind_error_ = rc;
+  if (const int rc = sqlite3_bind_double(statement_, index, value); rc != SQLITE_OK)
+    bind_error_ = rc;
   return *this;
 }
 
 Statement& Statement::bind(int index, const std::string& value) {
-  const int rc = sqlite3_bind_text(statement_, index, value.c_str(),
-                                   static_cast<int>(value.size()), SQLITE_TRANSIENT);
+  const int rc = sqlite3_bind_text(statement_, index, value.c_str(), static_cast<int>(value.size()),
+                                   SQLITE_TRANSIENT);
   if (rc != SQLITE_OK) bind_error_ = rc;
   return *this;
 }
@@ -99,8 +101,8 @@ std::vector<std::byte> Statement::column_blob(int index) const {
 
 Result<std::unique_ptr<Database>> Database::open(const std::filesystem::path& path) {
   sqlite3* db = nullptr;
-  const int rc = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
-                                 nullptr);
+  const int rc =
+      sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
   if (rc != SQLITE_OK) {
     Error error = sqlite_error(path.string(), db, "cannot open");
     sqlite3_close(db);

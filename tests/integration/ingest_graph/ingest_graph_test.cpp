@@ -7,11 +7,11 @@
 #include <sstream>
 
 #include "dds_test_support.hpp"
-#include "synthetic_fixture.hpp"
 #include "graph_service.hpp"
 #include "ingest_service.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/scene/dataset.hpp"
+#include "synthetic_fixture.hpp"
 
 namespace streak {
 namespace {
@@ -118,7 +118,8 @@ TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
   const char* reasons[] = {"unknown object id 987654", "given a parent", "time goes backwards"};
   for (std::size_t i = 0; i < reported.size(); ++i) {
     EXPECT_NE(reported[i].source().find("001.csv:" + std::to_string(first_move_line + 1 + i)),
-              std::string::npos) << reported[i].source();
+              std::string::npos)
+        << reported[i].source();
     EXPECT_NE(reported[i].reason().find(reasons[i]), std::string::npos) << reported[i].reason();
   }
   EXPECT_EQ((*graph)->n_rejected(), 0u);
@@ -157,7 +158,8 @@ TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
   std::vector<std::uint32_t> expected_counts;
   for (const auto& household : expected_.households) {
     for (const auto* days : {&household.train, &household.test}) {
-      for (const auto& day : *days) expected_counts.push_back(static_cast<std::uint32_t>(day.samples.size()));
+      for (const auto& day : *days)
+        expected_counts.push_back(static_cast<std::uint32_t>(day.samples.size()));
     }
   }
   EXPECT_EQ(day_counts, expected_counts);
@@ -175,8 +177,8 @@ TEST_F(IngestGraphTest, LiveObservationsAreValidatedAndRelayed) {
   Collector<msg::TrainingSamplePubSubType> samples(*robot_ctx, dds::topics::kSamples);
   Collector<msg::SessionEventPubSubType> events(*robot_ctx, dds::topics::kSampleEvents);
   Collector<msg::RejectPubSubType> rejects(*robot_ctx, dds::topics::kRejects);
-  auto robot = dds::Writer<msg::ObservationPubSubType>::create(*robot_ctx,
-                                                               dds::topics::kRawObservations);
+  auto robot =
+      dds::Writer<msg::ObservationPubSubType>::create(*robot_ctx, dds::topics::kRawObservations);
   ASSERT_TRUE(robot.ok());
 
   services::GraphConfig graph_config;
@@ -217,7 +219,7 @@ TEST_F(IngestGraphTest, LiveObservationsAreValidatedAndRelayed) {
       message.time_min(observation.time_min);
       message.object_id(observation.object_id);
       message.relation(observation.relation == scene::Relation::kOn ? msg::RELATION_ON
-                                                                     : msg::RELATION_INSIDE);
+                                                                    : msg::RELATION_INSIDE);
       message.location_id(observation.location_id);
       ASSERT_TRUE((*robot)->write(message).ok());
       if (d == 0 && row == log.observations.size() / 2) {
@@ -234,7 +236,8 @@ TEST_F(IngestGraphTest, LiveObservationsAreValidatedAndRelayed) {
   ASSERT_TRUE(wait_until([&] { return rejects.size() == 2; }));
   ASSERT_TRUE((*robot)->wait_for_acknowledgments(std::chrono::seconds(30)));
   ingest_thread.stop();
-  ASSERT_TRUE(wait_until([&] { return samples.size() == expected.size(); }, std::chrono::seconds(20)))
+  ASSERT_TRUE(
+      wait_until([&] { return samples.size() == expected.size(); }, std::chrono::seconds(20)))
       << samples.size() << " samples, expected " << expected.size();
   const auto received = samples.items();
   for (std::size_t i = 0; i < expected.size(); ++i) {

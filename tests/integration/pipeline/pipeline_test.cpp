@@ -6,13 +6,13 @@
 // the same data, seed and settings). Bad samples on the wire are rejected and counted.
 #include "buffer_service.hpp"
 #include "dds_test_support.hpp"
-#include "synthetic_fixture.hpp"
 #include "graph_service.hpp"
 #include "ingest_service.hpp"
 #include "predict_service.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/learn/model_mask.hpp"
 #include "streak/scene/dataset.hpp"
+#include "synthetic_fixture.hpp"
 #include "train_service.hpp"
 
 namespace streak {
@@ -127,9 +127,11 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   for (std::size_t k = 0; k < dataset_.households.size(); ++k) {
     const auto& household = dataset_.households[k];
     std::int64_t n_train = 0;
-    for (const auto& day : household.train) n_train += static_cast<std::int64_t>(day.samples.size());
+    for (const auto& day : household.train)
+      n_train += static_cast<std::int64_t>(day.samples.size());
     session_sizes.push_back(n_train);
-    auto stored = (*buffer)->store().load_samples(static_cast<std::int32_t>(k), scene::Split::kTrain);
+    auto stored =
+        (*buffer)->store().load_samples(static_cast<std::int32_t>(k), scene::Split::kTrain);
     ASSERT_TRUE(stored.ok());
     ASSERT_EQ(static_cast<std::int64_t>(stored->size()), n_train);
     for (const auto& sample : *stored) {
@@ -159,7 +161,8 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
 
   // A prediction for every state tick the graph service published.
   std::uint64_t n_tick_predictions = 0;
-  for (const auto& prediction : predictions.items()) n_tick_predictions += prediction.request_id() == 0;
+  for (const auto& prediction : predictions.items())
+    n_tick_predictions += prediction.request_id() == 0;
   EXPECT_GT(n_ticks, 0u);
   EXPECT_EQ(n_tick_predictions, n_ticks);
 
@@ -168,7 +171,8 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   learn::StrategyRunner offline(learn::model_mask(dataset_.vocabulary), small_config(), memory);
   std::vector<std::vector<learn::SessionSample>> sessions;
   for (std::size_t k = 0; k < dataset_.households.size(); ++k) {
-    sessions.push_back(learn::session_samples(dataset_.households[k], static_cast<std::int32_t>(k)));
+    sessions.push_back(
+        learn::session_samples(dataset_.households[k], static_cast<std::int32_t>(k)));
     ASSERT_TRUE(offline.run_session(sessions).ok());
   }
   const Eigen::VectorXf& expected = offline.model().params();

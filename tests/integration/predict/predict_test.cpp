@@ -11,11 +11,11 @@
 #include <spdlog/spdlog.h>
 
 #include "dds_test_support.hpp"
-#include "synthetic_fixture.hpp"
 #include "predict_service.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/model/edges.hpp"
 #include "streak/scene/dataset.hpp"
+#include "synthetic_fixture.hpp"
 
 namespace streak {
 namespace {
@@ -82,11 +82,11 @@ class PredictServiceTest : public ::testing::Test {
     ASSERT_TRUE(service_ctx_ && probe_ctx_);
     predictions_ = std::make_unique<Collector<msg::RelocationPredictionPubSubType>>(
         *probe_ctx_, dds::topics::kPredictions);
-    rejects_ = std::make_unique<Collector<msg::RejectPubSubType>>(*probe_ctx_,
-                                                                   dds::topics::kRejects);
+    rejects_ =
+        std::make_unique<Collector<msg::RejectPubSubType>>(*probe_ctx_, dds::topics::kRejects);
     ensure_snapshot_writer();
-    auto states = dds::Writer<msg::GraphStatePubSubType>::create(*probe_ctx_,
-                                                                 dds::topics::kGraphStates);
+    auto states =
+        dds::Writer<msg::GraphStatePubSubType>::create(*probe_ctx_, dds::topics::kGraphStates);
     auto requests = dds::Writer<msg::PredictionRequestPubSubType>::create(
         *probe_ctx_, dds::topics::kPredictionRequests);
     ASSERT_TRUE(states.ok() && requests.ok());
@@ -102,10 +102,12 @@ class PredictServiceTest : public ::testing::Test {
     ASSERT_TRUE(requests_writer_->wait_for_readers(1, kWait));
     ASSERT_TRUE(snapshots_->wait_for_readers(1, kWait));
     // Volatile topics, in-process delivery: the service's ends must have matched too.
-    ASSERT_TRUE(wait_until([&] {
-      return predictions_->matched() > 0 && sut_->n_state_writers() > 0 &&
-             sut_->n_prediction_readers() > 0;
-    }, kWait));
+    ASSERT_TRUE(wait_until(
+        [&] {
+          return predictions_->matched() > 0 && sut_->n_state_writers() > 0 &&
+                 sut_->n_prediction_readers() > 0;
+        },
+        kWait));
   }
 
   void TearDown() override {
@@ -331,8 +333,7 @@ TEST_F(PredictServiceTest, NewestModelIsUsedAsSoonAsItArrives) {
     const auto b = reference_rollout(v2, vocabulary_, states_[k], times_[k], 12, 0.0);
     n_differ += a.size() != b.size() ||
                 !std::equal(a.begin(), a.end(), b.begin(), [](const auto& x, const auto& y) {
-                  return x.node() == y.node() && x.to_node() == y.to_node() &&
-                         x.step() == y.step();
+                  return x.node() == y.node() && x.to_node() == y.to_node() && x.step() == y.step();
                 });
   }
   EXPECT_GT(n_differ, 0u);
@@ -355,9 +356,9 @@ TEST_F(PredictServiceTest, RequestsAreAnsweredWithTheirIdAndSteps) {
     EXPECT_EQ(predictions[r].request_id(), ids[r]);
     EXPECT_EQ(predictions[r].time_min(), times_[4 + r]);
     EXPECT_EQ(predictions[r].model_version(), 1u);
-    expect_same(reference_rollout(reference, vocabulary_, states_[4 + r], times_[4 + r],
-                                  steps[r], 0.0),
-                predictions[r].relocations());
+    expect_same(
+        reference_rollout(reference, vocabulary_, states_[4 + r], times_[4 + r], steps[r], 0.0),
+        predictions[r].relocations());
     for (const auto& move : predictions[r].relocations()) {
       EXPECT_LT(move.step(), static_cast<std::uint32_t>(steps[r]));
     }
@@ -405,9 +406,9 @@ TEST_F(PredictServiceTest, BadInputIsRejectedAndCountedAndTheServiceKeepsAnsweri
               predictions[0].relocations());
 
   ASSERT_TRUE(wait_until([&] { return rejects_->size() == 9; }, kWait));
-  const char* reasons[] = {"entries, expected",   "outside [-1",       "has no parent",
-                           "n_steps 0 outside",   "n_steps 13 outside", "request_id 0",
-                           "entries, expected",   "parameters, expected", "n_nodes"};
+  const char* reasons[] = {"entries, expected", "outside [-1",          "has no parent",
+                           "n_steps 0 outside", "n_steps 13 outside",   "request_id 0",
+                           "entries, expected", "parameters, expected", "n_nodes"};
   const auto rejects = rejects_->items();
   for (std::size_t r = 0; r < 9; ++r) {
     SCOPED_TRACE(r);

@@ -8,12 +8,12 @@
 
 #include "child_process.hpp"
 #include "dds_test_support.hpp"
-#include "synthetic_fixture.hpp"
 #include "streak/learn/model_mask.hpp"
 #include "streak/learn/strategy.hpp"
 #include "streak/learn/strategy_checkpoint.hpp"
 #include "streak/scene/dataset.hpp"
 #include "streak/store/buffer_store.hpp"
+#include "synthetic_fixture.hpp"
 
 namespace streak {
 namespace {
@@ -93,12 +93,14 @@ TEST_F(RestartTest, KilledBufferAndTrainerResumeToTheUninterruptedResult) {
   train.kill_now();
   train = start_train();
 
-  ASSERT_TRUE(wait_until([&] {
-    for (const auto& s : snapshots.items()) {
-      if (s.version() == 3) return true;
-    }
-    return false;
-  }, std::chrono::seconds(180)));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        for (const auto& s : snapshots.items()) {
+          if (s.version() == 3) return true;
+        }
+        return false;
+      },
+      std::chrono::seconds(180)));
   auto curated = [&] {
     auto store = store::BufferStore::open(db(), dataset_.vocabulary.size());
     if (!store) return false;
@@ -120,10 +122,12 @@ TEST_F(RestartTest, KilledBufferAndTrainerResumeToTheUninterruptedResult) {
   learn::StrategyRunner offline(learn::model_mask(dataset_.vocabulary), config, memory);
   std::vector<std::vector<learn::SessionSample>> sessions;
   for (std::size_t k = 0; k < dataset_.households.size(); ++k) {
-    sessions.push_back(learn::session_samples(dataset_.households[k], static_cast<std::int32_t>(k)));
+    sessions.push_back(
+        learn::session_samples(dataset_.households[k], static_cast<std::int32_t>(k)));
     ASSERT_TRUE(offline.run_session(sessions).ok());
   }
-  auto final_checkpoint = learn::load_strategy_checkpoint(dir_.path() / "checkpoints" / "session_2");
+  auto final_checkpoint =
+      learn::load_strategy_checkpoint(dir_.path() / "checkpoints" / "session_2");
   ASSERT_TRUE(final_checkpoint.ok()) << final_checkpoint.error().message;
   const Eigen::VectorXf& weights = final_checkpoint->model.params;
   ASSERT_EQ(weights.size(), offline.model().params().size());

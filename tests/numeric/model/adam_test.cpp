@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // AdamRule against hand-computed first steps (PyTorch semantics, bias correction included) and
 // against the known minimum of a separable quadratic, in float and double.
-#include <gtest/gtest.h>
+#include "streak/model/adam.hpp"
 
 #include <cmath>
 
-#include "streak/model/adam.hpp"
+#include <gtest/gtest.h>
 
 namespace streak::model {
 namespace {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The checkpoint format: bit-exact round trips, the documented header layout, and one test per
 // corrupt-file error (each must name the file).
-#include <gtest/gtest.h>
+#include "streak/model/checkpoint.hpp"
 
 #include <cstring>
 #include <filesystem>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "streak/model/checkpoint.hpp"
+#include <gtest/gtest.h>
 
 namespace streak::model {
 namespace {
@@ -35,8 +35,9 @@ class CheckpointTest : public ::testing::Test {
  protected:
   CheckpointTest()
       : dir_(fs::temp_directory_path() /
-             ("streak_checkpoint_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-              "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name())),
+             ("streak_checkpoint_test_" +
+              std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name())),
         path_(dir_ / "model.strk") {
     fs::create_directories(dir_);
     const Eigen::Index n = ParamLayout(kNodes).n_params();
@@ -57,14 +58,16 @@ class CheckpointTest : public ::testing::Test {
     file.write(data.data(), static_cast<std::streamsize>(data.size()));
   }
   static void put_u32(std::vector<char>& data, std::size_t at, std::uint32_t value) {
-    for (int k = 0; k < 4; ++k) data[at + static_cast<std::size_t>(k)] = static_cast<char>(value >> (8 * k));
+    for (int k = 0; k < 4; ++k)
+      data[at + static_cast<std::size_t>(k)] = static_cast<char>(value >> (8 * k));
   }
   // Loads path_ and expects failure with code whose message names the file and contains what.
   void expect_error(ErrorCode code, const std::string& what) const {
     const Result<Checkpoint> result = load_checkpoint(path_);
     ASSERT_FALSE(result.ok());
     EXPECT_EQ(result.error().code, code) << result.error().message;
-    EXPECT_NE(result.error().message.find(path_.string()), std::string::npos) << result.error().message;
+    EXPECT_NE(result.error().message.find(path_.string()), std::string::npos)
+        << result.error().message;
     EXPECT_NE(result.error().message.find(what), std::string::npos) << result.error().message;
   }
 
@@ -106,7 +109,7 @@ TEST_F(CheckpointTest, HeaderFollowsTheDocumentedLayout) {
   const std::size_t names = 6 + 6 + 6 + 6 + 6;  // params adam_m adam_v fisher anchor
   EXPECT_EQ(data.size(), 36 + 5 * (4 + 8 + 4 * n_params) + names);
   EXPECT_EQ(std::string(data.data(), 4), "STRK");
-  EXPECT_EQ(data[4], 1);   // version, little-endian
+  EXPECT_EQ(data[4], 1);  // version, little-endian
   EXPECT_EQ(data[8], kNodes);
   EXPECT_EQ(data[12], kHidden);
   EXPECT_EQ(data[32], 5);  // n_blocks
@@ -153,7 +156,8 @@ TEST_F(CheckpointTest, NodeCountThatDisagreesWithNParamsIsASizeMismatch) {
 TEST_F(CheckpointTest, BlockOfTheWrongLengthIsASizeMismatch) {
   ASSERT_TRUE(save_checkpoint(path_, full_).ok());
   std::vector<char> data = bytes();
-  put_u32(data, 46, static_cast<std::uint32_t>(ParamLayout(kNodes).n_params() - 1));  // params count
+  put_u32(data, 46,
+          static_cast<std::uint32_t>(ParamLayout(kNodes).n_params() - 1));  // params count
   write(data);
   expect_error(ErrorCode::kValidation, "block 'params'");
 }
@@ -162,9 +166,14 @@ TEST_F(CheckpointTest, TruncatedFileNamesThePathAndTheField) {
   ASSERT_TRUE(save_checkpoint(path_, full_).ok());
   const std::vector<char> data = bytes();
   const std::vector<std::pair<std::size_t, std::string>> cuts = {
-      {2, "the magic"},      {6, "the version"},          {20, "n_params"},
-      {34, "n_blocks"},      {43, "a block name"},        {50, "the count of block 'params'"},
-      {60, "the values of block 'params'"}, {data.size() - 1, "the values of block 'anchor'"}};
+      {2, "the magic"},
+      {6, "the version"},
+      {20, "n_params"},
+      {34, "n_blocks"},
+      {43, "a block name"},
+      {50, "the count of block 'params'"},
+      {60, "the values of block 'params'"},
+      {data.size() - 1, "the values of block 'anchor'"}};
   for (const auto& [size, field] : cuts) {
     write(std::vector<char>(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(size)));
     SCOPED_TRACE(field);
@@ -192,7 +201,8 @@ TEST_F(CheckpointTest, UnknownBlockIsAParseError) {
 TEST_F(CheckpointTest, DuplicateBlockIsAParseError) {
   ASSERT_TRUE(save_checkpoint(path_, full_).ok());
   std::vector<char> data = bytes();
-  const std::size_t second_name = 36 + 4 + 6 + 8 + 4 * static_cast<std::size_t>(full_.params.size()) + 4;
+  const std::size_t second_name =
+      36 + 4 + 6 + 8 + 4 * static_cast<std::size_t>(full_.params.size()) + 4;
   std::memcpy(data.data() + second_name, "params", 6);  // adam_m renamed params
   write(data);
   expect_error(ErrorCode::kParse, "appears twice");

@@ -2,10 +2,10 @@
 // The fast GTM forward pass against the literal formulas (gtm_reference.hpp), in double and
 // float, on one-hot and soft edges, plus the output contract: masked softmax rows sum to 1,
 // other rows copy the input, L_model is the mean cross-entropy, inference is the row argmax.
-#include <gtest/gtest.h>
-
 #include <random>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "gtm_reference.hpp"
 #include "streak/model/edges.hpp"
@@ -40,7 +40,8 @@ class GtmTest : public ::testing::Test {
                : one_hot_edges<Scalar>(scene.random_state(rng));
       const double time = 17.0 + 333.3 * trial;
       const auto& fast = sut.forward(edges, time);
-      const auto ref = reference_forward<Scalar>(sut.layout(), sut.params(), sut.mask(), edges, time);
+      const auto ref =
+          reference_forward<Scalar>(sut.layout(), sut.params(), sut.mask(), edges, time);
       EXPECT_LE(max_abs_difference<Scalar>(fast.importance, ref.importance), tolerance);
       EXPECT_LE(max_abs_difference<Scalar>(fast.logits, ref.logits), tolerance);
       EXPECT_LE(max_abs_difference<Scalar>(fast.probabilities, ref.probabilities), tolerance);
@@ -117,8 +118,8 @@ TEST_F(GtmTest, LossIsMeanCrossEntropyOfEvaluatedRows) {
   const auto sample = scene.random_sample(rng);
   const Eigen::MatrixXd edges = one_hot_edges<double>(sample.before);
   sut.forward(edges, sample.time_min);
-  const auto ref = reference_forward<double>(sut.layout(), sut.params(), sut.mask(), edges,
-                                             sample.time_min);
+  const auto ref =
+      reference_forward<double>(sut.layout(), sut.params(), sut.mask(), edges, sample.time_min);
   EXPECT_NEAR(sut.loss(sample.after), reference_loss(ref, sut.mask(), sample.after), 1e-12);
 }
 

@@ -3,8 +3,6 @@
 // block: all coordinates on a small graph (N = 6, one-hot and soft edges), a sample of
 // coordinates per block at HOMER size (N = 108) to keep the suite fast. The worst relative error
 // per block is printed for the record (see check() for how steps and tiny gradients are handled).
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +10,8 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "streak/model/edges.hpp"
 #include "streak/model/gtm.hpp"
@@ -80,8 +80,9 @@ class GtmGradientTest : public ::testing::Test {
       } else {
         coordinates = {block.offset, block.offset + block.size() - 1};
         while (static_cast<int>(coordinates.size()) < per_block) {
-          coordinates.push_back(block.offset +
-                                static_cast<Eigen::Index>(rng() % static_cast<std::uint64_t>(block.size())));
+          coordinates.push_back(
+              block.offset +
+              static_cast<Eigen::Index>(rng() % static_cast<std::uint64_t>(block.size())));
         }
       }
       const GradientError error = check(sut, edges, target, time, coordinates);

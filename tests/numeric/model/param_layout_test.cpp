@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // The flat parameter layout (block sizes, contiguous offsets, names) and the PyTorch-style,
 // library-independent initialisation; the time context's documented order.
-#include <gtest/gtest.h>
+#include "streak/model/param_layout.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "streak/model/param_layout.hpp"
+#include <gtest/gtest.h>
+
 #include "streak/model/time_context.hpp"
 
 namespace streak::model {

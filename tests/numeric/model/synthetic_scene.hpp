@@ -20,16 +20,18 @@ namespace streak::model::testing {
 
 struct SyntheticScene {
   std::int32_t n_nodes = 0;
-  std::vector<bool> movable;           // N
-  std::vector<std::int32_t> rooms;     // roots
-  std::vector<std::int32_t> fixed;     // non-room, non-movable nodes (furniture, appliances)
-  std::vector<std::int32_t> objects;   // movable nodes
+  std::vector<bool> movable;          // N
+  std::vector<std::int32_t> rooms;    // roots
+  std::vector<std::int32_t> fixed;    // non-room, non-movable nodes (furniture, appliances)
+  std::vector<std::int32_t> objects;  // movable nodes
 
   // Rooms are roots, fixed nodes sit in a room, objects on a room or a fixed node.
   scene::ParentVector random_state(std::mt19937_64& rng) const {
     scene::ParentVector parents(static_cast<std::size_t>(n_nodes), scene::kNoParent);
-    for (const std::int32_t node : fixed) parents[static_cast<std::size_t>(node)] = pick(rooms, rng);
-    for (const std::int32_t node : objects) parents[static_cast<std::size_t>(node)] = random_place(rng);
+    for (const std::int32_t node : fixed)
+      parents[static_cast<std::size_t>(node)] = pick(rooms, rng);
+    for (const std::int32_t node : objects)
+      parents[static_cast<std::size_t>(node)] = random_place(rng);
     return parents;
   }
   // state with n_moves random objects moved to a random place (maybe their own).

@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // GtmTrainer: bitwise determinism of initialisation and training, the loss falling on a tiny
 // repeated sample, and the extra-gradient hook (the EWC penalty's entry point).
-#include <gtest/gtest.h>
+#include "streak/model/trainer.hpp"
 
 #include <cstring>
 #include <random>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "streak/model/edges.hpp"
-#include "streak/model/trainer.hpp"
 #include "synthetic_scene.hpp"
 
 namespace streak::model {

@@ -3,6 +3,8 @@
 // comes out as one JSON line equal to its to_json, a late echo of a TRANSIENT_LOCAL topic prints
 // the kept history, --timeout ends a silent echo, an unknown topic is a config error, and --list
 // names every topic.
+#include "echo.hpp"
+
 #include <algorithm>
 #include <sstream>
 #include <thread>
@@ -10,10 +12,9 @@
 #include <gtest/gtest.h>
 
 #include "dds_test_support.hpp"
-#include "echo.hpp"
 #include "message_json.hpp"
-#include "topic_table.hpp"
 #include "streak/dds/writer.hpp"
+#include "topic_table.hpp"
 
 namespace streak::echo {
 namespace {
@@ -29,8 +30,8 @@ TEST(EchoTest, PublishedSampleIsPrintedAsOneJsonLine) {
   auto echo_ctx = testing::loopback_context(156, "test-echo");
   auto probe_ctx = testing::loopback_context(156, "test-probe");
   ASSERT_TRUE(echo_ctx && probe_ctx);
-  auto writer = dds::Writer<msg::RelocationPredictionPubSubType>::create(
-      *probe_ctx, dds::topics::kPredictions);
+  auto writer = dds::Writer<msg::RelocationPredictionPubSubType>::create(*probe_ctx,
+                                                                         dds::topics::kPredictions);
   ASSERT_TRUE(writer.ok());
 
   std::ostringstream out;

@@ -2,12 +2,13 @@
 // The JSON view of every message type: the IDL field names as keys (no more, no fewer),
 // sequences as arrays (nested structs as objects), enums as their IDL names and an enum value
 // outside the IDL as its number.
+#include "message_json.hpp"
+
 #include <set>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "message_json.hpp"
 #include "topic_table.hpp"
 
 namespace streak::echo {
@@ -56,9 +57,9 @@ TEST(MessageJsonTest, SessionEventKindIsItsName) {
   EXPECT_EQ(sut["kind"], "SESSION_END");
   EXPECT_EQ(sut["n_items"], 108);
   EXPECT_EQ(keys_of(sut),
-            (std::set<std::string>{"household", "session", "kind", "split", "day",
-                                   "first_time_min", "last_time_min", "seq", "last_seq",
-                                   "n_items", "n_train_days", "n_test_days"}));
+            (std::set<std::string>{"household", "session", "kind", "split", "day", "first_time_min",
+                                   "last_time_min", "seq", "last_seq", "n_items", "n_train_days",
+                                   "n_test_days"}));
 }
 
 TEST(MessageJsonTest, GraphStateAndDeltaCarryArrays) {
@@ -92,9 +93,9 @@ TEST(MessageJsonTest, SamplesAndTrainingSetsNestTheirSamples) {
   const json s = to_json(sample);
   EXPECT_EQ(s["before"], json::array({-1, 0}));
   EXPECT_EQ(s["after"], json::array({-1, 1}));
-  EXPECT_EQ(keys_of(s), (std::set<std::string>{"household", "session", "split", "day",
-                                               "index_in_day", "seq", "time_min", "before",
-                                               "after"}));
+  EXPECT_EQ(keys_of(s),
+            (std::set<std::string>{"household", "session", "split", "day", "index_in_day", "seq",
+                                   "time_min", "before", "after"}));
 
   msg::WeightedSample weighted;
   weighted.weight(0.5F);
@@ -104,8 +105,8 @@ TEST(MessageJsonTest, SamplesAndTrainingSetsNestTheirSamples) {
   set.n_replay(1);
   set.samples({weighted});
   const json t = to_json(set);
-  EXPECT_EQ(keys_of(t), (std::set<std::string>{"session", "household", "chunk", "n_chunks", "n_samples",
-                                               "n_replay", "samples"}));
+  EXPECT_EQ(keys_of(t), (std::set<std::string>{"session", "household", "chunk", "n_chunks",
+                                               "n_samples", "n_replay", "samples"}));
   ASSERT_EQ(t["samples"].size(), 1u);
   EXPECT_EQ(t["samples"][0]["weight"], 0.5);
   EXPECT_EQ(t["samples"][0]["before"], json::array({-1, 0}));
@@ -137,9 +138,8 @@ TEST(MessageJsonTest, ModelMessagesHaveEveryField) {
   const json p = to_json(progress);
   EXPECT_EQ(p["state"], "training");
   EXPECT_EQ(p["epoch"], 4);
-  EXPECT_EQ(keys_of(p), (std::set<std::string>{"session", "epoch", "n_epochs", "n_samples",
-                                               "loss", "elapsed_seconds", "eta_seconds",
-                                               "state"}));
+  EXPECT_EQ(keys_of(p), (std::set<std::string>{"session", "epoch", "n_epochs", "n_samples", "loss",
+                                               "elapsed_seconds", "eta_seconds", "state"}));
 }
 
 TEST(MessageJsonTest, PredictionsNestTheirRelocations) {
@@ -148,8 +148,8 @@ TEST(MessageJsonTest, PredictionsNestTheirRelocations) {
   request.n_steps(3);
   request.parent({-1, 0});
   const json r = to_json(request);
-  EXPECT_EQ(keys_of(r), (std::set<std::string>{"household", "request_id", "time_min", "n_steps",
-                                               "parent"}));
+  EXPECT_EQ(keys_of(r),
+            (std::set<std::string>{"household", "request_id", "time_min", "n_steps", "parent"}));
   EXPECT_EQ(r["request_id"], 7);
 
   msg::ObjectRelocation move;
@@ -165,13 +165,16 @@ TEST(MessageJsonTest, PredictionsNestTheirRelocations) {
   prediction.model_version(2);
   prediction.relocations({move});
   const json sut = to_json(prediction);
-  EXPECT_EQ(keys_of(sut), (std::set<std::string>{"household", "request_id", "split", "day",
-                                                 "tick", "time_min", "model_version",
-                                                 "relocations"}));
+  EXPECT_EQ(keys_of(sut), (std::set<std::string>{"household", "request_id", "split", "day", "tick",
+                                                 "time_min", "model_version", "relocations"}));
   ASSERT_EQ(sut["relocations"].size(), 1u);
-  EXPECT_EQ(sut["relocations"][0],
-            (json{{"node", 4}, {"object_id", 1004}, {"from_node", 1}, {"to_node", 2},
-                  {"probability", 0.75}, {"step", 1}, {"minutes_ahead", 20.0}}));
+  EXPECT_EQ(sut["relocations"][0], (json{{"node", 4},
+                                         {"object_id", 1004},
+                                         {"from_node", 1},
+                                         {"to_node", 2},
+                                         {"probability", 0.75},
+                                         {"step", 1},
+                                         {"minutes_ahead", 20.0}}));
 }
 
 TEST(MessageJsonTest, StatusAndRejectHaveEveryField) {

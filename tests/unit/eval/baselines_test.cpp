@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // The baseline formulas on a four-node scene worked out by hand: a room (0), a table (1) and a
 // shelf (2) that never move, and a mug (3), the only evaluated node (mask row 3 = [1 1 1 0]).
-#include <gtest/gtest.h>
+#include "streak/eval/baselines.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <vector>
 
-#include "streak/eval/baselines.hpp"
+#include <gtest/gtest.h>
 
 namespace streak::eval {
 namespace {

@@ -2,15 +2,15 @@
 // The rollout evaluation on hand-made days of the four-node scene (room 0, table 1, shelf 2,
 // mug 3; only the mug is evaluated), with a scripted predictor that moves the mug at given
 // times. Each case states the outcome per test step s that the expected counts add up.
-#include <gtest/gtest.h>
+#include "streak/eval/evaluation.hpp"
 
 #include <map>
 #include <ostream>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "streak/eval/evaluation.hpp"
 #include "streak/eval/json.hpp"
 
 namespace streak::eval {
@@ -18,8 +18,7 @@ namespace streak::eval {
 // Readable failures: gtest prints OutcomeCounts with this.
 void PrintTo(const OutcomeCounts& c, std::ostream* os) {
   *os << "{correct " << c.n_moved_correct << ", wrong " << c.n_moved_wrong << ", missed "
-      << c.n_moved_missed << ", fp " << c.n_unmoved_wrong << ", tn " << c.n_unmoved_correct
-      << "}";
+      << c.n_moved_missed << ", fp " << c.n_unmoved_wrong << ", tn " << c.n_unmoved_correct << "}";
 }
 
 namespace {
@@ -85,8 +84,8 @@ Eigen::MatrixXf mask() {
   return m;
 }
 
-OutcomeCounts counts(std::int64_t correct, std::int64_t wrong, std::int64_t missed,
-                     std::int64_t fp, std::int64_t tn) {
+OutcomeCounts counts(std::int64_t correct, std::int64_t wrong, std::int64_t missed, std::int64_t fp,
+                     std::int64_t tn) {
   return OutcomeCounts{correct, wrong, missed, fp, tn};
 }
 

@@ -4,14 +4,13 @@
 // must give exactly the integers of STREAK_SHARED_DIR/spec/golden/household0-baselines.json,
 // for every lookahead 0-11. Data and golden file are read at test time; without them the test
 // is skipped.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "streak/eval/baselines.hpp"

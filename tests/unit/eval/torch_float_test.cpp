@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // Tests of the torch-order float32 helpers: the row sum's grouping is visible when one large
 // value swallows the ones added to it one at a time but not the ones pre-summed in other lanes.
-#include <gtest/gtest.h>
+#include "streak/eval/detail/torch_float.hpp"
 
 #include <vector>
 
-#include "streak/eval/detail/torch_float.hpp"
+#include <gtest/gtest.h>
 
 namespace streak::eval::detail {
 namespace {
@@ -55,14 +55,11 @@ class ReplaceMaskedAndNormalizeTest : public ::testing::Test {};
 
 TEST_F(ReplaceMaskedAndNormalizeTest, CopiesMaskedEntriesFromEdgesThenNormalisesRows) {
   Eigen::MatrixXf sut(2, 2);
-  sut << 3.0f, 1.0f,
-         5.0f, 7.0f;
+  sut << 3.0f, 1.0f, 5.0f, 7.0f;
   Eigen::MatrixXf edges(2, 2);
-  edges << 0.0f, 2.0f,
-           1.0f, 0.0f;
+  edges << 0.0f, 2.0f, 1.0f, 0.0f;
   Eigen::MatrixXf mask(2, 2);
-  mask << 1.0f, 0.0f,
-          0.0f, 0.0f;
+  mask << 1.0f, 0.0f, 0.0f, 0.0f;
   replace_masked_and_normalize(sut, edges, mask, kTorchLanesAvx512);
   // Row 0: [3, edges 2] / (5 + 1e-8); row 1 (fully masked) copies the edges [1, 0].
   EXPECT_FLOAT_EQ(sut(0, 0), 0.6f);

@@ -4,10 +4,10 @@
 // (harmonic vs bounded).
 #include "streak/learn/buffer_quota.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cstdio>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace streak::learn {
 namespace {

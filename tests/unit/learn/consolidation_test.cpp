@@ -4,10 +4,10 @@
 // squared per-sample gradients computed directly with the model.
 #include "streak/learn/consolidation.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "learn_fixture.hpp"
 #include "streak/model/edges.hpp"

@@ -5,10 +5,10 @@
 // and rank.
 #include "streak/learn/curation.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "learn_fixture.hpp"
 #include "streak/learn/memory_store.hpp"

@@ -5,11 +5,11 @@
 // is refused; `evaluate` scores a saved checkpoint.
 #include "streak/experiment/experiment.hpp"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "learn_fixture.hpp"
 

@@ -4,15 +4,15 @@
 // loaded through the normal loader, plus small helpers shared by the learn tests.
 #pragma once
 
-#include <gtest/gtest.h>
-
-#include <Eigen/Core>
-#include <cstring>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
+#include <gtest/gtest.h>
 
 #include "streak/learn/session_sample.hpp"
 #include "streak/model/dynamic_mask.hpp"

@@ -5,10 +5,10 @@
 // the same with every standard library.
 #include "streak/learn/training_order.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <set>
+
+#include <gtest/gtest.h>
 
 namespace streak::learn {
 namespace {

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // HOMER: both forms reproduce README's per-household statistics exactly, and the raw form's rows
 // equal the compact event logs row for row. Skipped when ../shared/homer is absent.
-#include <gtest/gtest.h>
-
 #include <array>
+
+#include <gtest/gtest.h>
 
 #include "streak/scene/dataset.hpp"
 

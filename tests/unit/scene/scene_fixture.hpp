@@ -4,13 +4,14 @@
 // the household lacks).
 #pragma once
 
-#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "streak/scene/vocabulary.hpp"
 

@@ -3,11 +3,11 @@
 // habits that differ between households, and files that pass the loader's validation.
 #include "streak/scene/synthetic.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <map>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 #include "scene_fixture.hpp"
 #include "streak/scene/dataset.hpp"

@@ -2,13 +2,14 @@
 // Atomic writes, JSON reading, durations (see io.hpp).
 #include "io.hpp"
 
-#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <system_error>
+
+#include <fmt/format.h>
 
 namespace streak::experiment {
 

@@ -4,8 +4,9 @@
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "streak/core/atomic_file.hpp"
 #include "streak/core/result.hpp"

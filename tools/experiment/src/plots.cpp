@@ -4,10 +4,10 @@
 // session), Figure 4 (STREAK's training samples per session under both buffer rules, forecast to
 // 20 sessions at the mean |D|, beside the paper's values). Without gnuplot the data and script
 // are still written and the plots are skipped with a warning.
+#include <cstdlib>
+
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
-
-#include <cstdlib>
 
 #include "io.hpp"
 #include "paper.hpp"

@@ -5,12 +5,13 @@
 // households of sessions 0..k, and rewrite OUT/<strategy>/results.json; the merged report is
 // rebuilt after every session. The baselines are fitted on each household's own training days
 // and evaluated once per household (OUT/baselines/results.json).
-#include <fmt/ranges.h>
-#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <system_error>
+
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
 
 #include "io.hpp"
 #include "settings.hpp"

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // report.md: the paper's Tables I-V laid out like the paper's, each cell "ours (paper)", plus the
 // raw counts, every horizon, the buffer contents and the figures; and the merged results.json.
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
-
 #include <cmath>
 #include <optional>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "io.hpp"
 #include "paper.hpp"

@@ -8,10 +8,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "streak/core/result.hpp"
 #include "streak/eval/evaluation.hpp"

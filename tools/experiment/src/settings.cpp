@@ -2,10 +2,10 @@
 // Strategy settings, dataset fingerprints and the resume compatibility check (see settings.hpp).
 #include "settings.hpp"
 
-#include <fmt/format.h>
-
 #include <bit>
 #include <cstring>
+
+#include <fmt/format.h>
 
 namespace streak::experiment {
 namespace {

@@ -7,9 +7,10 @@
 #pragma once
 
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "streak/experiment/experiment.hpp"
 #include "streak/learn/strategy.hpp"

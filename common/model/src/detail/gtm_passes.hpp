@@ -22,9 +22,10 @@ using ConstPairMap = Eigen::Map<const RowMatrixX<Scalar>>;
 // Fills every forward buffer of ws (results included) from edges (N x N) at time_min.
 // params: n_params.
 template <class Scalar>
-void forward_pass(const ParamLayout& layout, const Scalar* params, const DynamicMask& mask,
-                  const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& edges,
-                  double time_min, GtmWorkspace<Scalar>& ws);
+void forward_pass(
+    const ParamLayout& layout, const Scalar* params, const DynamicMask& mask,
+    const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& edges,
+    double time_min, GtmWorkspace<Scalar>& ws);
 
 // L_model from the forward buffers of ws; target checked by the caller.
 template <class Scalar>

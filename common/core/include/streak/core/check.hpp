@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#define STREAK_CHECK(cond, msg)                                                             \
-  do {                                                                                      \
-    if (!(cond)) {                                                                          \
+#define STREAK_CHECK(cond, msg)                                                               \
+  do {                                                                                        \
+    if (!(cond)) {                                                                            \
       std::fprintf(stderr, "%s:%d: check failed: %s (%s)\n", __FILE__, __LINE__, #cond, msg); \
-      std::abort();                                                                         \
-    }                                                                                       \
+      std::abort();                                                                           \
+    }                                                                                         \
   } while (0)

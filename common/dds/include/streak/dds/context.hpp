@@ -27,10 +27,10 @@ enum class Transport {
 };
 
 struct DdsConfig {
-  int domain_id = 0;               // 0..232
+  int domain_id = 0;  // 0..232
   Transport transport = Transport::kDefault;
-  std::string profile_file;        // Fast DDS XML profiles; empty: FASTRTPS_DEFAULT_PROFILES_FILE
-  std::string participant_profile; // profile name inside profile_file; empty: defaults
+  std::string profile_file;         // Fast DDS XML profiles; empty: FASTRTPS_DEFAULT_PROFILES_FILE
+  std::string participant_profile;  // profile name inside profile_file; empty: defaults
   std::string participant_name = "streak";
 };
 

@@ -62,8 +62,8 @@ inline constexpr TopicDef<msg::RelocationPredictionPubSubType> kPredictions{
 // every service
 inline constexpr TopicDef<msg::ServiceStatusPubSubType> kStatus{
     "streak/status", QosProfile::kStatus, "service heartbeat and counters"};
-inline constexpr TopicDef<msg::RejectPubSubType> kRejects{
-    "streak/rejects", QosProfile::kControl, "rejected input with the reason"};
+inline constexpr TopicDef<msg::RejectPubSubType> kRejects{"streak/rejects", QosProfile::kControl,
+                                                          "rejected input with the reason"};
 }  // namespace topics
 
 }  // namespace streak::dds

@@ -23,7 +23,8 @@ class Writer {
     auto topic = ctx.topic(def);
     if (!topic) return topic.error();
     auto* writer = ctx.publisher()->create_datawriter(*topic, writer_qos(def.qos));
-    if (writer == nullptr) return make_error(ErrorCode::kDds, "cannot create writer on {}", def.name);
+    if (writer == nullptr)
+      return make_error(ErrorCode::kDds, "cannot create writer on {}", def.name);
     return std::unique_ptr<Writer>(new Writer(ctx, writer, def.name));
   }
 
@@ -37,8 +38,9 @@ class Writer {
     const auto deadline = std::chrono::steady_clock::now() + patience;
     while (!writer_->write(const_cast<Data*>(&data))) {
       if (std::chrono::steady_clock::now() > deadline) {
-        return make_error(ErrorCode::kDds, "{}: write timed out after {} s (no reader acknowledges)",
-                          name_, patience.count());
+        return make_error(ErrorCode::kDds,
+                          "{}: write timed out after {} s (no reader acknowledges)", name_,
+                          patience.count());
       }
     }
     return ok_status();
@@ -66,8 +68,8 @@ class Writer {
     const auto secs = std::chrono::duration_cast<std::chrono::seconds>(timeout);
     const auto nanos = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout - secs);
     return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
-               static_cast<std::int32_t>(secs.count()), static_cast<std::uint32_t>(nanos.count()))) ==
-           ReturnCode_t::RETCODE_OK;
+               static_cast<std::int32_t>(secs.count()),
+               static_cast<std::uint32_t>(nanos.count()))) == ReturnCode_t::RETCODE_OK;
   }
 
   const char* topic_name() const { return name_; }

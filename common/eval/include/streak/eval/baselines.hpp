@@ -52,8 +52,7 @@ class Baseline : public RelocationPredictor {
  public:
   // dynamic_mask: N x N (algorithm.md section 1). lanes: width of torch's row sum to replay
   // (detail::kTorchLanesAvx512 by default, see detail/torch_float.hpp).
-  explicit Baseline(Eigen::MatrixXf dynamic_mask,
-                    std::int32_t lanes = detail::kTorchLanesAvx512);
+  explicit Baseline(Eigen::MatrixXf dynamic_mask, std::int32_t lanes = detail::kTorchLanesAvx512);
 
   // edges: N x N; returns N x N (see RelocationPredictor::step).
   Eigen::MatrixXf step(const Eigen::MatrixXf& edges, double time_min) final;
@@ -107,8 +106,8 @@ class LastSeenAndStaticSemantic final : public Baseline {
 
  private:
   Eigen::MatrixXf cooccurrence_;
-  float keep_;      // float32(1 - p)
-  float uniform_;   // float32(p / N)
+  float keep_;     // float32(1 - p)
+  float uniform_;  // float32(p / N)
 };
 
 // FreMEn prior at time t (N x N): sum over components of 2 A_T cos(2 pi t / T - P_T), in float32

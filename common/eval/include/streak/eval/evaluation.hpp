@@ -62,11 +62,11 @@ using ChangeTypeCounts = std::array<OutcomeCounts, kNumChangeTypes>;
 
 // The evaluation of one predictor on one household's test days.
 struct EvaluationResult {
-  std::string predictor;                         // RelocationPredictor::name()
-  std::int32_t household = -1;                   // set by the caller; -1 = unnamed
+  std::string predictor;        // RelocationPredictor::name()
+  std::int32_t household = -1;  // set by the caller; -1 = unnamed
   EvaluationOptions options;
   std::int64_t n_days = 0;
-  std::int64_t n_samples = 0;                    // test steps s
+  std::int64_t n_samples = 0;  // test steps s
   std::int64_t n_evaluated_nodes = 0;
   std::vector<OutcomeCounts> by_lookahead;       // size L; each sums to n_samples x n_nodes
   std::vector<ChangeTypeCounts> by_change_type;  // size L if home locations were given, else 0
@@ -86,8 +86,7 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
 // breakdown; result.household = household_index (the protocol evaluates households 0..k after
 // session k, each separately).
 EvaluationResult evaluate_household(RelocationPredictor& predictor,
-                                    const scene::Household& household,
-                                    std::int32_t household_index,
+                                    const scene::Household& household, std::int32_t household_index,
                                     const Eigen::MatrixXf& dynamic_mask,
                                     const EvaluationOptions& options = {});
 

@@ -14,11 +14,12 @@
 // option. Every vector here has n_params entries (ParamLayout::n_params()).
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
+
+#include <Eigen/Core>
 
 #include "streak/core/result.hpp"
 #include "streak/learn/session_sample.hpp"

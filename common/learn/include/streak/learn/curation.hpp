@@ -20,11 +20,12 @@
 // So a session's kept set shrinks as it ages and is re-ranked every time.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <span>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "streak/core/result.hpp"
 #include "streak/learn/buffer_quota.hpp"

@@ -6,8 +6,9 @@
 // back as soft edges.
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "streak/eval/predictor.hpp"
 #include "streak/model/gtm.hpp"

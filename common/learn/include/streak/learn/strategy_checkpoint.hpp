@@ -16,9 +16,10 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "streak/core/result.hpp"
 #include "streak/learn/memory_store.hpp"

@@ -33,11 +33,11 @@ namespace streak::model {
 inline constexpr std::uint32_t kCheckpointVersion = 1;
 
 struct Checkpoint {
-  std::int32_t n_nodes = 0;                // N
-  Eigen::VectorXf params;                  // n_params
-  std::optional<AdamState<float>> adam;    // m, v: n_params each
-  std::optional<Eigen::VectorXf> fisher;   // n_params, diagonal empirical Fisher
-  std::optional<Eigen::VectorXf> anchor;   // n_params, theta^{k-1}
+  std::int32_t n_nodes = 0;               // N
+  Eigen::VectorXf params;                 // n_params
+  std::optional<AdamState<float>> adam;   // m, v: n_params each
+  std::optional<Eigen::VectorXf> fisher;  // n_params, diagonal empirical Fisher
+  std::optional<Eigen::VectorXf> anchor;  // n_params, theta^{k-1}
 };
 
 // Writes checkpoint to path (through path + ".tmp" and a rename, so a crash never leaves a

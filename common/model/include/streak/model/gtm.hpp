@@ -83,9 +83,8 @@ class Gtm {
 
   // forward(edges, time_min), then L_model and its gradient with respect to every parameter
   // (the per-sample gradient: batch size 1). grad (n_params) is overwritten. Returns L_model.
-  Scalar loss_and_gradient(const Eigen::Ref<const Matrix>& edges,
-                           const scene::ParentVector& target, double time_min,
-                           Eigen::Ref<Vector> grad);
+  Scalar loss_and_gradient(const Eigen::Ref<const Matrix>& edges, const scene::ParentVector& target,
+                           double time_min, Eigen::Ref<Vector> grad);
 
   // Argmax of the last forward pass's probabilities per row (kNoParent for a root). Size N.
   scene::ParentVector predicted_parents() const;

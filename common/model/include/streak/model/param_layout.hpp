@@ -17,8 +17,8 @@
 
 namespace streak::model {
 
-inline constexpr std::int32_t kHidden = 20;                     // h, every hidden width
-inline constexpr std::int32_t kContext = 14;                    // length of the time context c(t)
+inline constexpr std::int32_t kHidden = 20;                       // h, every hidden width
+inline constexpr std::int32_t kContext = 14;                      // length of the time context c(t)
 inline constexpr std::int32_t kMessage = 5 * kHidden + kContext;  // 5h + 14 = 114, length of m_ij
 inline constexpr std::int32_t kFeatureLength = 2 * kHidden + kContext;  // 54, sample feature f(s)
 
@@ -48,7 +48,7 @@ enum class Block : std::uint8_t {
 inline constexpr std::size_t kBlockCount = 12;
 
 struct BlockInfo {
-  std::string_view name;   // "W1", "b1", ...
+  std::string_view name;  // "W1", "b1", ...
   Eigen::Index rows = 0;
   Eigen::Index cols = 0;
   Eigen::Index offset = 0;  // first index in the flat vector

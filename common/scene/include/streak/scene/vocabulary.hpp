@@ -5,7 +5,6 @@
 // which a node a household lacks sits forever.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -13,6 +12,8 @@
 #include <string_view>
 #include <unordered_map>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "streak/core/result.hpp"
 #include "streak/scene/types.hpp"

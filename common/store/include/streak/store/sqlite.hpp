@@ -45,7 +45,8 @@ class Statement {
 
  private:
   friend class Database;
-  Statement(sqlite3_stmt* statement, const std::string* path) : statement_(statement), path_(path) {}
+  Statement(sqlite3_stmt* statement, const std::string* path)
+      : statement_(statement), path_(path) {}
   sqlite3_stmt* statement_;
   const std::string* path_;
   int bind_error_ = 0;
@@ -76,7 +77,9 @@ class Database {
 class Transaction {
  public:
   static Result<Transaction> begin(Database& db);
-  Transaction(Transaction&& other) noexcept : db_(other.db_), open_(other.open_) { other.open_ = false; }
+  Transaction(Transaction&& other) noexcept : db_(other.db_), open_(other.open_) {
+    other.open_ = false;
+  }
   ~Transaction();
   Status commit();
 
