@@ -24,7 +24,9 @@ while [ $# -gt 0 ]; do
 done
 
 bash "$root/deploy/install-deps.sh"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Built and run on this machine, so its own instruction set (the Docker image stays portable).
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
+  -DSTREAK_ARCH="${STREAK_ARCH:-native}" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 exec "$build/tools/launch/streak-launch" --bin "$build" --out "$out" --domain "$domain" \
   ${data:+--data "$data"} ${households:+--households "$households"}

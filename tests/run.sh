@@ -8,7 +8,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${STREAK_BUILD_DIR:-$root/build}
 
 bash "$root/deploy/install-deps.sh"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSTREAK_WERROR=ON
+# Built and run on this machine, so its own instruction set (the Docker image stays portable).
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
+  -DSTREAK_ARCH="${STREAK_ARCH:-native}" -DSTREAK_WERROR=ON
 cmake --build "$build" -j"$(nproc)"
 # Fast DDS segments of killed processes (restart tests SIGKILL services) are zombies by then.
 trap 'fastdds shm clean >/dev/null 2>&1 || true' EXIT
