@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "streak/dds/await_readers.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/scene/delta.hpp"
 #include "streak/scene/event_log.hpp"
@@ -51,28 +52,12 @@ Result<std::unique_ptr<GraphService>> GraphService::create(dds::ServiceContext& 
 GraphService::GraphService(dds::ServiceContext& ctx, const GraphConfig& config)
     : ctx_(ctx), config_(config) {}
 
-Status GraphService::wait_for_state_readers(const std::atomic<bool>& stop) {
-  if (config_.wait_state_readers <= 0) return ok_status();
-  spdlog::info("graph: waiting for {} reader(s) of {}", config_.wait_state_readers,
-               states_->topic_name());
-  const auto deadline =
-      std::chrono::steady_clock::now() +
-      std::chrono::milliseconds(static_cast<std::int64_t>(config_.wait_timeout_s * 1000));
-  while (!stop &&
-         !states_->wait_for_readers(config_.wait_state_readers, std::chrono::milliseconds(100))) {
-    status_->heartbeat(msg::STATE_IDLE, "waiting for graph-state readers");
-    if (std::chrono::steady_clock::now() > deadline) {
-      return make_error(ErrorCode::kDds,
-                        "{} of {} reader(s) of {} after {} s (is streak-predict up?)",
-                        states_->matched(), config_.wait_state_readers, states_->topic_name(),
-                        config_.wait_timeout_s);
-    }
-  }
-  return ok_status();
-}
-
 Status GraphService::run(const std::atomic<bool>& stop) {
-  if (auto ready = wait_for_state_readers(stop); !ready) return ready;
+  if (auto ready = dds::await_readers(*states_, config_.wait_state_readers, config_.wait_timeout_s,
+                                      stop, *status_, "is streak-predict up?");
+      !ready) {
+    return ready;
+  }
   status_->heartbeat(msg::STATE_RUNNING, "waiting for observations", true);
   while (!stop) {
     if (config_.exit_after_sessions > 0 && n_sessions_ended_ >= config_.exit_after_sessions) break;

@@ -62,7 +62,6 @@ class GraphService {
   Status on_observation(const msg::Observation& observation);
   Status publish(scene::AssembledSteps&& steps);
   Status publish_sample_event(msg::SessionEventKind kind);
-  Status wait_for_state_readers(const std::atomic<bool>& stop);
 
   dds::ServiceContext& ctx_;
   GraphConfig config_;

@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "streak/dds/await_readers.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/scene/dataset.hpp"
 
@@ -89,6 +90,12 @@ void PredictService::on_snapshot(msg::ModelSnapshot&& snapshot) {
 }
 
 Status PredictService::run(const std::atomic<bool>& stop) {
+  if (auto ready =
+          dds::await_readers(*predictions_, config_.wait_prediction_readers, config_.wait_timeout_s,
+                             stop, *status_, "is the subscriber up?");
+      !ready) {
+    return ready;
+  }
   status_->heartbeat(msg::STATE_RUNNING, "waiting for graph states", true);
   while (!stop) {
     auto item = inbox_.pop(std::chrono::milliseconds(100));

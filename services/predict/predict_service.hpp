@@ -37,6 +37,10 @@ struct PredictConfig {
   std::int32_t n_steps = kMaxRolloutSteps;  // rollout steps of dt for tick predictions, 1..12
   double dt_min = 10.0;                     // grid step in minutes
   double threshold = 0.0;  // a move counts only if its probability exceeds it, [0, 1)
+  // Take no state before this many readers of streak/predict/relocations matched (the robot, a
+  // watcher): predictions are volatile, one written before they match is lost to them.
+  int wait_prediction_readers = 0;
+  double wait_timeout_s = 60.0;
 };
 
 // What the service did, for the exit summary and tests.

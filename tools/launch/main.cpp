@@ -136,34 +136,24 @@ Status launch_pipeline(LaunchOptions& options) {
       {"train",
        {"--data", options.data_dir, "--checkpoints", checkpoints, "--strategy", options.strategy,
         "--epochs", std::to_string(options.epochs), "--lambda", std::to_string(options.lambda)}},
-      {"predict", {"--data", options.data_dir}},
+      {"predict", {"--data", options.data_dir, "--wait-prediction-readers", "1"}},
   };
-  // The graph service holds the state stream until the predictor and our watcher read it, so
-  // every tick is both answered and counted.
-  const std::vector<std::string> graph{"--data",
-                                       options.data_dir,
-                                       "--exit-after-sessions",
-                                       std::to_string(n_sessions),
-                                       "--wait-state-readers",
-                                       "2"};
+  // Graph states and predictions are volatile: a reader gets only what was written after the
+  // writer matched it. So the graph service holds its stream until the predictor and our watcher
+  // matched, and the predictor until our watcher did: every tick is answered and counted.
+  services.push_back({"graph",
+                      {"--data", options.data_dir, "--exit-after-sessions",
+                       std::to_string(n_sessions), "--wait-state-readers", "2"}});
   std::vector<std::string> ingest{"--data", options.data_dir, "--await-model", "--realtime",
                                   std::to_string(options.realtime)};
   for (const auto& h : households) {
     ingest.push_back("--households");
     ingest.push_back(h);
   }
+  services.emplace_back("ingest", ingest);
   for (auto& [name, args] : services) {
     if (auto s = pipeline.start(name, args); !s) return s;
   }
-  // Predictions are volatile too: the watcher must see the predictor before the first state.
-  if (!watcher.wait_for_predictor(std::chrono::seconds(60))) {
-    return streak::make_error(streak::ErrorCode::kDds, "no streak-predict writer matched in 60 s");
-  }
-  if (auto s = pipeline.start("graph", graph); !s) return s;
-  if (!watcher.wait_for_graph(std::chrono::seconds(60))) {
-    return streak::make_error(streak::ErrorCode::kDds, "no streak-graph writer matched in 60 s");
-  }
-  if (auto s = pipeline.start("ingest", ingest); !s) return s;
 
   // Done when the stream is through and the model of the last session is out.
   const auto& stop = sdds::stop_requested();

@@ -3,7 +3,6 @@
 #include "watcher.hpp"
 
 #include <cmath>
-#include <thread>
 
 #include <spdlog/spdlog.h>
 
@@ -47,28 +46,6 @@ Status Watcher::open(dds::ServiceContext& ctx) {
   if (!rejects) return rejects.error();
   rejects_ = std::move(*rejects);
   return ok_status();
-}
-
-namespace {
-
-template <class ReaderT>
-bool wait_matched(const ReaderT& reader, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (reader.matched() == 0) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
-}
-
-}  // namespace
-
-bool Watcher::wait_for_predictor(std::chrono::milliseconds timeout) const {
-  return wait_matched(*predictions_, timeout);
-}
-
-bool Watcher::wait_for_graph(std::chrono::milliseconds timeout) const {
-  return wait_matched(*states_, timeout);
 }
 
 void Watcher::on_sample_event(const msg::SessionEvent& event) {

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <atomic>
-#include <chrono>
 #include <memory>
 #include <mutex>
 
@@ -20,11 +19,6 @@ class Watcher {
   Watcher(const scene::Vocabulary& vocabulary, int predictions_per_model)
       : vocabulary_(vocabulary), predictions_per_model_(predictions_per_model) {}
   Status open(dds::ServiceContext& ctx);
-
-  // Waits until the predictions reader matched the predictor's writer; false on timeout.
-  bool wait_for_predictor(std::chrono::milliseconds timeout) const;
-  // Waits until the graph-state reader matched the graph service's writer; false on timeout.
-  bool wait_for_graph(std::chrono::milliseconds timeout) const;
 
   int n_sessions_streamed() const { return n_sessions_streamed_; }
   std::uint32_t newest_model() const { return newest_model_; }
