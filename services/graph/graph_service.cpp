@@ -4,7 +4,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "streak/dds/await_readers.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/scene/delta.hpp"
 #include "streak/scene/event_log.hpp"
@@ -53,8 +52,8 @@ GraphService::GraphService(dds::ServiceContext& ctx, const GraphConfig& config)
     : ctx_(ctx), config_(config) {}
 
 Status GraphService::run(const std::atomic<bool>& stop) {
-  if (auto ready = dds::await_readers(*states_, config_.wait_state_readers, config_.wait_timeout_s,
-                                      stop, *status_, "is streak-predict up?");
+  if (auto ready = dds::await_readers(*states_, config_.state_readers, stop, *status_,
+                                      "is streak-predict up?");
       !ready) {
     return ready;
   }

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "sequencer.hpp"
+#include "streak/dds/await_readers.hpp"
 #include "streak/dds/inbox.hpp"
 #include "streak/dds/reader.hpp"
 #include "streak/dds/status_reporter.hpp"
@@ -28,8 +29,7 @@ struct GraphConfig {
   // Take no observation before this many readers of streak/graph/state matched (the predictor,
   // a watcher): the state stream is volatile, so a tick published before they match is lost to
   // them.
-  int wait_state_readers = 0;
-  double wait_timeout_s = 60.0;
+  dds::ReaderWait state_readers;
 };
 
 // Per household: what the samples of its sessions added up to (logged at SESSION_END).

@@ -16,12 +16,9 @@ int main(int argc, char** argv) {
   app.add_option("--exit-after-sessions", config.exit_after_sessions,
                  "exit after this many sessions ended (0: run until SIGINT/SIGTERM)")
       ->capture_default_str();
-  app.add_option("--wait-state-readers", config.wait_state_readers,
-                 "take no observation before this many graph-state readers matched (e.g. 1 for "
-                 "streak-predict), so none of them misses a tick")
-      ->capture_default_str();
-  app.add_option("--wait-timeout", config.wait_timeout_s, "seconds to wait for those readers")
-      ->capture_default_str();
+  streak::dds::add_reader_wait_options(app, config.state_readers, "state-readers",
+                                       "take no observation before this many graph-state readers "
+                                       "matched (e.g. 1 for streak-predict): none misses a tick");
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
     auto parsed = streak::scene::parse_form(form);
     if (!parsed) return parsed.error();

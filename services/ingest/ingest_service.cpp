@@ -80,18 +80,17 @@ Status IngestService::run(const std::atomic<bool>& stop) {
   return result;
 }
 
-Status IngestService::wait_for_readers() {
-  const auto timeout = std::chrono::milliseconds(static_cast<int>(config_.wait_timeout_s * 1000));
-  if (!observations_->wait_for_readers(config_.wait_readers, timeout) ||
-      !events_->wait_for_readers(config_.wait_readers, timeout)) {
-    return make_error(ErrorCode::kDds, "no {} reader(s) of {} after {} s (is streak-graph up?)",
-                      config_.wait_readers, observations_->topic_name(), config_.wait_timeout_s);
+Status IngestService::wait_for_readers(const std::atomic<bool>& stop) {
+  if (auto ready = dds::await_readers(*observations_, config_.readers, stop, *status_,
+                                      "is streak-graph up?");
+      !ready) {
+    return ready;
   }
-  return ok_status();
+  return dds::await_readers(*events_, config_.readers, stop, *status_, "is streak-graph up?");
 }
 
 Status IngestService::run_dataset(const std::atomic<bool>& stop) {
-  if (auto ready = wait_for_readers(); !ready) return ready;
+  if (auto ready = wait_for_readers(stop); !ready) return ready;
   std::vector<std::string> names = config_.households;
   if (names.empty()) names = source_->household_names();
   for (const std::string& name : names) {

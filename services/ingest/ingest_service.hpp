@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "streak/dds/await_readers.hpp"
 #include "streak/dds/inbox.hpp"
 #include "streak/dds/reader.hpp"
 #include "streak/dds/status_reporter.hpp"
@@ -27,9 +28,8 @@ struct IngestConfig {
   std::vector<std::string> households;  // empty: all, in order (session k = k-th)
   bool include_test = true;             // also stream the test days
   double realtime_factor = 0.0;         // 0: full speed; F: F x real time
-  int wait_readers = 1;                 // readers of observations to wait for
-  double wait_timeout_s = 30.0;
-  double live_idle_close_s = 2.0;  // live: close a day after this much silence
+  dds::ReaderWait readers{1, 30.0};     // readers of observations to wait for (streak-graph)
+  double live_idle_close_s = 2.0;       // live: close a day after this much silence
   // Before a household's test days, wait for the model trained on it (version session + 1), so
   // the predictions on those days come from a model that has seen the household.
   bool await_model = false;
@@ -56,7 +56,7 @@ class IngestService {
   Status run_live(const std::atomic<bool>& stop);
   // Live mode: one robot observation, opening sessions and days as the stream moves on.
   Status relay(const msg::Observation& message);
-  Status wait_for_readers();
+  Status wait_for_readers(const std::atomic<bool>& stop);
 
   // One household's stream: session events around its days.
   Status begin_session(const std::string& household, std::uint32_t n_train, std::uint32_t n_test);

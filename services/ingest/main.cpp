@@ -19,10 +19,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--await-model", config.await_model,
                "wait for the model trained on a household before streaming its test days");
-  app.add_option("--wait-readers", config.wait_readers, "readers to wait for before publishing")
-      ->capture_default_str();
-  app.add_option("--wait-timeout", config.wait_timeout_s, "seconds to wait for them")
-      ->capture_default_str();
+  streak::dds::add_reader_wait_options(app, config.readers, "readers",
+                                       "observation readers to wait for before publishing");
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
     auto parsed = streak::scene::parse_form(form);
     if (!parsed) return parsed.error();

@@ -15,12 +15,9 @@ int main(int argc, char** argv) {
   app.add_option("--threshold", config.threshold,
                  "a move counts only if its probability exceeds this")
       ->capture_default_str();
-  app.add_option("--wait-prediction-readers", config.wait_prediction_readers,
-                 "take no graph state before this many prediction readers matched, so none of "
-                 "them misses a prediction")
-      ->capture_default_str();
-  app.add_option("--wait-timeout", config.wait_timeout_s, "seconds to wait for those readers")
-      ->capture_default_str();
+  streak::dds::add_reader_wait_options(app, config.prediction_readers, "prediction-readers",
+                                       "take no graph state before this many prediction readers "
+                                       "matched: none misses a prediction");
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
     return streak::dds::run_service<streak::services::PredictService>(common, config);
   });

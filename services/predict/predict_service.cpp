@@ -6,7 +6,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "streak/dds/await_readers.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/scene/dataset.hpp"
 
@@ -90,9 +89,8 @@ void PredictService::on_snapshot(msg::ModelSnapshot&& snapshot) {
 }
 
 Status PredictService::run(const std::atomic<bool>& stop) {
-  if (auto ready =
-          dds::await_readers(*predictions_, config_.wait_prediction_readers, config_.wait_timeout_s,
-                             stop, *status_, "is the subscriber up?");
+  if (auto ready = dds::await_readers(*predictions_, config_.prediction_readers, stop, *status_,
+                                      "is the subscriber up?");
       !ready) {
     return ready;
   }

@@ -23,6 +23,7 @@
 #include <variant>
 
 #include "rollout.hpp"
+#include "streak/dds/await_readers.hpp"
 #include "streak/dds/inbox.hpp"
 #include "streak/dds/reader.hpp"
 #include "streak/dds/status_reporter.hpp"
@@ -39,8 +40,7 @@ struct PredictConfig {
   double threshold = 0.0;  // a move counts only if its probability exceeds it, [0, 1)
   // Take no state before this many readers of streak/predict/relocations matched (the robot, a
   // watcher): predictions are volatile, one written before they match is lost to them.
-  int wait_prediction_readers = 0;
-  double wait_timeout_s = 60.0;
+  dds::ReaderWait prediction_readers;
 };
 
 // What the service did, for the exit summary and tests.

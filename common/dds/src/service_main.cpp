@@ -22,6 +22,13 @@ std::string env_or(const char* name, const std::string& fallback) {
 
 }  // namespace
 
+void add_reader_wait_options(CLI::App& app, ReaderWait& wait, const std::string& flag_name,
+                             const std::string& what) {
+  app.add_option("--wait-" + flag_name, wait.n_readers, what)->capture_default_str();
+  app.add_option("--wait-timeout", wait.timeout_s, "seconds to wait for those readers")
+      ->capture_default_str();
+}
+
 void add_common_options(CLI::App& app, CommonOptions& options, const std::string& service_name) {
   options.dds.participant_name = "streak-" + service_name;
   options.dds.domain_id = std::atoi(env_or("STREAK_DOMAIN_ID", "0").c_str());

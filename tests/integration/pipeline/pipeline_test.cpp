@@ -75,7 +75,7 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   ASSERT_TRUE(predict.ok()) << predict.error().message;
   services::GraphConfig graph_config;
   graph_config.data_dir = data();
-  graph_config.wait_state_readers = 1;  // the predictor: a prediction for every tick
+  graph_config.state_readers.n_readers = 1;  // the predictor: a prediction for every tick
   auto graph = services::GraphService::create(context("graph"), graph_config);
   ASSERT_TRUE(graph.ok()) << graph.error().message;
   services::IngestConfig ingest_config;

@@ -15,20 +15,27 @@
 
 namespace streak::dds {
 
-// Returns once `n` readers matched `writer` (at once for n <= 0) or stop was requested; kDds when
-// timeout_s passed first. Heartbeats `status` while it waits; `hint` ends the error message.
+// How many readers a service waits for before it publishes, and for how long.
+struct ReaderWait {
+  int n_readers = 0;  // 0: do not wait
+  double timeout_s = 60.0;
+};
+
+// Returns once wait.n_readers readers matched `writer` (at once for 0) or stop was requested;
+// kDds when wait.timeout_s passed first. Heartbeats `status` meanwhile; `hint` ends the error.
 template <class WriterT>
-Status await_readers(const WriterT& writer, int n, double timeout_s, const std::atomic<bool>& stop,
+Status await_readers(const WriterT& writer, const ReaderWait& wait, const std::atomic<bool>& stop,
                      StatusReporter& status, const std::string& hint) {
-  if (n <= 0) return ok_status();
-  spdlog::info("waiting for {} reader(s) of {}", n, writer.topic_name());
+  if (wait.n_readers <= 0) return ok_status();
+  spdlog::info("waiting for {} reader(s) of {}", wait.n_readers, writer.topic_name());
   const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::milliseconds(static_cast<std::int64_t>(timeout_s * 1000));
-  while (!stop && !writer.wait_for_readers(n, std::chrono::milliseconds(100))) {
+                        std::chrono::milliseconds(static_cast<std::int64_t>(wait.timeout_s * 1000));
+  while (!stop && !writer.wait_for_readers(wait.n_readers, std::chrono::milliseconds(100))) {
     status.heartbeat(msg::STATE_IDLE, std::string("waiting for readers of ") + writer.topic_name());
     if (std::chrono::steady_clock::now() > deadline) {
       return make_error(ErrorCode::kDds, "{} of {} reader(s) of {} after {} s ({})",
-                        writer.matched(), n, writer.topic_name(), timeout_s, hint);
+                        writer.matched(), wait.n_readers, writer.topic_name(), wait.timeout_s,
+                        hint);
     }
   }
   return ok_status();

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "streak/core/result.hpp"
+#include "streak/dds/await_readers.hpp"
 #include "streak/dds/context.hpp"
 
 namespace streak::dds {
@@ -23,6 +24,10 @@ struct CommonOptions {
 // Adds --domain, --transport, --profile, --participant-profile, --log-level. Defaults come from
 // STREAK_DOMAIN_ID and STREAK_TRANSPORT when set (docker-compose passes them).
 void add_common_options(CLI::App& app, CommonOptions& options, const std::string& service_name);
+
+// Adds --wait-FLAG_NAME (what: why to wait) and --wait-timeout for a service's ReaderWait.
+void add_reader_wait_options(CLI::App& app, ReaderWait& wait, const std::string& flag_name,
+                             const std::string& what);
 
 // Validates the options after parsing and applies the log level.
 Status apply_common_options(CommonOptions& options);
