@@ -26,52 +26,38 @@ json array_of(const std::vector<T>& items) {
 
 const char* enum_name(msg::Relation value) {
   switch (value) {
-    case msg::RELATION_INSIDE:
-      return "RELATION_INSIDE";
-    case msg::RELATION_ON:
-      return "RELATION_ON";
+    case msg::RELATION_INSIDE: return "RELATION_INSIDE";
+    case msg::RELATION_ON: return "RELATION_ON";
   }
   return nullptr;
 }
 
 const char* enum_name(msg::Split value) {
   switch (value) {
-    case msg::SPLIT_TRAIN:
-      return "SPLIT_TRAIN";
-    case msg::SPLIT_TEST:
-      return "SPLIT_TEST";
+    case msg::SPLIT_TRAIN: return "SPLIT_TRAIN";
+    case msg::SPLIT_TEST: return "SPLIT_TEST";
   }
   return nullptr;
 }
 
 const char* enum_name(msg::SessionEventKind value) {
   switch (value) {
-    case msg::SESSION_BEGIN:
-      return "SESSION_BEGIN";
-    case msg::DAY_BEGIN:
-      return "DAY_BEGIN";
-    case msg::DAY_END:
-      return "DAY_END";
-    case msg::SESSION_END:
-      return "SESSION_END";
-    case msg::TRAIN_END:
-      return "TRAIN_END";
+    case msg::SESSION_BEGIN: return "SESSION_BEGIN";
+    case msg::DAY_BEGIN: return "DAY_BEGIN";
+    case msg::DAY_END: return "DAY_END";
+    case msg::SESSION_END: return "SESSION_END";
+    case msg::TRAIN_END: return "TRAIN_END";
   }
   return nullptr;
 }
 
 const char* enum_name(msg::ServiceState value) {
   switch (value) {
-    case msg::STATE_STARTING:
-      return "STATE_STARTING";
-    case msg::STATE_RUNNING:
-      return "STATE_RUNNING";
-    case msg::STATE_BUSY:
-      return "STATE_BUSY";
-    case msg::STATE_IDLE:
-      return "STATE_IDLE";
-    case msg::STATE_STOPPING:
-      return "STATE_STOPPING";
+    case msg::STATE_STARTING: return "STATE_STARTING";
+    case msg::STATE_RUNNING: return "STATE_RUNNING";
+    case msg::STATE_BUSY: return "STATE_BUSY";
+    case msg::STATE_IDLE: return "STATE_IDLE";
+    case msg::STATE_STOPPING: return "STATE_STOPPING";
   }
   return nullptr;
 }

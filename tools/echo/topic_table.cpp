@@ -61,18 +61,12 @@ const EchoTopic* find_echo_topic(std::string_view name) {
 
 const char* profile_name(dds::QosProfile profile) {
   switch (profile) {
-    case dds::QosProfile::kStream:
-      return "stream";
-    case dds::QosProfile::kDurableStream:
-      return "durable-stream";
-    case dds::QosProfile::kControl:
-      return "control";
-    case dds::QosProfile::kLatest:
-      return "latest";
-    case dds::QosProfile::kReplayable:
-      return "replayable";
-    case dds::QosProfile::kStatus:
-      return "status";
+    case dds::QosProfile::kStream: return "stream";
+    case dds::QosProfile::kDurableStream: return "durable-stream";
+    case dds::QosProfile::kControl: return "control";
+    case dds::QosProfile::kLatest: return "latest";
+    case dds::QosProfile::kReplayable: return "replayable";
+    case dds::QosProfile::kStatus: return "status";
   }
   return "?";
 }

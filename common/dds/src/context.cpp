@@ -31,8 +31,7 @@ void use_loopback_discovery(fdds::DomainParticipantQos& qos) {
 
 void apply_transport(Transport transport, fdds::DomainParticipantQos& qos) {
   switch (transport) {
-    case Transport::kDefault:
-      return;
+    case Transport::kDefault: return;
     case Transport::kLoopback:
       qos.transport().use_builtin_transports = false;
       qos.transport().user_transports.push_back(loopback_udp());

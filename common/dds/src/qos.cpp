@@ -77,14 +77,10 @@ const char* describe(QosProfile profile) {
       return "RELIABLE, VOLATILE, KEEP_ALL (max 1000 samples), heartbeat 100 ms";
     case QosProfile::kDurableStream:
       return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 65536, heartbeat 100 ms";
-    case QosProfile::kControl:
-      return "RELIABLE, TRANSIENT_LOCAL, KEEP_ALL (max 10000 samples)";
-    case QosProfile::kLatest:
-      return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1";
-    case QosProfile::kReplayable:
-      return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 512";
-    case QosProfile::kStatus:
-      return "BEST_EFFORT, VOLATILE, KEEP_LAST 16";
+    case QosProfile::kControl: return "RELIABLE, TRANSIENT_LOCAL, KEEP_ALL (max 10000 samples)";
+    case QosProfile::kLatest: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1";
+    case QosProfile::kReplayable: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 512";
+    case QosProfile::kStatus: return "BEST_EFFORT, VOLATILE, KEEP_LAST 16";
   }
   return "?";
 }

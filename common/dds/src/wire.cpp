@@ -40,12 +40,8 @@ Result<scene::Observation> from_msg(const msg::Observation& message) {
   row.object_id = message.object_id();
   row.location_id = message.location_id();
   switch (message.relation()) {
-    case msg::RELATION_INSIDE:
-      row.relation = scene::Relation::kInside;
-      break;
-    case msg::RELATION_ON:
-      row.relation = scene::Relation::kOn;
-      break;
+    case msg::RELATION_INSIDE: row.relation = scene::Relation::kInside; break;
+    case msg::RELATION_ON: row.relation = scene::Relation::kOn; break;
     default:
       return make_error(ErrorCode::kValidation, "unknown relation value {}",
                         static_cast<int>(message.relation()));

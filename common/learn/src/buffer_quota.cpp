@@ -11,10 +11,8 @@ namespace streak::learn {
 
 const char* buffer_rule_name(BufferRule rule) {
   switch (rule) {
-    case BufferRule::kPaper:
-      return "paper";
-    case BufferRule::kGeometric:
-      return "geometric";
+    case BufferRule::kPaper: return "paper";
+    case BufferRule::kGeometric: return "geometric";
   }
   return "?";
 }

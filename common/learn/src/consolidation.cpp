@@ -12,10 +12,8 @@ namespace streak::learn {
 
 const char* fisher_mode_name(FisherMode mode) {
   switch (mode) {
-    case FisherMode::kReplace:
-      return "replace";
-    case FisherMode::kOnline:
-      return "online";
+    case FisherMode::kReplace: return "replace";
+    case FisherMode::kOnline: return "online";
   }
   return "?";
 }

@@ -84,15 +84,12 @@ Result<SessionOutcome> StrategyRunner::train_given(std::span<const SessionSample
   input.seed = config_.seed;
   input.joint_shuffle = config_.joint_shuffle;
   switch (config_.strategy) {
-    case Strategy::kFinetuned:
-      break;
+    case Strategy::kFinetuned: break;
     case Strategy::kJoint:
       input.history = others;
       reset_model();  // from scratch every session
       break;
-    case Strategy::kStreak:
-      input.replay = others;
-      break;
+    case Strategy::kStreak: input.replay = others; break;
   }
   outcome.n_replay_samples =
       config_.strategy == Strategy::kFinetuned ? 0 : static_cast<std::int64_t>(others.size());

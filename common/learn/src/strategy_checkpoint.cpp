@@ -4,7 +4,6 @@
 #include "streak/learn/strategy_checkpoint.hpp"
 
 #include <fstream>
-#include <system_error>
 
 #include "streak/core/atomic_file.hpp"
 

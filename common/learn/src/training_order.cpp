@@ -20,12 +20,9 @@ void sort_by_key(std::vector<SessionSample>& samples) {
 
 const char* strategy_name(Strategy strategy) {
   switch (strategy) {
-    case Strategy::kFinetuned:
-      return "finetuned";
-    case Strategy::kJoint:
-      return "joint";
-    case Strategy::kStreak:
-      return "streak";
+    case Strategy::kFinetuned: return "finetuned";
+    case Strategy::kJoint: return "joint";
+    case Strategy::kStreak: return "streak";
   }
   return "?";
 }
@@ -41,10 +38,8 @@ Result<Strategy> parse_strategy(std::string_view text) {
 
 const char* joint_shuffle_name(JointShuffle shuffle) {
   switch (shuffle) {
-    case JointShuffle::kEachEpoch:
-      return "epoch";
-    case JointShuffle::kOnce:
-      return "once";
+    case JointShuffle::kEachEpoch: return "epoch";
+    case JointShuffle::kOnce: return "once";
   }
   return "?";
 }
@@ -122,8 +117,7 @@ const std::vector<SessionSample>& TrainingOrder::epoch(std::int32_t epoch) {
 TrainingOrder build_training_order(const TrainingOrderInput& input) {
   std::vector<SessionSample> fresh(input.new_samples.begin(), input.new_samples.end());
   switch (input.strategy) {
-    case Strategy::kFinetuned:
-      return TrainingOrder::fixed(std::move(fresh));
+    case Strategy::kFinetuned: return TrainingOrder::fixed(std::move(fresh));
     case Strategy::kStreak: {
       std::vector<SessionSample> replay(input.replay.begin(), input.replay.end());
       sort_by_key(replay);

@@ -73,12 +73,9 @@ Result<Vocabulary> build_raw_vocabulary(const fs::path& root,
 
 const char* form_name(DatasetForm form) {
   switch (form) {
-    case DatasetForm::kAuto:
-      return "auto";
-    case DatasetForm::kCompact:
-      return "compact";
-    case DatasetForm::kRaw:
-      return "raw";
+    case DatasetForm::kAuto: return "auto";
+    case DatasetForm::kCompact: return "compact";
+    case DatasetForm::kRaw: return "raw";
   }
   return "?";
 }

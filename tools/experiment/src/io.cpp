@@ -1,13 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// Atomic writes, JSON reading, durations (see io.hpp).
+// JSON files and durations (see io.hpp).
 #include "io.hpp"
-
-#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <system_error>
 
 #include <fmt/format.h>
 

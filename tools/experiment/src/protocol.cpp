@@ -136,12 +136,9 @@ std::vector<std::int64_t> planned_sizes(const learn::StrategyConfig& config, con
   for (const auto& session : data.sessions)
     sizes.push_back(static_cast<std::int64_t>(session.size()));
   switch (config.strategy) {
-    case learn::Strategy::kFinetuned:
-      return sizes;
-    case learn::Strategy::kJoint:
-      return learn::joint_training_sizes(sizes);
-    case learn::Strategy::kStreak:
-      return learn::streak_training_sizes(config.buffer, sizes);
+    case learn::Strategy::kFinetuned: return sizes;
+    case learn::Strategy::kJoint: return learn::joint_training_sizes(sizes);
+    case learn::Strategy::kStreak: return learn::streak_training_sizes(config.buffer, sizes);
   }
   return sizes;
 }
