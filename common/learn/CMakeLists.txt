@@ -10,6 +10,8 @@ streak_add_library(NAME learn
     src/curation.cpp
     src/gtm_predictor.cpp
     src/memory_store.cpp
+    src/replay.cpp
+    src/selection.cpp
     src/session_sample.cpp
     src/session_training.cpp
     src/strategy.cpp

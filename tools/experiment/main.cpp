@@ -3,6 +3,8 @@
 // `evaluate` a saved checkpoint. The work is in the streak_experiment library.
 #include <iostream>
 #include <map>
+#include <optional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -13,15 +15,13 @@ namespace {
 
 using namespace streak;
 
-// "finetuned,joint,streak" -> strategies.
-std::vector<learn::Strategy> parse_strategies(const std::vector<std::string>& names) {
-  std::vector<learn::Strategy> strategies;
-  for (const std::string& name : names) {
-    auto strategy = learn::parse_strategy(name);
-    if (!strategy) throw CLI::ValidationError("--strategies", strategy.error().message);
-    strategies.push_back(*strategy);
-  }
-  return strategies;
+// Parses an option's text with a learn parse_* function into an override (when given).
+template <class T, class Parse>
+void parse_into(const std::string& text, Parse parse, std::optional<T>& out, const char* option) {
+  if (text.empty()) return;
+  auto value = parse(text);
+  if (!value) throw CLI::ValidationError(option, value.error().message);
+  out = *value;
 }
 
 int finish(const Status& status) {
@@ -37,10 +37,8 @@ int main(int argc, char** argv) try {
   app.require_subcommand(1);
 
   experiment::RunOptions run;
-  std::vector<std::string> strategies = {"finetuned", "joint", "streak"};
-  std::string buffer_rule = "paper";
-  std::string fisher = "replace";
-  std::string joint_shuffle = "epoch";
+  experiment::LearningOverrides& learning = run.overrides;
+  std::string buffer_rule, selection, fisher, fisher_data, placement, weighting, joint_shuffle;
   auto* run_cmd = app.add_subcommand("run",
                                      "train the strategies session by session, evaluate, "
                                      "checkpoint, report (resumes in the same --out)");
@@ -48,23 +46,33 @@ int main(int argc, char** argv) try {
                       "dataset directory (default: the embedded synthetic households, "
                       "generated into OUT/data)");
   run_cmd->add_option("--out", run.out_dir, "output directory")->capture_default_str();
-  run_cmd->add_option("--strategies", strategies, "finetuned, joint (complete), streak")
+  run_cmd
+      ->add_option("--strategies", run.strategies,
+                   "presets: finetuned, joint (complete), streak (the default STREAK), "
+                   "streak-paper (the paper's recipe)")
       ->delimiter(',')
       ->capture_default_str();
   run_cmd->add_option("--epochs", run.n_epochs, "epochs per session")->capture_default_str();
-  run_cmd->add_option("--lambda", run.lambda, "consolidation weight")->capture_default_str();
-  run_cmd->add_option("--beta", run.beta, "buffer divisor")->capture_default_str();
-  run_cmd->add_option("--buffer-rule", buffer_rule, "paper (eq. 7) or geometric (Table V fit)")
-      ->check(CLI::IsMember({"paper", "geometric"}))
-      ->capture_default_str();
-  run_cmd->add_option("--fisher", fisher, "replace (paper) or online (F = gamma F_old + F_new)")
-      ->check(CLI::IsMember({"replace", "online"}))
-      ->capture_default_str();
-  run_cmd->add_option("--gamma", run.gamma, "online Fisher decay")->capture_default_str();
-  run_cmd->add_option("--joint-shuffle", joint_shuffle, "joint: reshuffle every epoch or once")
-      ->check(CLI::IsMember({"epoch", "once"}))
-      ->capture_default_str();
-  run_cmd->add_option("--lr", run.learning_rate, "Adam learning rate")->capture_default_str();
+  // Learning settings: unset ones keep each preset's value.
+  run_cmd->add_option("--lambda", learning.lambda, "consolidation weight (paper: 200)");
+  run_cmd->add_option("--beta", learning.beta, "buffer divisor (paper: 10)");
+  run_cmd->add_option("--buffer-rule", buffer_rule, "buffer quota: paper (eq. 7) or geometric");
+  run_cmd->add_option("--selection", selection,
+                      "which samples the buffer keeps: mean-feature (paper), "
+                      "standardised-mean-feature, class-mean, stratified, random");
+  run_cmd->add_option("--fisher", fisher,
+                      "replace (paper), online (F = gamma F_old + F_new) or per-session");
+  run_cmd->add_option("--gamma", learning.gamma, "online Fisher decay");
+  run_cmd->add_option("--fisher-data", fisher_data,
+                      "the Fisher's samples: training-set (D_k + M_{k-1}, paper) or new (D_k)");
+  run_cmd->add_option("--replay-placement", placement,
+                      "replay in the order: interleaved (paper), block (after D_k) or shuffled");
+  run_cmd->add_option("--replay-weighting", weighting,
+                      "replay loss factor: none (paper), buffer (1/(beta(k-j+1))) or balanced");
+  run_cmd->add_option("--reset-adam", learning.reset_adam,
+                      "true: a fresh Adam every session (finetuned, streak)");
+  run_cmd->add_option("--joint-shuffle", joint_shuffle, "joint: reshuffle every epoch or once");
+  run_cmd->add_option("--lr", learning.learning_rate, "Adam learning rate (1e-3)");
   run_cmd->add_option("--horizon-min", run.horizon_min, "table horizon in minutes (10..120)")
       ->capture_default_str();
   run_cmd->add_option("--threshold", run.threshold, "confidence threshold of a predicted move")
@@ -117,10 +125,16 @@ int main(int argc, char** argv) try {
 
   CLI11_PARSE(app, argc, argv);
   if (run_cmd->parsed()) {
-    run.strategies = parse_strategies(strategies);
-    run.buffer_rule = *learn::parse_buffer_rule(buffer_rule);
-    run.fisher_mode = *learn::parse_fisher_mode(fisher);
-    run.joint_shuffle = *learn::parse_joint_shuffle(joint_shuffle);
+    parse_into(buffer_rule, learn::parse_buffer_rule, learning.buffer_rule, "--buffer-rule");
+    parse_into(selection, learn::parse_selection_rule, learning.selection, "--selection");
+    parse_into(fisher, learn::parse_fisher_mode, learning.fisher_mode, "--fisher");
+    parse_into(fisher_data, learn::parse_fisher_data, learning.fisher_data, "--fisher-data");
+    parse_into(placement, learn::parse_replay_placement, learning.replay_placement,
+               "--replay-placement");
+    parse_into(weighting, learn::parse_replay_weighting, learning.replay_weighting,
+               "--replay-weighting");
+    parse_into(joint_shuffle, learn::parse_joint_shuffle, learning.joint_shuffle,
+               "--joint-shuffle");
     return finish(experiment::run_experiment(run));
   }
   if (report_cmd->parsed()) return finish(experiment::write_report(report));

@@ -52,6 +52,17 @@ std::int64_t buffer_quota(const BufferConfig& config, std::int64_t n_source, std
   return quota;
 }
 
+std::uint64_t selection_seed(const BufferConfig& config, std::int32_t rebuild_session,
+                             std::int32_t source_session) {
+  // SplitMix64-style mixing of the three numbers.
+  std::uint64_t x = config.selection_seed;
+  for (const std::int32_t v : {rebuild_session, source_session}) {
+    x = (x ^ static_cast<std::uint64_t>(static_cast<std::uint32_t>(v))) * 0x9e3779b97f4a7c15ULL;
+    x ^= x >> 31;
+  }
+  return x;
+}
+
 double buffer_weight(const BufferConfig& config, std::int32_t age) {
   STREAK_CHECK(age >= 1, "buffer_weight: age >= 1");
   if (config.rule == BufferRule::kPaper) return 1.0 / (config.beta * age);

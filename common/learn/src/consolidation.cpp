@@ -14,15 +14,32 @@ const char* fisher_mode_name(FisherMode mode) {
   switch (mode) {
     case FisherMode::kReplace: return "replace";
     case FisherMode::kOnline: return "online";
+    case FisherMode::kPerSession: return "per-session";
   }
   return "?";
 }
 
 Result<FisherMode> parse_fisher_mode(std::string_view text) {
-  for (FisherMode mode : {FisherMode::kReplace, FisherMode::kOnline}) {
+  for (FisherMode mode : {FisherMode::kReplace, FisherMode::kOnline, FisherMode::kPerSession}) {
     if (text == fisher_mode_name(mode)) return mode;
   }
-  return make_error(ErrorCode::kConfig, "unknown Fisher mode '{}' (replace or online)", text);
+  return make_error(ErrorCode::kConfig, "unknown Fisher mode '{}' (replace, online or per-session)",
+                    text);
+}
+
+const char* fisher_data_name(FisherData data) {
+  switch (data) {
+    case FisherData::kTrainingSet: return "training-set";
+    case FisherData::kNewSamples: return "new";
+  }
+  return "?";
+}
+
+Result<FisherData> parse_fisher_data(std::string_view text) {
+  for (FisherData data : {FisherData::kTrainingSet, FisherData::kNewSamples}) {
+    if (text == fisher_data_name(data)) return data;
+  }
+  return make_error(ErrorCode::kConfig, "unknown Fisher data '{}' (training-set or new)", text);
 }
 
 Status validate_consolidation_config(const ConsolidationConfig& config) {
@@ -55,12 +72,23 @@ Consolidation::Consolidation(ConsolidationConfig config) : config_(config) {}
 void Consolidation::consolidate(const Eigen::VectorXf& fisher_new, const Eigen::VectorXf& params) {
   STREAK_CHECK(fisher_new.size() == params.size() && params.size() > 0,
                "consolidate: the Fisher and the parameters must both have n_params entries");
-  if (config_.fisher_mode == FisherMode::kOnline && fisher_.size() == fisher_new.size()) {
-    fisher_ = static_cast<float>(config_.gamma) * fisher_ + fisher_new;
-  } else {
+  if (fisher_.size() != fisher_new.size() || config_.fisher_mode == FisherMode::kReplace) {
     fisher_ = fisher_new;
+    anchor_ = params;
+  } else if (config_.fisher_mode == FisherMode::kOnline) {
+    fisher_ = static_cast<float>(config_.gamma) * fisher_ + fisher_new;
+    anchor_ = params;
+  } else {
+    // sum_j F_j (theta - a_j)^2 = F (theta - a)^2 + const with F = sum_j F_j,
+    // a = sum_j F_j a_j / F; in double, rounded to float once.
+    const Eigen::ArrayXd f_old = fisher_.cast<double>().array();
+    const Eigen::ArrayXd f_new = fisher_new.cast<double>().array();
+    const Eigen::ArrayXd f_sum = f_old + f_new;
+    const Eigen::ArrayXd weighted =
+        f_old * anchor_.cast<double>().array() + f_new * params.cast<double>().array();
+    anchor_ = (f_sum > 0.0).select(weighted / f_sum, params.cast<double>().array()).cast<float>();
+    fisher_ = f_sum.cast<float>();
   }
-  anchor_ = params;
 }
 
 void Consolidation::restore(Eigen::VectorXf fisher, Eigen::VectorXf anchor) {

@@ -20,16 +20,23 @@ void write_feature(model::Gtm<float>& model, const scene::Sample& sample, Eigen:
   features.col(col) = model.forward(edges, sample.time_min).features;
 }
 
-// Keeps the first `quota` of order (indices into candidates), with rank and weight.
-std::vector<MemorySample> keep_first(std::span<const std::int32_t> order, std::int64_t quota,
-                                     double weight,
-                                     const std::function<MemorySample(std::int32_t)>& copy) {
-  const auto n_keep = static_cast<std::size_t>(
-      std::clamp<std::int64_t>(quota, 0, static_cast<std::int64_t>(order.size())));
+// The kept candidates of one session (select_samples), with rank and weight.
+std::vector<MemorySample> keep_selected(const BufferConfig& config, std::int32_t rebuild_session,
+                                        std::int32_t source_session,
+                                        const Eigen::MatrixXf& features,
+                                        std::span<const scene::Sample* const> samples,
+                                        std::int64_t quota, double weight,
+                                        const std::function<MemorySample(std::int32_t)>& copy) {
+  SelectionInput input;
+  input.features = &features;
+  input.samples = samples;
+  input.quota = quota;
+  input.seed = selection_seed(config, rebuild_session, source_session);
+  const std::vector<std::int32_t> chosen = select_samples(config.selection, input);
   std::vector<MemorySample> kept;
-  kept.reserve(n_keep);
-  for (std::size_t r = 0; r < n_keep; ++r) {
-    MemorySample sample = copy(order[r]);
+  kept.reserve(chosen.size());
+  for (std::size_t r = 0; r < chosen.size(); ++r) {
+    MemorySample sample = copy(chosen[r]);
     sample.rank = static_cast<std::int32_t>(r);
     sample.weight = weight;
     kept.push_back(std::move(sample));
@@ -56,30 +63,6 @@ Eigen::MatrixXf sample_features(model::Gtm<float>& model, std::span<const Memory
     write_feature(model, samples[s].sample, edges, features, static_cast<Eigen::Index>(s));
   }
   return features;
-}
-
-std::vector<std::int32_t> rank_by_centroid(const Eigen::MatrixXf& features) {
-  const Eigen::Index n = features.cols();
-  std::vector<std::int32_t> order(static_cast<std::size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  if (n == 0) return order;
-  // c_l and the distances in double, column by column in a fixed order: the ranking does not
-  // depend on vectorisation. Squared distances order the columns as the distances do.
-  const Eigen::MatrixXd f = features.cast<double>();
-  const Eigen::VectorXd centroid = f.rowwise().sum() / static_cast<double>(n);
-  std::vector<double> distance(static_cast<std::size_t>(n));
-  for (Eigen::Index s = 0; s < n; ++s) {
-    double d2 = 0.0;
-    for (Eigen::Index r = 0; r < f.rows(); ++r) {
-      const double diff = f(r, s) - centroid[r];
-      d2 += diff * diff;
-    }
-    distance[static_cast<std::size_t>(s)] = d2;
-  }
-  std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-    return distance[static_cast<std::size_t>(a)] < distance[static_cast<std::size_t>(b)];
-  });
-  return order;
 }
 
 BufferCurator::BufferCurator(MemoryStore& store, BufferConfig config)
@@ -128,11 +111,11 @@ Result<CurationReport> BufferCurator::rebuild(const FeatureSource& features_of,
     }
     auto features = features_of(keys, samples);
     if (!features) return features.error();
-    const std::vector<std::int32_t> order = rank_by_centroid(*features);
     const std::int32_t age = session - info.session + 1;
     std::vector<MemorySample> kept =
-        keep_first(order, buffer_quota(config_, info.n_source, age), buffer_weight(config_, age),
-                   [&](std::int32_t c) { return (*candidates)[static_cast<std::size_t>(c)]; });
+        keep_selected(config_, session, info.session, *features, samples,
+                      buffer_quota(config_, info.n_source, age), buffer_weight(config_, age),
+                      [&](std::int32_t c) { return (*candidates)[static_cast<std::size_t>(c)]; });
     report.sessions.push_back(CurationSessionReport{info.session, info.n_source,
                                                     static_cast<std::int64_t>(candidates->size()),
                                                     static_cast<std::int64_t>(kept.size())});
@@ -151,11 +134,10 @@ Result<CurationReport> BufferCurator::rebuild(const FeatureSource& features_of,
   }
   auto features = features_of(keys, samples);
   if (!features) return features.error();
-  const std::vector<std::int32_t> order = rank_by_centroid(*features);
   const MemorySession info{session, static_cast<std::int64_t>(new_samples.size())};
-  std::vector<MemorySample> kept = keep_first(
-      order, buffer_quota(config_, info.n_source, 1), buffer_weight(config_, 1),
-      [&](std::int32_t c) {
+  std::vector<MemorySample> kept = keep_selected(
+      config_, session, session, *features, samples, buffer_quota(config_, info.n_source, 1),
+      buffer_weight(config_, 1), [&](std::int32_t c) {
         const SessionSample& item = new_samples[static_cast<std::size_t>(c)];
         STREAK_CHECK(item.key.session == session, "rebuild: a sample of another session");
         return MemorySample{item.key, 0.0, 0, *item.sample};

@@ -22,6 +22,31 @@ Status validate_strategy_config(const StrategyConfig& config) {
   return validate_buffer_config(config.buffer);
 }
 
+Result<StrategyConfig> strategy_preset(std::string_view name) {
+  StrategyConfig config;
+  if (name == "streak-paper") {
+    config.strategy = Strategy::kStreak;
+    return config;  // every default is the paper's reading
+  }
+  if (name == "streak") {
+    config.strategy = Strategy::kStreak;
+    return config;
+  }
+  auto strategy = parse_strategy(name);
+  if (!strategy) {
+    return make_error(ErrorCode::kConfig,
+                      "unknown strategy '{}' (finetuned, joint (or complete), streak, "
+                      "streak-paper)",
+                      name);
+  }
+  config.strategy = *strategy;
+  return config;
+}
+
+std::vector<std::string> strategy_preset_names() {
+  return {"finetuned", "joint", "streak", "streak-paper"};
+}
+
 StrategyRunner::StrategyRunner(model::DynamicMask mask, StrategyConfig config, MemoryStore& store)
     : mask_(std::move(mask)),
       config_(config),
@@ -57,7 +82,9 @@ Result<SessionOutcome> StrategyRunner::run_session(
     if (!loaded) return loaded.error();
     memory = std::move(*loaded);
     others.reserve(memory.size());
-    for (const MemorySample& m : memory) others.push_back(SessionSample{m.key, &m.sample});
+    for (const MemorySample& m : memory) {
+      others.push_back(SessionSample{m.key, &m.sample, static_cast<float>(m.weight)});
+    }
   }
   auto outcome = train_given(fresh, others, progress);
   if (!outcome || config_.strategy != Strategy::kStreak) return outcome;
@@ -83,6 +110,7 @@ Result<SessionOutcome> StrategyRunner::train_given(std::span<const SessionSample
   input.new_samples = fresh;
   input.seed = config_.seed;
   input.joint_shuffle = config_.joint_shuffle;
+  input.replay_config = config_.replay;
   switch (config_.strategy) {
     case Strategy::kFinetuned: break;
     case Strategy::kJoint:
@@ -90,6 +118,9 @@ Result<SessionOutcome> StrategyRunner::train_given(std::span<const SessionSample
       reset_model();  // from scratch every session
       break;
     case Strategy::kStreak: input.replay = others; break;
+  }
+  if (config_.reset_adam && config_.strategy != Strategy::kJoint) {
+    trainer_->set_adam_state(model::AdamState<float>::zeros(model_->n_params()));
   }
   outcome.n_replay_samples =
       config_.strategy == Strategy::kFinetuned ? 0 : static_cast<std::int64_t>(others.size());
@@ -101,9 +132,11 @@ Result<SessionOutcome> StrategyRunner::train_given(std::span<const SessionSample
                                    config_.n_epochs, progress);
 
   if (streak) {
-    // F at theta^k over this session's training set, anchor theta^k.
+    // F at theta^k over this session's training set (or D_k), anchor theta^k.
     const auto start = std::chrono::steady_clock::now();
-    consolidation_.consolidate(compute_fisher(*model_, order.samples()), model_->params());
+    const bool new_only = config_.consolidation.fisher_data == FisherData::kNewSamples;
+    consolidation_.consolidate(compute_fisher(*model_, new_only ? fresh : order.samples()),
+                               model_->params());
     outcome.fisher_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }

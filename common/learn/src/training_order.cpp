@@ -16,6 +16,24 @@ void sort_by_key(std::vector<SessionSample>& samples) {
             [](const SessionSample& a, const SessionSample& b) { return a.key < b.key; });
 }
 
+// The loss factor of every step (replay.hpp): replay's incoming weight is its buffer weight.
+void set_loss_weights(ReplayWeighting weighting, std::vector<SessionSample>& fresh,
+                      std::vector<SessionSample>& replay) {
+  const auto n = static_cast<double>(fresh.size());
+  const auto m = static_cast<double>(replay.size());
+  for (SessionSample& item : fresh) {
+    item.weight =
+        weighting == ReplayWeighting::kBalanced && m > 0 ? static_cast<float>(m / n) : 1.0f;
+  }
+  for (SessionSample& item : replay) {
+    switch (weighting) {
+      case ReplayWeighting::kNone: item.weight = 1.0f; break;
+      case ReplayWeighting::kBuffer: break;  // as the buffer gave it
+      case ReplayWeighting::kBalanced: item.weight = static_cast<float>(n / m); break;
+    }
+  }
+}
+
 }  // namespace
 
 const char* strategy_name(Strategy strategy) {
@@ -116,15 +134,31 @@ const std::vector<SessionSample>& TrainingOrder::epoch(std::int32_t epoch) {
 
 TrainingOrder build_training_order(const TrainingOrderInput& input) {
   std::vector<SessionSample> fresh(input.new_samples.begin(), input.new_samples.end());
+  if (input.strategy != Strategy::kStreak) {
+    for (SessionSample& item : fresh) item.weight = 1.0f;
+  }
   switch (input.strategy) {
     case Strategy::kFinetuned: return TrainingOrder::fixed(std::move(fresh));
     case Strategy::kStreak: {
       std::vector<SessionSample> replay(input.replay.begin(), input.replay.end());
       sort_by_key(replay);
-      return TrainingOrder::fixed(interleave_evenly(fresh, replay));
+      set_loss_weights(input.replay_config.weighting, fresh, replay);
+      switch (input.replay_config.placement) {
+        case ReplayPlacement::kInterleaved:
+          return TrainingOrder::fixed(interleave_evenly(fresh, replay));
+        case ReplayPlacement::kBlock:
+          fresh.insert(fresh.end(), replay.begin(), replay.end());
+          return TrainingOrder::fixed(std::move(fresh));
+        case ReplayPlacement::kShuffled:
+          fresh.insert(fresh.end(), replay.begin(), replay.end());
+          sort_by_key(fresh);
+          return TrainingOrder::shuffled(std::move(fresh), input.seed, JointShuffle::kEachEpoch);
+      }
+      break;
     }
     case Strategy::kJoint: {
       std::vector<SessionSample> all(input.history.begin(), input.history.end());
+      for (SessionSample& item : all) item.weight = 1.0f;
       all.insert(all.end(), fresh.begin(), fresh.end());
       sort_by_key(all);
       return TrainingOrder::shuffled(std::move(all), input.seed, input.joint_shuffle);

@@ -24,8 +24,10 @@ float GtmTrainer::compute_gradient(const scene::Sample& sample) {
 
 void GtmTrainer::apply_gradient() { rule_.update<float>(model_.params(), gradient_, adam_); }
 
-float GtmTrainer::train_step(const scene::Sample& sample, const ExtraGradient& extra) {
+float GtmTrainer::train_step(const scene::Sample& sample, const ExtraGradient& extra,
+                             float weight) {
   const float loss = compute_gradient(sample);
+  if (weight != 1.0f) gradient_ *= weight;
   if (extra) {
     extra(model_.params(), gradient_);
     STREAK_CHECK(gradient_.size() == model_.n_params(), "extra gradient resized the gradient");

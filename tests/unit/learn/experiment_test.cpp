@@ -39,7 +39,7 @@ class ExperimentTest : public ::testing::Test {
     o.out_dir = out_;
     o.synthetic = learn::testing::tiny_config();
     o.n_epochs = 1;
-    o.beta = 4.0;
+    o.overrides.beta = 4.0;
     return o;
   }
   static std::filesystem::path out_;
@@ -75,7 +75,7 @@ TEST_F(ExperimentTest, RunWritesResultsCheckpointsAndEveryTable) {
 TEST_F(ExperimentTest, RerunSkipsCompletedSessions) {
   const auto before = read_doc(out_ / "streak" / "results.json");
   RunOptions o = options();
-  o.strategies = {learn::Strategy::kStreak};
+  o.strategies = {"streak"};
   o.baselines = false;
   ASSERT_TRUE(run_experiment(o).ok());
   const auto after = read_doc(out_ / "streak" / "results.json");
@@ -84,9 +84,9 @@ TEST_F(ExperimentTest, RerunSkipsCompletedSessions) {
 
 TEST_F(ExperimentTest, RerunWithOtherSettingsIsRefused) {
   RunOptions o = options();
-  o.strategies = {learn::Strategy::kStreak};
+  o.strategies = {"streak"};
   o.baselines = false;
-  o.lambda = 80.0;
+  o.overrides.lambda = 80.0;
   const Status sut = run_experiment(o);
   ASSERT_FALSE(sut.ok());
   EXPECT_EQ(sut.error().code, ErrorCode::kConfig);

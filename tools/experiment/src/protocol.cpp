@@ -145,13 +145,15 @@ std::vector<std::int64_t> planned_sizes(const learn::StrategyConfig& config, con
 
 class StrategyRun {
  public:
-  StrategyRun(const RunOptions& options, const RunData& data, learn::Strategy strategy)
+  // config: strategy_config(options, preset).
+  StrategyRun(const RunOptions& options, const RunData& data, const std::string& preset,
+              learn::StrategyConfig config)
       : options_(options),
         data_(data),
-        strategy_(strategy),
-        name_(learn::strategy_name(strategy)),
+        strategy_(config.strategy),
+        name_(preset),
         dir_(options.out_dir / name_),
-        config_(strategy_config(options, strategy)) {}
+        config_(config) {}
 
   Status run() {
     fs::create_directories(dir_);
@@ -180,7 +182,7 @@ class StrategyRun {
   // checkpoint (later records are dropped and their sessions rerun).
   Status load_previous() {
     const json wanted =
-        strategy_settings(options_, strategy_, data_.dataset, data_.session_households);
+        strategy_settings(name_, config_, options_, data_.dataset, data_.session_households);
     results_ = json{{"format", kStrategyResultsFormat},
                     {"version", 1},
                     {"strategy", name_},
@@ -268,13 +270,18 @@ class StrategyRun {
       remaining += static_cast<double>(planned_[j]) * config_.n_epochs;
     }
     const double run_eta = p.samples_per_s > 0 ? remaining / p.samples_per_s : 0.0;
+    const double move_ratio = p.n_true_moves > 0 ? static_cast<double>(p.n_predicted_moves) /
+                                                       static_cast<double>(p.n_true_moves)
+                                                 : 0.0;
     spdlog::info(
-        "{} LS{} ({}) epoch {}/{} loss {:.5f}{} | {:.0f} samples/s | session ETA {} | "
-        "run ETA {}",
+        "{} LS{} ({}) epoch {}/{} loss {:.5f}{} | moves predicted/true {:.3f} | {:.0f} "
+        "samples/s | session ETA {} | run ETA {}",
         name_, k, data_.household(k).name, p.epoch + 1, p.n_epochs, p.mean_loss,
-        strategy_ == learn::Strategy::kStreak ? fmt::format(" penalty {:.3g}", p.penalty)
-                                              : std::string(),
-        p.samples_per_s, format_duration(p.eta_s), format_duration(run_eta));
+        strategy_ == learn::Strategy::kStreak
+            ? fmt::format(" penalty {:.3g} (x{:.3g} of the loss)", p.penalty,
+                          p.mean_loss > 0 ? p.penalty / p.mean_loss : 0.0)
+            : std::string(),
+        move_ratio, p.samples_per_s, format_duration(p.eta_s), format_duration(run_eta));
   }
 
   Status run_session(learn::StrategyRunner& runner) {
@@ -324,6 +331,8 @@ class StrategyRun {
                 {"eval_seconds", eval_seconds},
                 {"n_steps", outcome->training.n_steps},
                 {"epoch_loss", outcome->training.epoch_loss},
+                {"epoch_penalty", outcome->training.epoch_penalty},
+                {"epoch_move_ratio", outcome->training.epoch_move_ratio},
                 {"final_penalty", outcome->training.final_penalty},
                 {"evaluations", evaluations}};
     if (outcome->curation) {
@@ -379,11 +388,10 @@ Status validate_run_options(const RunOptions& options) {
                       options.threshold);
   }
   if (options.out_dir.empty()) return make_error(ErrorCode::kConfig, "--out must not be empty");
-  for (const learn::Strategy strategy : options.strategies) {
-    if (Status status = learn::validate_strategy_config(strategy_config(options, strategy));
-        !status) {
-      return status;
-    }
+  for (const std::string& preset : options.strategies) {
+    auto config = strategy_config(options, preset);
+    if (!config) return config.error();
+    if (Status status = learn::validate_strategy_config(*config); !status) return status;
   }
   return scene::validate_synthetic_config(options.synthetic);
 }
@@ -449,8 +457,8 @@ Status run_experiment(const RunOptions& options) {
   if (options.baselines) {
     if (Status status = run_baselines(options, data); !status) return status;
   }
-  for (const learn::Strategy strategy : options.strategies) {
-    StrategyRun run(options, data, strategy);
+  for (const std::string& preset : options.strategies) {
+    StrategyRun run(options, data, preset, *strategy_config(options, preset));
     if (Status status = run.run(); !status) return status;
   }
   ReportOptions report;

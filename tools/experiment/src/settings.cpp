@@ -65,32 +65,43 @@ std::string vocabulary_fingerprint(const scene::Vocabulary& vocabulary) {
   return fnv.hex();
 }
 
-learn::StrategyConfig strategy_config(const RunOptions& options, learn::Strategy strategy) {
-  learn::StrategyConfig config;
-  config.strategy = strategy;
-  config.n_epochs = options.n_epochs;
-  config.seed = options.seed;
-  config.adam.learning_rate = options.learning_rate;
-  config.consolidation.lambda = options.lambda;
-  config.consolidation.fisher_mode = options.fisher_mode;
-  config.consolidation.gamma = options.gamma;
-  config.buffer.rule = options.buffer_rule;
-  config.buffer.beta = options.beta;
-  config.joint_shuffle = options.joint_shuffle;
+Result<learn::StrategyConfig> strategy_config(const RunOptions& options,
+                                              const std::string& preset) {
+  auto config = learn::strategy_preset(preset);
+  if (!config) return config.error();
+  config->n_epochs = options.n_epochs;
+  config->seed = options.seed;
+  const LearningOverrides& o = options.overrides;
+  const auto apply = [](auto& field, const auto& value) {
+    if (value) field = *value;
+  };
+  apply(config->adam.learning_rate, o.learning_rate);
+  apply(config->reset_adam, o.reset_adam);
+  apply(config->consolidation.lambda, o.lambda);
+  apply(config->consolidation.fisher_mode, o.fisher_mode);
+  apply(config->consolidation.gamma, o.gamma);
+  apply(config->consolidation.fisher_data, o.fisher_data);
+  apply(config->buffer.rule, o.buffer_rule);
+  apply(config->buffer.beta, o.beta);
+  apply(config->buffer.selection, o.selection);
+  apply(config->replay.placement, o.replay_placement);
+  apply(config->replay.weighting, o.replay_weighting);
+  apply(config->joint_shuffle, o.joint_shuffle);
+  config->buffer.selection_seed = options.seed;
   return config;
 }
 
-nlohmann::json strategy_settings(const RunOptions& options, learn::Strategy strategy,
-                                 const scene::Dataset& dataset,
+nlohmann::json strategy_settings(const std::string& preset, const learn::StrategyConfig& config,
+                                 const RunOptions& options, const scene::Dataset& dataset,
                                  const std::vector<std::int32_t>& session_households) {
-  const learn::StrategyConfig config = strategy_config(options, strategy);
   nlohmann::json sessions = nlohmann::json::array();
   for (const std::int32_t h : session_households) {
     const scene::Household& household = dataset.households[static_cast<std::size_t>(h)];
     sessions.push_back(
         {{"household", household.name}, {"fingerprint", household_fingerprint(household)}});
   }
-  nlohmann::json doc{{"strategy", learn::strategy_name(strategy)},
+  nlohmann::json doc{{"strategy", preset},
+                     {"learner", learn::strategy_name(config.strategy)},
                      {"n_epochs", config.n_epochs},
                      {"seed", config.seed},
                      {"learning_rate", config.adam.learning_rate},
@@ -100,19 +111,24 @@ nlohmann::json strategy_settings(const RunOptions& options, learn::Strategy stra
                      {"n_nodes", dataset.vocabulary.size()},
                      {"vocabulary", vocabulary_fingerprint(dataset.vocabulary)},
                      {"sessions", sessions}};
-  if (strategy == learn::Strategy::kStreak) {
+  if (config.strategy != learn::Strategy::kJoint) doc["reset_adam"] = config.reset_adam;
+  if (config.strategy == learn::Strategy::kStreak) {
     doc["lambda"] = config.consolidation.lambda;
     doc["fisher_mode"] = learn::fisher_mode_name(config.consolidation.fisher_mode);
     if (config.consolidation.fisher_mode == learn::FisherMode::kOnline) {
       doc["gamma"] = config.consolidation.gamma;
     }
+    doc["fisher_data"] = learn::fisher_data_name(config.consolidation.fisher_data);
     doc["beta"] = config.buffer.beta;
     doc["buffer_rule"] = learn::buffer_rule_name(config.buffer.rule);
     if (config.buffer.rule == learn::BufferRule::kGeometric) {
       doc["geometric_keep"] = config.buffer.geometric_keep;
     }
+    doc["selection"] = learn::selection_rule_name(config.buffer.selection);
+    doc["replay_placement"] = learn::replay_placement_name(config.replay.placement);
+    doc["replay_weighting"] = learn::replay_weighting_name(config.replay.weighting);
   }
-  if (strategy == learn::Strategy::kJoint) {
+  if (config.strategy == learn::Strategy::kJoint) {
     doc["joint_shuffle"] = learn::joint_shuffle_name(config.joint_shuffle);
   }
   return doc;

@@ -23,12 +23,13 @@ std::string household_fingerprint(const scene::Household& household);
 // 16 hex digits over the vocabulary's ids, categories and initial parents.
 std::string vocabulary_fingerprint(const scene::Vocabulary& vocabulary);
 
-learn::StrategyConfig strategy_config(const RunOptions& options, learn::Strategy strategy);
+// The preset's config with the run's epochs, seed and overrides. kConfig for an unknown preset.
+Result<learn::StrategyConfig> strategy_config(const RunOptions& options, const std::string& preset);
 
 // The settings document of one strategy for the run's sessions (dataset household indices in
 // session order).
-nlohmann::json strategy_settings(const RunOptions& options, learn::Strategy strategy,
-                                 const scene::Dataset& dataset,
+nlohmann::json strategy_settings(const std::string& preset, const learn::StrategyConfig& config,
+                                 const RunOptions& options, const scene::Dataset& dataset,
                                  const std::vector<std::int32_t>& session_households);
 
 // Empty if wanted may continue stored after n_completed sessions (every key equal, the first

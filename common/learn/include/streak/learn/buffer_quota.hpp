@@ -15,8 +15,8 @@
 // 518 -> 345 -> 230 -> 153, so |M_0..M_3| = 518, 863, 1093, 1246 and the training sets of
 // LS_0..LS_4 are 5175 + |M_{k-1}| = 5175, 5693, 6038, 6268, 6421. The paper's formula gives 5175,
 // 5692, 5950, 6122, 6251 (|M_k| = 517, 775, 947, 1076). The paper does not say how weights enter
-// training: here they only set the quota and are recorded with the kept samples (the replay loss is
-// unweighted, like D_k's).
+// training: they are recorded with the kept samples and, with ReplayWeighting::kBuffer
+// (replay.hpp), scale the replay samples' loss.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "streak/core/result.hpp"
+#include "streak/learn/selection.hpp"
 
 namespace streak::learn {
 
@@ -40,6 +41,8 @@ struct BufferConfig {
   BufferRule rule = BufferRule::kPaper;
   double beta = 10.0;                 // the paper's best of 5, 10, 15
   double geometric_keep = 2.0 / 3.0;  // kGeometric: fraction of an older session's quota kept
+  SelectionRule selection = SelectionRule::kMeanFeature;  // which samples fill the quota
+  std::uint64_t selection_seed = 1;                       // kRandom
 };
 
 // kConfig unless beta >= 1 and finite, 0 < geometric_keep < 1.
@@ -47,6 +50,10 @@ Status validate_buffer_config(const BufferConfig& config);
 
 // n_j: samples kept from a session of n_source samples at age a = k - j + 1 >= 1.
 std::int64_t buffer_quota(const BufferConfig& config, std::int64_t n_source, std::int32_t age);
+// The kRandom generator's seed for session source_session at the rebuild after rebuild_session:
+// a different draw per rebuild and session, the same in the buffer service and offline.
+std::uint64_t selection_seed(const BufferConfig& config, std::int32_t rebuild_session,
+                             std::int32_t source_session);
 // The weight a kept sample carries: 1 / (beta a) (paper) or keep^(a-1) / beta (geometric).
 double buffer_weight(const BufferConfig& config, std::int32_t age);
 

@@ -9,9 +9,16 @@
 // The 1/2 is the paper's: lambda multiplies the gradient exactly, so lambda = 200 (the paper's
 // best) means the gradient 200 F (theta - anchor). F is the diagonal empirical Fisher at the
 // anchor theta^{k-1}: the mean over the session's training samples of the squared per-sample
-// gradient of L_model (batch size 1, so per-sample and per-batch gradients agree). By default F is
-// replaced after every session (the paper's equation); online EWC (F <- gamma F_old + F_new) is an
-// option. Every vector here has n_params entries (ParamLayout::n_params()).
+// gradient of L_model (batch size 1, so per-sample and per-batch gradients agree), over the
+// session's whole training set (D_k + M_{k-1}, default) or over D_k alone (Avalanche's EWC: the
+// task's own data). How F and the anchor carry over from session to session (FisherMode):
+//   kReplace (paper's equation, default): F = F_k, anchor = theta^k.
+//   kOnline (online EWC, Schwarz et al. 2018): F = gamma F + F_k, anchor = theta^k.
+//   kPerSession (Kirkpatrick et al. 2017: one penalty per past session, sum_j (lambda / 2)
+//     F_j (theta - theta^j)^2): kept as its exact equivalent F = sum_j F_j with the anchor the
+//     F-weighted mean sum_j F_j theta^j / F (theta^k where F = 0). The gradient is the sum's
+//     exactly; the penalty's value differs from the sum's by a constant (dropped).
+// Every vector here has n_params entries (ParamLayout::n_params()).
 #pragma once
 
 #include <cstdint>
@@ -28,17 +35,27 @@
 namespace streak::learn {
 
 enum class FisherMode : std::uint8_t {
-  kReplace = 0,  // F = F_new after each session (paper)
-  kOnline = 1,   // F = gamma F_old + F_new (online EWC); the first session gives F = F_new
+  kReplace = 0,     // F = F_new after each session (paper)
+  kOnline = 1,      // F = gamma F_old + F_new (online EWC); the first session gives F = F_new
+  kPerSession = 2,  // one penalty per past session (as F sum and F-weighted anchor)
 };
 
-const char* fisher_mode_name(FisherMode mode);  // "replace", "online"
+const char* fisher_mode_name(FisherMode mode);  // "replace", "online", "per-session"
 Result<FisherMode> parse_fisher_mode(std::string_view text);
+
+enum class FisherData : std::uint8_t {
+  kTrainingSet = 0,  // D_k + M_{k-1}: everything session k trained on (default)
+  kNewSamples = 1,   // D_k only
+};
+
+const char* fisher_data_name(FisherData data);  // "training-set", "new"
+Result<FisherData> parse_fisher_data(std::string_view text);
 
 struct ConsolidationConfig {
   double lambda = 200.0;  // weight of the penalty (paper's best of 80, 100, 200)
   FisherMode fisher_mode = FisherMode::kReplace;
   double gamma = 0.9;  // online decay of the old Fisher, in [0, 1]
+  FisherData fisher_data = FisherData::kTrainingSet;
 };
 
 // kConfig unless lambda >= 0 and finite, 0 <= gamma <= 1.
@@ -60,8 +77,8 @@ class Consolidation {
   const Eigen::VectorXf& fisher() const { return fisher_; }  // n_params (empty if inactive)
   const Eigen::VectorXf& anchor() const { return anchor_; }  // n_params (empty if inactive)
 
-  // End of a session: anchor = params (theta^k), F = fisher_new (replace) or
-  // gamma F + fisher_new (online, when a previous F exists). Both n_params.
+  // End of a session: F and the anchor from fisher_new and params (theta^k) by the FisherMode
+  // (file comment); the first session sets F = fisher_new, anchor = params. Both n_params.
   void consolidate(const Eigen::VectorXf& fisher_new, const Eigen::VectorXf& params);
   // Sets F and the anchor as saved (a checkpoint); both n_params.
   void restore(Eigen::VectorXf fisher, Eigen::VectorXf anchor);

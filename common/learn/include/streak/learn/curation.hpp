@@ -6,17 +6,17 @@
 // edges of s.before at s.time_min, 54 values = [ mean over nodes of (out_i + in_i) / 2 (h) ;
 // mean of x_ij over the edges of G_t (h) ; c(t) (14) ] (see gtm.hpp). This is our reading of
 // eq. 6's "node, edge and time-encoding embeddings": the three parts are concatenated, not summed,
-// because they have different meanings. c_l = mean of f over the session's candidates, and the
-// candidates are ranked by the Euclidean distance ||f(s) - c_l|| ascending, ties by stream order
-// (squared distances in double rank identically).
+// because they have different meanings. Which candidates are kept is BufferConfig::selection
+// (selection.hpp); the paper's rule ranks by ||f(s) - c_l||, c_l the mean of f over the session's
+// candidates.
 //
 // Rebuild after session k, with the CURRENT model (theta^k), for every session j <= k:
 //   candidates(k) = all of D_k (given); candidates(j < k) = the samples the store kept for j at
 //   the previous rebuild (a robot's memory holds nothing else: "adjusting the number of samples
 //   in the previous memory based on their informativeness", paper section III-C);
-//   c_l, distances and ranks are recomputed from the candidates' features under theta^k;
-//   keep the first min(buffer_quota(|D_j|, k - j + 1), |candidates|) in rank order, each with its
-//   rank and buffer_weight, and store them (in stream order).
+//   the selection rule is applied again to the candidates' features under theta^k;
+//   keep min(buffer_quota(|D_j|, k - j + 1), |candidates|) of them, each with its rank and
+//   buffer_weight, and store them (in stream order).
 // So a session's kept set shrinks as it ages and is re-ranked every time.
 #pragma once
 
@@ -30,6 +30,7 @@
 #include "streak/core/result.hpp"
 #include "streak/learn/buffer_quota.hpp"
 #include "streak/learn/memory_store.hpp"
+#include "streak/learn/selection.hpp"
 #include "streak/learn/session_sample.hpp"
 #include "streak/model/gtm.hpp"
 
@@ -39,10 +40,6 @@ namespace streak::learn {
 Eigen::MatrixXf sample_features(model::Gtm<float>& model, std::span<const SessionSample> samples);
 // Same for stored samples.
 Eigen::MatrixXf sample_features(model::Gtm<float>& model, std::span<const MemorySample> samples);
-
-// Columns of features (F x n, any F >= 1) ordered by Euclidean distance to their mean,
-// ascending; equal distances keep column order. Returns a permutation of 0..n-1.
-std::vector<std::int32_t> rank_by_centroid(const Eigen::MatrixXf& features);
 
 struct CurationSessionReport {
   std::int32_t session = 0;

@@ -28,6 +28,9 @@ struct SampleKey {
 struct SessionSample {
   SampleKey key;
   const scene::Sample* sample = nullptr;  // never null; owner outlives every use
+  // Given to a training order: the buffer weight (1 for D_k). In a TrainingOrder: the factor on
+  // this step's L_model (replay.hpp). float: what the DDS training set carries.
+  float weight = 1.0f;
 };
 
 // D_session: every training sample of household, in stream order, keyed with session.

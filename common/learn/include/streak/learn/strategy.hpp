@@ -6,12 +6,17 @@
 //
 //   finetuned: start from theta^{k-1} (LS_0: the seeded initialisation), train on D_k.
 //   joint:     re-initialise the model (same seed) and Adam, train on D_0..D_k shuffled.
-//   streak:    start from theta^{k-1}, train on D_k + M_{k-1} with the penalty (from LS_1 on);
-//              then F at theta^k over the session's training set (D_k + M_{k-1}), anchor =
-//              theta^k, and the buffer rebuilt to M_k with theta^k.
+//   streak:    start from theta^{k-1}, train on D_k + M_{k-1} (placed and weighted by
+//              ReplayConfig) with the penalty (from LS_1 on); then F at theta^k over the
+//              session's training set or D_k (FisherData), folded in by the FisherMode, anchor
+//              theta^k, and the buffer rebuilt to M_k with theta^k (BufferConfig's selection).
 //
 // Adam's moments and step count carry over from session to session for finetuned and streak
-// (one online learner that never restarts); joint restarts them with the model.
+// (one online learner that never restarts) unless reset_adam: then every session starts a fresh
+// Adam, as the reference GTM code builds a new optimiser per session. joint always restarts it.
+//
+// Named presets (strategy_preset): "finetuned", "joint", "streak" (the default STREAK, chosen on
+// validation days) and "streak-paper" (the paper's recipe as algorithm.md reads it).
 #pragma once
 
 #include <cstdint>
@@ -19,6 +24,8 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "streak/core/result.hpp"
@@ -26,6 +33,7 @@
 #include "streak/learn/consolidation.hpp"
 #include "streak/learn/curation.hpp"
 #include "streak/learn/memory_store.hpp"
+#include "streak/learn/replay.hpp"
 #include "streak/learn/session_training.hpp"
 #include "streak/learn/strategy_checkpoint.hpp"
 #include "streak/learn/training_order.hpp"
@@ -41,13 +49,21 @@ struct StrategyConfig {
   std::int32_t n_epochs = 50;                             // per session (paper)
   std::uint64_t seed = 1;                                 // model initialisation, joint shuffle
   model::AdamConfig adam;                                 // lr 1e-3
+  bool reset_adam = false;                                // finetuned, streak
   ConsolidationConfig consolidation;                      // streak only
   BufferConfig buffer;                                    // streak only
+  ReplayConfig replay;                                    // streak only
   JointShuffle joint_shuffle = JointShuffle::kEachEpoch;  // joint only
 };
 
 // kConfig for n_epochs < 1, a non-positive learning rate or an invalid sub-config.
 Status validate_strategy_config(const StrategyConfig& config);
+
+// A named strategy: "finetuned", "joint" (or "complete"), "streak", "streak-paper". kConfig for
+// another name.
+Result<StrategyConfig> strategy_preset(std::string_view name);
+// The preset names, in report order.
+std::vector<std::string> strategy_preset_names();
 
 struct SessionOutcome {
   std::int32_t session = 0;

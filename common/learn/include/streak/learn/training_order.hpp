@@ -4,11 +4,13 @@
 // and the offline experiment produce the same weights bit for bit (algorithm.md sections 3-4):
 //
 //   finetuned: D_k in stream order, every epoch.
-//   streak:    D_k in stream order with the replay samples M_{k-1} (sorted by key: oldest
-//              session first, stream order within a session) interleaved evenly: with n new
-//              and m replay samples, replay sample r (0-based) goes right after the first
-//              floor((r + 1) n / (m + 1)) new samples (several replay samples at one position
-//              keep their order). The same order every epoch. No randomness.
+//   streak:    D_k and the replay samples M_{k-1} (sorted by key: oldest session first, stream
+//              order within a session) placed by ReplayConfig::placement (replay.hpp). The
+//              default interleaves evenly: with n new and m replay samples, replay sample r
+//              (0-based) goes right after the first floor((r + 1) n / (m + 1)) new samples
+//              (several replay samples at one position keep their order), the same order every
+//              epoch, no randomness. Each item's weight is its loss factor by
+//              ReplayConfig::weighting (1 for every sample of the other strategies).
 //   joint:     D_0 .. D_k sorted by key, then shuffled by a hand-rolled Fisher-Yates over
 //              std::mt19937_64 seeded with `seed` at the start of every session (uniform_below:
 //              rejection sampling, so identical with every standard library). By default a new
@@ -23,6 +25,7 @@
 #include <vector>
 
 #include "streak/core/result.hpp"
+#include "streak/learn/replay.hpp"
 #include "streak/learn/session_sample.hpp"
 
 namespace streak::learn {
@@ -82,10 +85,11 @@ class TrainingOrder {
 struct TrainingOrderInput {
   Strategy strategy = Strategy::kFinetuned;
   std::span<const SessionSample> new_samples = {};  // D_k, stream order
-  std::span<const SessionSample> replay = {};       // streak: M_{k-1} (any order); else unused
+  std::span<const SessionSample> replay = {};       // streak: M_{k-1} (any order, buffer weights)
   std::span<const SessionSample> history = {};  // joint: D_0 .. D_{k-1} (any order); else unused
-  std::uint64_t seed = 1;                       // joint only
+  std::uint64_t seed = 1;                       // joint, streak with kShuffled
   JointShuffle joint_shuffle = JointShuffle::kEachEpoch;
+  ReplayConfig replay_config = {};  // streak only
 };
 
 // The session's order for the strategy (rules in the file comment).

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Online training of the GTM (algorithm.md section 3: Adam, batch size 1). GtmTrainer holds the
 // Adam state and a gradient buffer for one float model. Two ways to use it:
-//   - train_step(sample, extra): L_model gradient, plus an optional extra term's gradient (the
-//     EWC penalty of section 4) added by a callback, then one Adam update;
+//   - train_step(sample, extra, weight): weight x the L_model gradient (a replay sample's loss
+//     factor; 1 = plain), plus an optional extra term's gradient (the EWC penalty of section 4,
+//     never weighted) added by a callback, then one Adam update;
 //   - compute_gradient(sample), edit gradient() as needed, apply_gradient(): the same in steps.
 // compute_gradient alone is the per-sample gradient of L_model the Fisher squares.
 #pragma once
@@ -32,9 +33,10 @@ class GtmTrainer {
   float compute_gradient(const scene::Sample& sample);
   // One Adam step on the model's parameters with gradient().
   void apply_gradient();
-  // compute_gradient, then extra(params, gradient()) if set, then apply_gradient. Returns L_model
-  // before the update (the penalty is not included).
-  float train_step(const scene::Sample& sample, const ExtraGradient& extra = {});
+  // compute_gradient, gradient() *= weight (unless 1), then extra(params, gradient()) if set, then
+  // apply_gradient. Returns the unweighted L_model before the update (no penalty included).
+  float train_step(const scene::Sample& sample, const ExtraGradient& extra = {},
+                   float weight = 1.0f);
 
   Gtm<float>& model() { return model_; }
   const AdamRule& rule() const { return rule_; }
