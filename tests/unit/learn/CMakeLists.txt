@@ -8,6 +8,8 @@ streak_add_gtest(NAME learn_tests
     consolidation_test.cpp
     curation_test.cpp
     experiment_test.cpp
+    learning_options_test.cpp
+    selection_test.cpp
     strategy_test.cpp
     training_order_test.cpp
   DEPS streak_learn streak_experiment
