@@ -15,7 +15,8 @@ streak_add_library(NAME learn
     src/session_sample.cpp
     src/session_training.cpp
     src/strategy.cpp
+    src/strategy_options.cpp
     src/strategy_checkpoint.cpp
     src/training_order.cpp
   DEPS streak_model streak_eval streak_scene streak_core Eigen3::Eigen nlohmann_json::nlohmann_json
-       fmt::fmt)
+       fmt::fmt CLI11::CLI11)

@@ -25,8 +25,9 @@ namespace streak::services {
 struct BufferServiceConfig {
   std::string data_dir;                      // dataset: the vocabulary size N
   std::string db_path = "streak-buffer.db";  // SQLite file (created if missing)
-  learn::Strategy strategy = learn::Strategy::kStreak;
-  learn::BufferConfig buffer;     // quota rule and beta
+  // The trainer's settings (the same flags): the buffer uses the learner, its buffer config
+  // (quota rule, beta, selection) and the seed (random selection).
+  learn::StrategyConfig strategy;
   std::uint32_t chunk_size = 64;  // samples per TrainingSet message
 };
 

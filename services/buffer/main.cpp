@@ -4,6 +4,7 @@
 
 #include "buffer_service.hpp"
 #include "streak/dds/service_main.hpp"
+#include "streak/learn/strategy_options.hpp"
 
 namespace {
 
@@ -38,14 +39,17 @@ int main(int argc, char** argv) {
   streak::dds::CommonOptions common;
   streak::services::BufferServiceConfig config;
   std::string strategy = "streak";
-  std::string rule = "paper";
+  streak::learn::StrategyOverrides overrides;
   bool inspect_only = false;
   streak::dds::add_common_options(app, common, "buffer");
   app.add_option("--data", config.data_dir, "dataset directory (vocabulary)");
   app.add_option("--db", config.db_path, "SQLite database file")->capture_default_str();
-  app.add_option("--strategy", strategy, "streak, finetuned or joint")->capture_default_str();
-  app.add_option("--buffer-rule", rule, "paper (eq. 7) or geometric")->capture_default_str();
-  app.add_option("--beta", config.buffer.beta, "buffer beta")->capture_default_str();
+  app.add_option("--strategy", strategy,
+                 "the trainer's preset: streak, streak-paper, finetuned or joint")
+      ->capture_default_str();
+  app.add_option("--seed", config.strategy.seed, "the trainer's seed (random selection)")
+      ->capture_default_str();
+  streak::learn::add_strategy_options(app, overrides);  // the trainer's flags; buffer ones used
   app.add_option("--chunk-size", config.chunk_size, "samples per training-set message")
       ->capture_default_str();
   app.add_flag("--inspect", inspect_only, "print the sessions and the memory per session, exit");
@@ -54,12 +58,11 @@ int main(int argc, char** argv) {
     if (config.data_dir.empty()) {
       return streak::make_error(streak::ErrorCode::kConfig, "--data is required");
     }
-    auto parsed_strategy = streak::learn::parse_strategy(strategy);
-    if (!parsed_strategy) return parsed_strategy.error();
-    config.strategy = *parsed_strategy;
-    auto parsed_rule = streak::learn::parse_buffer_rule(rule);
-    if (!parsed_rule) return parsed_rule.error();
-    config.buffer.rule = *parsed_rule;
+    const std::uint64_t seed = config.strategy.seed;
+    auto configured = streak::learn::configure_strategy(strategy, overrides);
+    if (!configured) return configured.error();
+    config.strategy = *configured;
+    config.strategy.seed = seed;
     return streak::dds::run_service<streak::services::BufferService>(common, config);
   });
 }

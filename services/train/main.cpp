@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-train: session-by-session GTM training with the consolidation loss.
 #include "streak/dds/service_main.hpp"
+#include "streak/learn/strategy_options.hpp"
 #include "train_service.hpp"
 
 int main(int argc, char** argv) {
@@ -9,29 +10,25 @@ int main(int argc, char** argv) {
   streak::dds::CommonOptions common;
   streak::services::TrainServiceConfig config;
   std::string strategy = "streak";
-  std::string fisher = "replace";
+  streak::learn::StrategyOverrides overrides;
   streak::dds::add_common_options(app, common, "train");
   app.add_option("--data", config.data_dir, "dataset directory (vocabulary)")->required();
   app.add_option("--checkpoints", config.checkpoint_dir, "checkpoint directory")
       ->capture_default_str();
-  app.add_option("--strategy", strategy, "streak, finetuned or joint")->capture_default_str();
+  app.add_option("--strategy", strategy, "preset: streak, streak-paper, finetuned or joint")
+      ->capture_default_str();
   app.add_option("--epochs", config.strategy.n_epochs, "epochs per session")->capture_default_str();
-  app.add_option("--seed", config.strategy.seed, "initialisation / shuffle seed")
+  app.add_option("--seed", config.strategy.seed, "initialisation / shuffle / selection seed")
       ->capture_default_str();
-  app.add_option("--lambda", config.strategy.consolidation.lambda, "consolidation weight")
-      ->capture_default_str();
-  app.add_option("--fisher", fisher, "replace (paper) or online")->capture_default_str();
-  app.add_option("--gamma", config.strategy.consolidation.gamma, "online Fisher decay")
-      ->capture_default_str();
-  app.add_option("--lr", config.strategy.adam.learning_rate, "Adam learning rate")
-      ->capture_default_str();
+  streak::learn::add_strategy_options(app, overrides);  // unset: the preset's value
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
-    auto parsed_strategy = streak::learn::parse_strategy(strategy);
-    if (!parsed_strategy) return parsed_strategy.error();
-    config.strategy.strategy = *parsed_strategy;
-    auto parsed_fisher = streak::learn::parse_fisher_mode(fisher);
-    if (!parsed_fisher) return parsed_fisher.error();
-    config.strategy.consolidation.fisher_mode = *parsed_fisher;
+    const std::int32_t epochs = config.strategy.n_epochs;
+    const std::uint64_t seed = config.strategy.seed;
+    auto configured = streak::learn::configure_strategy(strategy, overrides);
+    if (!configured) return configured.error();
+    config.strategy = *configured;
+    config.strategy.n_epochs = epochs;
+    config.strategy.seed = seed;
     return streak::dds::run_service<streak::services::TrainService>(common, config);
   });
 }

@@ -174,10 +174,11 @@ Result<TrainService::SessionSet> TrainService::assemble(std::int32_t session,
           scene::Sample{weighted.time_min(), std::move(*before), std::move(*after)});
       set.keys.push_back({weighted.source_session(), weighted.day(),
                           static_cast<std::int32_t>(weighted.index_in_day())});
+      set.weights.push_back(weighted.weight());
     }
   }
   for (std::size_t i = 0; i < set.samples.size(); ++i) {
-    const learn::SessionSample item{set.keys[i], &set.samples[i]};
+    const learn::SessionSample item{set.keys[i], &set.samples[i], set.weights[i]};
     (set.keys[i].session == session ? set.fresh : set.others).push_back(item);
   }
   // The offline runner takes D_k in stream order and the others sessions ascending in key order.

@@ -49,6 +49,7 @@ class TrainService {
   struct SessionSet {
     std::vector<scene::Sample> samples;
     std::vector<learn::SampleKey> keys;
+    std::vector<float> weights;  // the buffer's, per sample
     std::vector<learn::SessionSample> fresh;
     std::vector<learn::SessionSample> others;
     std::string household;

@@ -15,15 +15,6 @@ namespace {
 
 using namespace streak;
 
-// Parses an option's text with a learn parse_* function into an override (when given).
-template <class T, class Parse>
-void parse_into(const std::string& text, Parse parse, std::optional<T>& out, const char* option) {
-  if (text.empty()) return;
-  auto value = parse(text);
-  if (!value) throw CLI::ValidationError(option, value.error().message);
-  out = *value;
-}
-
 int finish(const Status& status) {
   if (status.ok()) return 0;
   spdlog::error("{}", status.error().message);
@@ -37,8 +28,6 @@ int main(int argc, char** argv) try {
   app.require_subcommand(1);
 
   experiment::RunOptions run;
-  experiment::LearningOverrides& learning = run.overrides;
-  std::string buffer_rule, selection, fisher, fisher_data, placement, weighting, joint_shuffle;
   auto* run_cmd = app.add_subcommand("run",
                                      "train the strategies session by session, evaluate, "
                                      "checkpoint, report (resumes in the same --out)");
@@ -53,31 +42,12 @@ int main(int argc, char** argv) try {
       ->delimiter(',')
       ->capture_default_str();
   run_cmd->add_option("--epochs", run.n_epochs, "epochs per session")->capture_default_str();
-  // Learning settings: unset ones keep each preset's value.
-  run_cmd->add_option("--lambda", learning.lambda, "consolidation weight (paper: 200)");
-  run_cmd->add_option("--beta", learning.beta, "buffer divisor (paper: 10)");
-  run_cmd->add_option("--buffer-rule", buffer_rule, "buffer quota: paper (eq. 7) or geometric");
-  run_cmd->add_option("--selection", selection,
-                      "which samples the buffer keeps: mean-feature (paper), "
-                      "standardised-mean-feature, class-mean, stratified, random");
-  run_cmd->add_option("--fisher", fisher,
-                      "replace (paper), online (F = gamma F_old + F_new) or per-session");
-  run_cmd->add_option("--gamma", learning.gamma, "online Fisher decay");
-  run_cmd->add_option("--fisher-data", fisher_data,
-                      "the Fisher's samples: training-set (D_k + M_{k-1}, paper) or new (D_k)");
-  run_cmd->add_option("--replay-placement", placement,
-                      "replay in the order: interleaved (paper), block (after D_k) or shuffled");
-  run_cmd->add_option("--replay-weighting", weighting,
-                      "replay loss factor: none (paper), buffer (1/(beta(k-j+1))) or balanced");
-  run_cmd->add_option("--reset-adam", learning.reset_adam,
-                      "true: a fresh Adam every session (finetuned, streak)");
-  run_cmd->add_option("--joint-shuffle", joint_shuffle, "joint: reshuffle every epoch or once");
-  run_cmd->add_option("--lr", learning.learning_rate, "Adam learning rate (1e-3)");
+  learn::add_strategy_options(*run_cmd, run.overrides);  // unset: each preset's value
   run_cmd->add_option("--horizon-min", run.horizon_min, "table horizon in minutes (10..120)")
       ->capture_default_str();
   run_cmd->add_option("--threshold", run.threshold, "confidence threshold of a predicted move")
       ->capture_default_str();
-  run_cmd->add_option("--seed", run.seed, "model initialisation and joint shuffle seed")
+  run_cmd->add_option("--seed", run.seed, "model initialisation, shuffle and random-selection seed")
       ->capture_default_str();
   run_cmd->add_flag("--baselines,!--no-baselines", run.baselines, "evaluate the five baselines too")
       ->capture_default_str();
@@ -125,16 +95,6 @@ int main(int argc, char** argv) try {
 
   CLI11_PARSE(app, argc, argv);
   if (run_cmd->parsed()) {
-    parse_into(buffer_rule, learn::parse_buffer_rule, learning.buffer_rule, "--buffer-rule");
-    parse_into(selection, learn::parse_selection_rule, learning.selection, "--selection");
-    parse_into(fisher, learn::parse_fisher_mode, learning.fisher_mode, "--fisher");
-    parse_into(fisher_data, learn::parse_fisher_data, learning.fisher_data, "--fisher-data");
-    parse_into(placement, learn::parse_replay_placement, learning.replay_placement,
-               "--replay-placement");
-    parse_into(weighting, learn::parse_replay_weighting, learning.replay_weighting,
-               "--replay-weighting");
-    parse_into(joint_shuffle, learn::parse_joint_shuffle, learning.joint_shuffle,
-               "--joint-shuffle");
     return finish(experiment::run_experiment(run));
   }
   if (report_cmd->parsed()) return finish(experiment::write_report(report));

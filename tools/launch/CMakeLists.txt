@@ -3,4 +3,4 @@
 streak_add_library(NAME child_process SOURCES child_process.cpp DEPS streak_core)
 target_include_directories(streak_child_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 streak_add_executable(NAME streak-launch SOURCES main.cpp watcher.cpp
-  DEPS streak_dds streak_scene streak_child_process)
+  DEPS streak_dds streak_scene streak_learn streak_child_process)

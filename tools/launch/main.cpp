@@ -11,6 +11,7 @@
 
 #include "child_process.hpp"
 #include "streak/dds/service_main.hpp"
+#include "streak/learn/strategy_options.hpp"
 #include "streak/scene/dataset.hpp"
 #include "streak/scene/synthetic.hpp"
 #include "watcher.hpp"
@@ -29,8 +30,8 @@ struct LaunchOptions {
   std::vector<std::string> households;
   std::string strategy = "streak";
   int epochs = 50;
-  double lambda = 200.0;
-  double beta = 10.0;
+  std::uint64_t seed = 1;
+  streak::learn::StrategyOverrides learning;  // handed on to buffer and train as given
   double realtime = 0.0;
   int predictions_per_model = 5;
   sdds::CommonOptions common;
@@ -129,13 +130,21 @@ Status launch_pipeline(LaunchOptions& options) {
   const std::string db = (options.out_dir / "buffer.db").string();
   const std::string checkpoints = (options.out_dir / "checkpoints").string();
   Pipeline pipeline(options);
+  std::vector<std::string> buffer_args{
+      "--data",     options.data_dir, "--db",   db,
+      "--strategy", options.strategy, "--seed", std::to_string(options.seed)};
+  std::vector<std::string> train_args{"--data",        options.data_dir,
+                                      "--checkpoints", checkpoints,
+                                      "--strategy",    options.strategy,
+                                      "--epochs",      std::to_string(options.epochs),
+                                      "--seed",        std::to_string(options.seed)};
+  for (const std::string& arg : streak::learn::strategy_option_args(options.learning)) {
+    buffer_args.push_back(arg);
+    train_args.push_back(arg);
+  }
   std::vector<std::pair<std::string, std::vector<std::string>>> services = {
-      {"buffer",
-       {"--data", options.data_dir, "--db", db, "--strategy", options.strategy, "--beta",
-        std::to_string(options.beta)}},
-      {"train",
-       {"--data", options.data_dir, "--checkpoints", checkpoints, "--strategy", options.strategy,
-        "--epochs", std::to_string(options.epochs), "--lambda", std::to_string(options.lambda)}},
+      {"buffer", buffer_args},
+      {"train", train_args},
       {"predict", {"--data", options.data_dir, "--wait-prediction-readers", "1"}},
   };
   // Graph states and predictions are volatile: a reader gets only what was written after the
@@ -222,11 +231,11 @@ int main(int argc, char** argv) {
   app.add_option("--data", options.data_dir,
                  "dataset directory (default: generate the embedded synthetic households)");
   app.add_option("--households", options.households, "households in session order")->delimiter(',');
-  app.add_option("--strategy", options.strategy, "streak, finetuned or joint")
+  app.add_option("--strategy", options.strategy, "streak, streak-paper, finetuned or joint")
       ->capture_default_str();
   app.add_option("--epochs", options.epochs, "epochs per session")->capture_default_str();
-  app.add_option("--lambda", options.lambda, "consolidation weight")->capture_default_str();
-  app.add_option("--beta", options.beta, "buffer beta")->capture_default_str();
+  app.add_option("--seed", options.seed, "the trainer's seed")->capture_default_str();
+  streak::learn::add_strategy_options(app, options.learning);
   app.add_option("--realtime", options.realtime, "ingest pace: 0 full speed, F x real time")
       ->capture_default_str();
   app.add_option("--show-predictions", options.predictions_per_model,

@@ -52,10 +52,10 @@ std::int64_t buffer_quota(const BufferConfig& config, std::int64_t n_source, std
   return quota;
 }
 
-std::uint64_t selection_seed(const BufferConfig& config, std::int32_t rebuild_session,
+std::uint64_t selection_seed(std::uint64_t run_seed, std::int32_t rebuild_session,
                              std::int32_t source_session) {
   // SplitMix64-style mixing of the three numbers.
-  std::uint64_t x = config.selection_seed;
+  std::uint64_t x = run_seed;
   for (const std::int32_t v : {rebuild_session, source_session}) {
     x = (x ^ static_cast<std::uint64_t>(static_cast<std::uint32_t>(v))) * 0x9e3779b97f4a7c15ULL;
     x ^= x >> 31;

@@ -21,8 +21,8 @@ void write_feature(model::Gtm<float>& model, const scene::Sample& sample, Eigen:
 }
 
 // The kept candidates of one session (select_samples), with rank and weight.
-std::vector<MemorySample> keep_selected(const BufferConfig& config, std::int32_t rebuild_session,
-                                        std::int32_t source_session,
+std::vector<MemorySample> keep_selected(const BufferConfig& config, std::uint64_t seed,
+                                        std::int32_t rebuild_session, std::int32_t source_session,
                                         const Eigen::MatrixXf& features,
                                         std::span<const scene::Sample* const> samples,
                                         std::int64_t quota, double weight,
@@ -31,7 +31,7 @@ std::vector<MemorySample> keep_selected(const BufferConfig& config, std::int32_t
   input.features = &features;
   input.samples = samples;
   input.quota = quota;
-  input.seed = selection_seed(config, rebuild_session, source_session);
+  input.seed = selection_seed(seed, rebuild_session, source_session);
   const std::vector<std::int32_t> chosen = select_samples(config.selection, input);
   std::vector<MemorySample> kept;
   kept.reserve(chosen.size());
@@ -65,8 +65,8 @@ Eigen::MatrixXf sample_features(model::Gtm<float>& model, std::span<const Memory
   return features;
 }
 
-BufferCurator::BufferCurator(MemoryStore& store, BufferConfig config)
-    : store_(store), config_(config) {
+BufferCurator::BufferCurator(MemoryStore& store, BufferConfig config, std::uint64_t seed)
+    : store_(store), config_(config), seed_(seed) {
   STREAK_CHECK(validate_buffer_config(config_).ok(), "BufferCurator: invalid buffer config");
 }
 
@@ -113,7 +113,7 @@ Result<CurationReport> BufferCurator::rebuild(const FeatureSource& features_of,
     if (!features) return features.error();
     const std::int32_t age = session - info.session + 1;
     std::vector<MemorySample> kept =
-        keep_selected(config_, session, info.session, *features, samples,
+        keep_selected(config_, seed_, session, info.session, *features, samples,
                       buffer_quota(config_, info.n_source, age), buffer_weight(config_, age),
                       [&](std::int32_t c) { return (*candidates)[static_cast<std::size_t>(c)]; });
     report.sessions.push_back(CurationSessionReport{info.session, info.n_source,
@@ -136,7 +136,7 @@ Result<CurationReport> BufferCurator::rebuild(const FeatureSource& features_of,
   if (!features) return features.error();
   const MemorySession info{session, static_cast<std::int64_t>(new_samples.size())};
   std::vector<MemorySample> kept = keep_selected(
-      config_, session, session, *features, samples, buffer_quota(config_, info.n_source, 1),
+      config_, seed_, session, session, *features, samples, buffer_quota(config_, info.n_source, 1),
       buffer_weight(config_, 1), [&](std::int32_t c) {
         const SessionSample& item = new_samples[static_cast<std::size_t>(c)];
         STREAK_CHECK(item.key.session == session, "rebuild: a sample of another session");

@@ -89,7 +89,7 @@ Result<SessionOutcome> StrategyRunner::run_session(
   auto outcome = train_given(fresh, others, progress);
   if (!outcome || config_.strategy != Strategy::kStreak) return outcome;
   // M_k under theta^k.
-  BufferCurator curator(store_, config_.buffer);
+  BufferCurator curator(store_, config_.buffer, config_.seed);
   auto report = curator.rebuild(*model_, k, fresh);
   if (!report) return report.error();
   outcome->curation = std::move(*report);

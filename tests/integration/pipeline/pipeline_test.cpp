@@ -23,9 +23,9 @@ using testing::wait_until;
 
 constexpr int kDomain = 121;
 
+// The default STREAK, as streak-train --strategy streak runs it.
 learn::StrategyConfig small_config() {
-  learn::StrategyConfig config;
-  config.strategy = learn::Strategy::kStreak;
+  learn::StrategyConfig config = *learn::strategy_preset("streak");
   config.n_epochs = 2;
   config.seed = 3;
   return config;
@@ -61,6 +61,7 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   services::BufferServiceConfig buffer_config;
   buffer_config.data_dir = data();
   buffer_config.db_path = (dir_.path() / "buffer.db").string();
+  buffer_config.strategy = small_config();
   auto buffer = services::BufferService::create(context("buffer"), buffer_config);
   ASSERT_TRUE(buffer.ok()) << buffer.error().message;
   services::TrainServiceConfig train_config;
@@ -148,7 +149,7 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
   ASSERT_TRUE(log.ok());
   ASSERT_EQ(log->size(), 6u);  // after 0: {0}; after 1: {0, 1}; after 2: {0, 1, 2}
   for (const auto& row : *log) {
-    EXPECT_EQ(row.n_kept, learn::buffer_quota(buffer_config.buffer,
+    EXPECT_EQ(row.n_kept, learn::buffer_quota(buffer_config.strategy.buffer,
                                               session_sizes[static_cast<std::size_t>(row.session)],
                                               row.after_session - row.session + 1))
         << "after session " << row.after_session << ", session " << row.session;

@@ -160,7 +160,7 @@ TEST_F(BufferCoverageTest, TheCuratorAppliesTheConfiguredRule) {
   const SelectionInput input{.features = &features,
                              .samples = samples,
                              .quota = quota,
-                             .seed = selection_seed(curator.config(), 0, 0)};
+                             .seed = selection_seed(1, 0, 0)};
   const std::vector<std::int32_t> expected = select_samples(SelectionRule::kRandom, input);
   std::set<SampleKey> expected_keys;
   for (const std::int32_t c : expected) {

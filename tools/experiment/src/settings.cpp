@@ -71,23 +71,7 @@ Result<learn::StrategyConfig> strategy_config(const RunOptions& options,
   if (!config) return config.error();
   config->n_epochs = options.n_epochs;
   config->seed = options.seed;
-  const LearningOverrides& o = options.overrides;
-  const auto apply = [](auto& field, const auto& value) {
-    if (value) field = *value;
-  };
-  apply(config->adam.learning_rate, o.learning_rate);
-  apply(config->reset_adam, o.reset_adam);
-  apply(config->consolidation.lambda, o.lambda);
-  apply(config->consolidation.fisher_mode, o.fisher_mode);
-  apply(config->consolidation.gamma, o.gamma);
-  apply(config->consolidation.fisher_data, o.fisher_data);
-  apply(config->buffer.rule, o.buffer_rule);
-  apply(config->buffer.beta, o.beta);
-  apply(config->buffer.selection, o.selection);
-  apply(config->replay.placement, o.replay_placement);
-  apply(config->replay.weighting, o.replay_weighting);
-  apply(config->joint_shuffle, o.joint_shuffle);
-  config->buffer.selection_seed = options.seed;
+  learn::apply_overrides(options.overrides, *config);
   return config;
 }
 

@@ -42,7 +42,6 @@ struct BufferConfig {
   double beta = 10.0;                 // the paper's best of 5, 10, 15
   double geometric_keep = 2.0 / 3.0;  // kGeometric: fraction of an older session's quota kept
   SelectionRule selection = SelectionRule::kMeanFeature;  // which samples fill the quota
-  std::uint64_t selection_seed = 1;                       // kRandom
 };
 
 // kConfig unless beta >= 1 and finite, 0 < geometric_keep < 1.
@@ -50,9 +49,10 @@ Status validate_buffer_config(const BufferConfig& config);
 
 // n_j: samples kept from a session of n_source samples at age a = k - j + 1 >= 1.
 std::int64_t buffer_quota(const BufferConfig& config, std::int64_t n_source, std::int32_t age);
-// The kRandom generator's seed for session source_session at the rebuild after rebuild_session:
-// a different draw per rebuild and session, the same in the buffer service and offline.
-std::uint64_t selection_seed(const BufferConfig& config, std::int32_t rebuild_session,
+// The kRandom generator's seed for session source_session at the rebuild after rebuild_session
+// of a run with seed run_seed: a different draw per rebuild and session, the same in the buffer
+// service and offline.
+std::uint64_t selection_seed(std::uint64_t run_seed, std::int32_t rebuild_session,
                              std::int32_t source_session);
 // The weight a kept sample carries: 1 / (beta a) (paper) or keep^(a-1) / beta (geometric).
 double buffer_weight(const BufferConfig& config, std::int32_t age);

@@ -56,8 +56,9 @@ struct CurationReport {
 
 class BufferCurator {
  public:
-  // store must outlive the curator. config must be valid (validate_buffer_config).
-  BufferCurator(MemoryStore& store, BufferConfig config);
+  // store must outlive the curator. config must be valid (validate_buffer_config). seed: the
+  // run's seed (SelectionRule::kRandom draws from it).
+  BufferCurator(MemoryStore& store, BufferConfig config, std::uint64_t seed = 1);
 
   const BufferConfig& config() const { return config_; }
 
@@ -77,6 +78,7 @@ class BufferCurator {
  private:
   MemoryStore& store_;
   BufferConfig config_;
+  std::uint64_t seed_;
 };
 
 }  // namespace streak::learn

@@ -17,37 +17,16 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "streak/core/result.hpp"
 #include "streak/learn/buffer_quota.hpp"
-#include "streak/learn/consolidation.hpp"
-#include "streak/learn/replay.hpp"
-#include "streak/learn/selection.hpp"
-#include "streak/learn/training_order.hpp"
+#include "streak/learn/strategy_options.hpp"
 #include "streak/scene/synthetic.hpp"
 
 namespace streak::experiment {
-
-// Learning settings given on the command line: each one set replaces the preset's value in every
-// strategy it concerns (an unset one keeps the preset's).
-struct LearningOverrides {
-  std::optional<double> lambda;
-  std::optional<double> beta;
-  std::optional<learn::BufferRule> buffer_rule;
-  std::optional<learn::SelectionRule> selection;
-  std::optional<learn::FisherMode> fisher_mode;
-  std::optional<double> gamma;
-  std::optional<learn::FisherData> fisher_data;
-  std::optional<learn::ReplayPlacement> replay_placement;
-  std::optional<learn::ReplayWeighting> replay_weighting;
-  std::optional<bool> reset_adam;
-  std::optional<learn::JointShuffle> joint_shuffle;
-  std::optional<double> learning_rate;
-};
 
 struct RunOptions {
   std::filesystem::path data_dir;  // empty: the embedded synthetic households, in OUT/data
@@ -55,7 +34,7 @@ struct RunOptions {
   // Strategy presets (learn::strategy_preset); each runs into OUT/<name>.
   std::vector<std::string> strategies = {"finetuned", "joint", "streak"};
   std::int32_t n_epochs = 50;
-  LearningOverrides overrides;
+  learn::StrategyOverrides overrides;  // applied to every preset it concerns
   std::int32_t horizon_min = 10;  // tables only: lookahead index horizon / 10 - 1
   double threshold = 0.0;         // evaluation confidence threshold
   std::uint64_t seed = 1;
