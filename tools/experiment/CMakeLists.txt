@@ -11,6 +11,7 @@ streak_add_library(NAME experiment
     src/report.cpp
     src/report_data.cpp
     src/settings.cpp
+    src/validation_split.cpp
   DEPS streak_learn streak_eval streak_model streak_scene nlohmann_json::nlohmann_json
        spdlog::spdlog fmt::fmt)
 streak_add_executable(NAME streak-experiment

@@ -89,6 +89,11 @@ int main(int argc, char** argv) try {
       ->add_option("--synthetic-test-days", run.synthetic.n_test_days,
                    "synthetic data: test days per household")
       ->capture_default_str();
+  run_cmd
+      ->add_option("--validation-days", run.validation_days,
+                   "evaluate on each household's last N training days and train on the rest; the "
+                   "test days are dropped on loading (0: train/test as published)")
+      ->capture_default_str();
 
   experiment::ReportOptions report;
   auto* report_cmd = app.add_subcommand("report",

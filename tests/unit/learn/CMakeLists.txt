@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Unit tests of streak_learn and streak-experiment on a tiny synthetic dataset: EWC penalty and
 # Fisher, buffer quotas (incl. the paper's Table V), curation ranking and rebuild, training
-# orders, strategy determinism and resume, checkpoints, and an end-to-end experiment.
+# orders, strategy determinism and resume, checkpoints, an end-to-end experiment and its
+# validation split.
 streak_add_gtest(NAME learn_tests
   SOURCES
     buffer_quota_test.cpp
@@ -10,5 +11,6 @@ streak_add_gtest(NAME learn_tests
     experiment_test.cpp
     strategy_test.cpp
     training_order_test.cpp
+    validation_split_test.cpp
   DEPS streak_learn streak_experiment
   LABELS unit)

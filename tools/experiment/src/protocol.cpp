@@ -19,6 +19,7 @@
 #include "streak/eval/evaluation.hpp"
 #include "streak/eval/json.hpp"
 #include "streak/experiment/experiment.hpp"
+#include "streak/experiment/validation_split.hpp"
 #include "streak/learn/gtm_predictor.hpp"
 #include "streak/learn/strategy.hpp"
 #include "streak/scene/dataset.hpp"
@@ -91,7 +92,8 @@ Status run_baselines(const RunOptions& options, const RunData& data) {
   const fs::path dir = options.out_dir / "baselines";
   fs::create_directories(dir);
   const fs::path path = dir / "results.json";
-  const json settings = baseline_settings(options, data.dataset);
+  json settings = baseline_settings(options, data.dataset);
+  record_validation_split(settings, options.validation_days);
   json doc{{"format", kBaselineResultsFormat},
            {"version", 1},
            {"settings", settings},
@@ -179,8 +181,8 @@ class StrategyRun {
   // Settings check and the resume point: the last session with both a results record and a
   // checkpoint (later records are dropped and their sessions rerun).
   Status load_previous() {
-    const json wanted =
-        strategy_settings(options_, strategy_, data_.dataset, data_.session_households);
+    json wanted = strategy_settings(options_, strategy_, data_.dataset, data_.session_households);
+    record_validation_split(wanted, options_.validation_days);
     results_ = json{{"format", kStrategyResultsFormat},
                     {"version", 1},
                     {"strategy", name_},
@@ -379,6 +381,10 @@ Status validate_run_options(const RunOptions& options) {
                       options.threshold);
   }
   if (options.out_dir.empty()) return make_error(ErrorCode::kConfig, "--out must not be empty");
+  if (options.validation_days < 0) {
+    return make_error(ErrorCode::kConfig, "--validation-days must be >= 0, got {}",
+                      options.validation_days);
+  }
   for (const learn::Strategy strategy : options.strategies) {
     if (Status status = learn::validate_strategy_config(strategy_config(options, strategy));
         !status) {
@@ -405,6 +411,9 @@ Status run_experiment(const RunOptions& options) {
   const auto load_start = std::chrono::steady_clock::now();
   auto dataset = scene::load_dataset(data_dir);
   if (!dataset) return dataset.error();
+  if (Status status = apply_validation_split(*dataset, options.validation_days); !status) {
+    return make_error(ErrorCode::kConfig, "{}: {}", data_dir.string(), status.error().message);
+  }
 
   RunData data;
   data.dataset = std::move(*dataset);
@@ -423,15 +432,16 @@ Status run_experiment(const RunOptions& options) {
   if (data.session_households.empty()) {
     return make_error(ErrorCode::kConfig, "{}: no household to train on", data_dir.string());
   }
+  const char* evaluation_days = options.validation_days > 0 ? "validation" : "test";
   for (std::size_t k = 0; k < data.session_households.size(); ++k) {
     const scene::Household& household = data.household(static_cast<std::int32_t>(k));
     data.sessions.push_back(learn::session_samples(household, static_cast<std::int32_t>(k)));
     if (data.sessions.back().empty() || household.test.empty()) {
-      return make_error(ErrorCode::kConfig, "{}: {} has no training samples or no test days",
-                        data_dir.string(), household.name);
+      return make_error(ErrorCode::kConfig, "{}: {} has no training samples or no {} days",
+                        data_dir.string(), household.name, evaluation_days);
     }
-    spdlog::info("LS{} = {}: {} train samples, {} test samples", k, household.name,
-                 count_samples(household.train), count_samples(household.test));
+    spdlog::info("LS{} = {}: {} train samples, {} {} samples", k, household.name,
+                 count_samples(household.train), count_samples(household.test), evaluation_days);
   }
   data.eval_mask = data.dataset.vocabulary.dynamic_mask();
   data.model_mask = model::DynamicMask::from_movable(movable_nodes(data.dataset.vocabulary));

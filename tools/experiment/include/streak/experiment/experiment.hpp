@@ -48,6 +48,9 @@ struct RunOptions {
   std::vector<std::int32_t> households;  // dataset household indices in session order; empty = all
   scene::SyntheticConfig synthetic;      // used when data_dir is empty
   bool report = true;                    // rebuild OUT/report.md after every session
+  // Evaluate on each household's last N training days and train on the rest; the test days are
+  // dropped on loading (validation_split.hpp). 0: the protocol's train/test split.
+  std::int32_t validation_days = 0;
 };
 
 // kConfig for an out-of-range option.
