@@ -10,6 +10,7 @@ streak_add_library(NAME experiment
     src/protocol.cpp
     src/report.cpp
     src/report_data.cpp
+    src/seeds.cpp
     src/settings.cpp
     src/validation_split.cpp
   DEPS streak_learn streak_eval streak_model streak_scene nlohmann_json::nlohmann_json

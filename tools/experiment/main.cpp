@@ -94,6 +94,12 @@ int main(int argc, char** argv) try {
                    "evaluate on each household's last N training days and train on the rest; the "
                    "test days are dropped on loading (0: train/test as published)")
       ->capture_default_str();
+  run_cmd
+      ->add_option("--seeds", run.seeds,
+                   "several seeds, each a complete run into OUT/seed_<s>/; the report gives "
+                   "mean ± sd over them")
+      ->delimiter(',')
+      ->excludes(run_cmd->get_option("--seed"));
 
   experiment::ReportOptions report;
   auto* report_cmd = app.add_subcommand("report",

@@ -14,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "io.hpp"
+#include "seeds.hpp"
 #include "settings.hpp"
 #include "streak/eval/baselines.hpp"
 #include "streak/eval/evaluation.hpp"
@@ -147,12 +148,15 @@ std::vector<std::int64_t> planned_sizes(const learn::StrategyConfig& config, con
 
 class StrategyRun {
  public:
-  StrategyRun(const RunOptions& options, const RunData& data, learn::Strategy strategy)
+  // Writes OUT/<strategy> or, with --seeds, OUT/seed_<s>/<strategy> (seed_run.dir); options
+  // carry the seed.
+  StrategyRun(const RunOptions& options, const RunData& data, learn::Strategy strategy,
+              const fs::path& seed_dir)
       : options_(options),
         data_(data),
         strategy_(strategy),
         name_(learn::strategy_name(strategy)),
-        dir_(options.out_dir / name_),
+        dir_(seed_dir / name_),
         config_(strategy_config(options, strategy)) {}
 
   Status run() {
@@ -385,6 +389,7 @@ Status validate_run_options(const RunOptions& options) {
     return make_error(ErrorCode::kConfig, "--validation-days must be >= 0, got {}",
                       options.validation_days);
   }
+  if (Status status = validate_seeds(options.seeds); !status) return status;
   for (const learn::Strategy strategy : options.strategies) {
     if (Status status = learn::validate_strategy_config(strategy_config(options, strategy));
         !status) {
@@ -459,9 +464,14 @@ Status run_experiment(const RunOptions& options) {
   if (options.baselines) {
     if (Status status = run_baselines(options, data); !status) return status;
   }
+  // Strategy by strategy, seed by seed: a long run has a complete strategy's first seed early.
   for (const learn::Strategy strategy : options.strategies) {
-    StrategyRun run(options, data, strategy);
-    if (Status status = run.run(); !status) return status;
+    for (const SeedRun& seed_run : seed_runs(options)) {
+      RunOptions seeded = options;
+      seeded.seed = seed_run.seed;
+      StrategyRun run(seeded, data, strategy, seed_run.dir);
+      if (Status status = run.run(); !status) return status;
+    }
   }
   ReportOptions report;
   report.out_dir = options.out_dir;

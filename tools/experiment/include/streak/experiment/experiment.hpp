@@ -12,7 +12,9 @@
 // Output layout: OUT/data (synthetic households when no --data), OUT/baselines/results.json,
 // OUT/<strategy>/{settings.json, results.json, session_K.ckpt, session_K.json},
 // OUT/results.json, OUT/report.md, OUT/plots/*.png. Each strategy is self-contained, so
-// strategies may run in separate processes into the same OUT.
+// strategies may run in separate processes into the same OUT. With --seeds the strategies go to
+// OUT/seed_<s>/<strategy>/ (and OUT/seed_<s>/report.md), and OUT/report.md gives mean ± sd over
+// the seeds.
 #pragma once
 
 #include <cstdint>
@@ -51,6 +53,9 @@ struct RunOptions {
   // Evaluate on each household's last N training days and train on the rest; the test days are
   // dropped on loading (validation_split.hpp). 0: the protocol's train/test split.
   std::int32_t validation_days = 0;
+  // Several seeds: each a complete single-seed experiment in OUT/seed_<s>/ (then `seed` is
+  // unused); empty: the single seed `seed` in OUT.
+  std::vector<std::uint64_t> seeds;
 };
 
 // kConfig for an out-of-range option.
