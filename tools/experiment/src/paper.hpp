@@ -6,6 +6,8 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 namespace streak::experiment::paper {
 
@@ -39,5 +41,40 @@ inline constexpr std::int64_t kTable5CompleteTotal = 77520;
 inline constexpr std::array<std::int64_t, 5> kTable5Streak = {5175, 5693, 6038, 6268, 6421};
 inline constexpr std::int64_t kTable5StreakTotal = 29595;
 inline constexpr std::int64_t kMeanSessionSize = 5175;  // the paper's mean |D|
+
+// The paper's method a strategy's row stands for. STREAK's numbers go on both our `streak` (our
+// defaults) and `streak-paper` (the paper's settings) rows: both are the paper's method. Other
+// strategies have no paper numbers.
+enum class Method { kFinetuned, kComplete, kStreak };
+
+inline std::optional<Method> method_of(std::string_view strategy) {
+  if (strategy == "finetuned") return Method::kFinetuned;
+  if (strategy == "joint") return Method::kComplete;
+  if (strategy == "streak" || strategy == "streak-paper") return Method::kStreak;
+  return std::nullopt;
+}
+
+inline std::optional<std::array<double, 5>> table1(std::string_view strategy) {
+  const std::optional<Method> method = method_of(strategy);
+  if (!method) return std::nullopt;
+  switch (*method) {
+    case Method::kFinetuned: return kTable1Finetuned;
+    case Method::kComplete: return kTable1Complete;
+    case Method::kStreak: return kTable1Streak;
+  }
+  return std::nullopt;
+}
+
+// Table III's row (finetuned: Table II's diagonal).
+inline std::optional<std::array<double, 5>> table3(std::string_view strategy) {
+  const std::optional<Method> method = method_of(strategy);
+  if (!method) return std::nullopt;
+  switch (*method) {
+    case Method::kFinetuned: return std::array<double, 5>{44.35, 36.98, 44.33, 34.11, 35.88};
+    case Method::kComplete: return kTable3Complete;
+    case Method::kStreak: return kTable3Streak;
+  }
+  return std::nullopt;
+}
 
 }  // namespace streak::experiment::paper
