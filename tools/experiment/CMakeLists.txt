@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-# streak-experiment: the paper's protocol (run), its tables and plots (report) and checkpoint
-# evaluation (evaluate). The commands live in the streak_experiment library so that tests can
+# streak-experiment: the paper's protocol (run), its tables and plots (report), checkpoint
+# evaluation (evaluate) and the summary over sweep directories (summarize). The commands live in the streak_experiment library so that tests can
 # run them in process; main.cpp is the CLI.
 streak_add_library(NAME experiment
   SOURCES
@@ -12,6 +12,7 @@ streak_add_library(NAME experiment
     src/report_data.cpp
     src/seeds.cpp
     src/settings.cpp
+    src/summary.cpp
     src/validation_split.cpp
   DEPS streak_learn streak_eval streak_model streak_scene nlohmann_json::nlohmann_json
        spdlog::spdlog fmt::fmt)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-experiment: `run` the continual-learning protocol, `report` the tables and plots,
-// `evaluate` a saved checkpoint. The work is in the streak_experiment library.
+// `evaluate` a saved checkpoint, `summarize` run directories of a sweep. The work is in the
+// streak_experiment library.
 #include <iostream>
 #include <map>
 
@@ -8,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "streak/experiment/experiment.hpp"
+#include "streak/experiment/summary.hpp"
 
 namespace {
 
@@ -126,6 +128,17 @@ int main(int argc, char** argv) try {
       ->capture_default_str();
   evaluate_cmd->add_flag("--json", evaluate.json, "print JSON instead of Markdown");
 
+  experiment::SummarizeOptions summarize;
+  auto* summarize_cmd = app.add_subcommand(
+      "summarize",
+      "compare run directories (a sweep): per strategy and session the mean, newest and "
+      "backward-transfer Moved Correct, mean ± sd over seeds, best first");
+  summarize_cmd->add_option("out_dirs", summarize.out_dirs, "run directories (--out of each run)")
+      ->required();
+  summarize_cmd->add_option("--horizon-min", summarize.horizon_min, "horizon in minutes")
+      ->capture_default_str();
+  summarize_cmd->add_flag("--json", summarize.json, "print JSON instead of Markdown");
+
   CLI11_PARSE(app, argc, argv);
   if (run_cmd->parsed()) {
     run.strategies = parse_strategies(strategies);
@@ -135,6 +148,7 @@ int main(int argc, char** argv) try {
     return finish(experiment::run_experiment(run));
   }
   if (report_cmd->parsed()) return finish(experiment::write_report(report));
+  if (summarize_cmd->parsed()) return finish(experiment::summarize_runs(summarize, std::cout));
   return finish(experiment::evaluate_checkpoint(evaluate, std::cout));
 } catch (const std::exception& e) {
   spdlog::error("{}", e.what());
