@@ -14,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "io.hpp"
+#include "report_data.hpp"
 #include "seeds.hpp"
 #include "settings.hpp"
 #include "streak/eval/baselines.hpp"
@@ -30,9 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-constexpr const char* kStrategyResultsFormat = "streak-experiment-strategy-results";
-constexpr const char* kBaselineResultsFormat = "streak-experiment-baseline-results";
 
 // The embedded synthetic households in OUT/data, generated once (atomically: parallel runs into
 // the same OUT may race here).
@@ -148,7 +146,7 @@ std::vector<std::int64_t> planned_sizes(const learn::StrategyConfig& config, con
 
 class StrategyRun {
  public:
-  // Writes OUT/<strategy> or, with --seeds, OUT/seed_<s>/<strategy> (seed_run.dir); options
+  // Writes seed_dir/<strategy>: OUT/<strategy>, or OUT/seed_<s>/<strategy> with --seeds; options
   // carry the seed.
   StrategyRun(const RunOptions& options, const RunData& data, learn::Strategy strategy,
               const fs::path& seed_dir)
@@ -160,6 +158,7 @@ class StrategyRun {
         config_(strategy_config(options, strategy)) {}
 
   Status run() {
+    spdlog::info("{}: seed {} in {}", name_, options_.seed, dir_.string());
     fs::create_directories(dir_);
     if (Status status = load_previous(); !status) return status;
     learn::InMemoryStore store;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <map>
 #include <optional>
+#include <set>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -126,27 +127,27 @@ std::string evaluation_days_section(const ReportData& data) {
 std::string seeds_section(const ReportData& data) {
   if (!data.multi_seed()) return "";
   return fmt::format(
-      "**Mean ± sd over {} seeds** ({}). sd is the sample standard deviation (n - 1 in the "
+      "**Mean ± sd over {} seed{}** ({}). sd is the sample standard deviation (n - 1 in the "
       "denominator); [n=k] marks a cell over fewer seeds (the others have not got that far). The "
       "baselines are seed-free and computed once. Each seed's own report, with its raw counts: "
       "`seed_<s>/report.md`.\n\n",
-      data.seeds.size(), fmt::join(data.seeds, ", "));
+      data.seeds.size(), data.seeds.size() == 1 ? "" : "s", fmt::join(data.seeds, ", "));
 }
 
-// Keys other than the seed whose values differ between a strategy's seeds.
+// Keys other than the seed whose values differ between a strategy's seeds (or that only some
+// seeds have).
 std::vector<std::string> settings_differing_between_seeds(const std::vector<SeedResults>& runs) {
-  std::vector<std::string> keys;
+  std::set<std::string> keys;
   const json& first = runs.front().doc.at("settings");
   for (const SeedResults& run : runs) {
     const json& s = run.doc.at("settings");
-    for (const auto& [key, value] : s.items()) {
-      if (key != "seed" && first.value(key, json()) != value &&
-          std::find(keys.begin(), keys.end(), key) == keys.end()) {
-        keys.push_back(key);
+    for (const json* doc : {&first, &s}) {
+      for (const auto& [key, value] : doc->items()) {
+        if (key != "seed" && first.value(key, json()) != s.value(key, json())) keys.insert(key);
       }
     }
   }
-  return keys;
+  return {keys.begin(), keys.end()};
 }
 
 // Settings line of each strategy that ran.

@@ -70,8 +70,9 @@ struct ReportOptions {
   bool plots = true;
 };
 
-// Rebuilds OUT/results.json, OUT/report.md and OUT/plots from what OUT holds. kIo if nothing is
-// there to report.
+// Rebuilds OUT/results.json, OUT/report.md and OUT/plots from what OUT holds (with seed_<s>
+// directories: over the seeds, plus each seed's results.json and report.md in its directory).
+// kIo if nothing is there to report.
 Status write_report(const ReportOptions& options);
 
 struct EvaluateOptions {
