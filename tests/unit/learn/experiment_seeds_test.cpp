@@ -167,7 +167,7 @@ TEST(ExperimentSeeds, ReportCellsAreMeanAndSampleSdOverTheSeedsThatHaveThem) {
             std::string::npos);
 }
 
-TEST(ExperimentSeeds, ReportSaysWhenItShowsValidationDays) {
+TEST(ExperimentSeeds, ReportSaysWhetherItShowsValidationOrTestDays) {
   const fs::path out = learn::testing::fresh_temp_dir("validation_by_hand");
   json s = settings(1, 50);
   s["validation_days"] = 10;
@@ -178,6 +178,15 @@ TEST(ExperimentSeeds, ReportSaysWhenItShowsValidationDays) {
             std::string::npos);
   EXPECT_EQ(report.find(" ± "), std::string::npos);  // one seed: plain values
   EXPECT_NE(report.find("| Finetuned_0 on D0 | 10.00 (44.35) |"), std::string::npos);
+
+  write_results(out, "joint", settings(1, 50), {{10}});  // scored on the test days
+  ASSERT_TRUE(write_report({.out_dir = out, .horizon_min = 10, .plots = false}).ok());
+  const std::string mixed = read_text(out / "report.md");
+  EXPECT_NE(mixed.find("**Evaluation days: MIXED.**"), std::string::npos);
+  EXPECT_NE(mixed.find("joint on each household's test days; finetuned on each household's "
+                       "last 10 training days."),
+            std::string::npos)
+      << mixed;
 }
 
 TEST(ExperimentSeeds, SummarizeGivesBackwardTransferOverSeedsBestRunFirst) {

@@ -88,11 +88,6 @@ std::optional<double> paper_value(const std::optional<std::array<double, 5>>& pa
   return (*paper_row)[i];
 }
 
-std::string days_label(std::int32_t validation_days) {
-  return validation_days == 0 ? "the test days"
-                              : fmt::format("the last {} training days", validation_days);
-}
-
 // Which days the numbers are on, from every settings document (strategies per seed, baselines).
 std::string evaluation_days_section(const ReportData& data) {
   std::map<std::int32_t, std::vector<std::string>> by_split;
@@ -107,21 +102,22 @@ std::string evaluation_days_section(const ReportData& data) {
         "baselines");
   }
   if (by_split.size() > 1) {
-    std::string text =
-        "**Evaluation days: MIXED.** These results were scored on different days and must not be "
-        "compared:";
+    std::vector<std::string> parts;
     for (const auto& [n, who] : by_split) {
-      text += fmt::format(" {} on {};", fmt::join(who, ", "), days_label(n));
+      parts.push_back(
+          fmt::format("{} on each household's {}", fmt::join(who, ", "), evaluation_days_name(n)));
     }
-    return text + "\n\n";
+    return fmt::format(
+        "**Evaluation days: MIXED.** These results were scored on different days and must not be "
+        "compared: {}.\n\n",
+        fmt::join(parts, "; "));
   }
   const std::int32_t n = by_split.empty() ? 0 : by_split.begin()->first;
   if (n == 0) return "**Evaluation days: TEST** (each household's test days).\n\n";
   return fmt::format(
-      "**Evaluation days: VALIDATION** (each household's last {} training days, trained on the "
-      "days before them; the test days were dropped on loading). The paper's numbers are on the "
-      "test days.\n\n",
-      n);
+      "**Evaluation days: VALIDATION** (each household's {}, trained on the days before; the "
+      "test days were dropped on loading). The paper's numbers are on the test days.\n\n",
+      evaluation_days_name(n));
 }
 
 std::string seeds_section(const ReportData& data) {

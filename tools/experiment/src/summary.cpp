@@ -184,8 +184,8 @@ std::string days_line(const std::vector<Row>& rows) {
   if (splits.size() > 1) return "Evaluation days differ between rows: see validation_days.";
   const std::int32_t n = *splits.begin();
   return n == 0 ? "Evaluation days: TEST."
-                : fmt::format(
-                      "Evaluation days: VALIDATION (each household's last {} training days).", n);
+                : fmt::format("Evaluation days: VALIDATION (each household's {}).",
+                              evaluation_days_name(n));
 }
 
 std::string rows_markdown(const std::vector<Row>& rows, std::int32_t horizon_min) {

@@ -4,6 +4,8 @@
 
 #include <iterator>
 
+#include <fmt/format.h>
+
 namespace streak::experiment {
 
 Result<scene::Household> validation_split(scene::Household household,
@@ -38,6 +40,12 @@ void record_validation_split(nlohmann::json& settings, std::int32_t n_validation
 
 std::int32_t recorded_validation_days(const nlohmann::json& settings) {
   return settings.is_object() ? settings.value("validation_days", 0) : 0;
+}
+
+std::string evaluation_days_name(std::int32_t n_validation_days) {
+  if (n_validation_days == 0) return "test days";
+  if (n_validation_days == 1) return "last training day";
+  return fmt::format("last {} training days", n_validation_days);
 }
 
 }  // namespace streak::experiment

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -28,5 +29,9 @@ void record_validation_split(nlohmann::json& settings, std::int32_t n_validation
 
 // The "validation_days" of a settings document (0 when absent).
 std::int32_t recorded_validation_days(const nlohmann::json& settings);
+
+// What a household is scored on: "test days" (n = 0), "last training day", "last n training
+// days".
+std::string evaluation_days_name(std::int32_t n_validation_days);
 
 }  // namespace streak::experiment
