@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-experiment: `run` the continual-learning protocol, `report` the tables and plots,
-// `evaluate` a saved checkpoint. The work is in the streak_experiment library.
+// `evaluate` a saved checkpoint, `summarize` run directories of a sweep. The work is in the
+// streak_experiment library.
 #include <iostream>
 #include <map>
 #include <optional>
@@ -10,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "streak/experiment/experiment.hpp"
+#include "streak/experiment/summary.hpp"
 
 namespace {
 
@@ -67,6 +69,17 @@ int main(int argc, char** argv) try {
       ->add_option("--synthetic-test-days", run.synthetic.n_test_days,
                    "synthetic data: test days per household")
       ->capture_default_str();
+  run_cmd
+      ->add_option("--validation-days", run.validation_days,
+                   "evaluate on each household's last N training days and train on the rest; the "
+                   "test days are dropped on loading (0: train/test as published)")
+      ->capture_default_str();
+  run_cmd
+      ->add_option("--seeds", run.seeds,
+                   "several seeds, each a complete run into OUT/seed_<s>/; the report gives "
+                   "mean ± sd over them")
+      ->delimiter(',')
+      ->excludes(run_cmd->get_option("--seed"));
 
   experiment::ReportOptions report;
   auto* report_cmd = app.add_subcommand("report",
@@ -93,11 +106,23 @@ int main(int argc, char** argv) try {
       ->capture_default_str();
   evaluate_cmd->add_flag("--json", evaluate.json, "print JSON instead of Markdown");
 
+  experiment::SummarizeOptions summarize;
+  auto* summarize_cmd = app.add_subcommand(
+      "summarize",
+      "compare run directories (a sweep): per strategy and session the mean, newest and "
+      "backward-transfer Moved Correct, mean ± sd over seeds, best first");
+  summarize_cmd->add_option("out_dirs", summarize.out_dirs, "run directories (--out of each run)")
+      ->required();
+  summarize_cmd->add_option("--horizon-min", summarize.horizon_min, "horizon in minutes")
+      ->capture_default_str();
+  summarize_cmd->add_flag("--json", summarize.json, "print JSON instead of Markdown");
+
   CLI11_PARSE(app, argc, argv);
   if (run_cmd->parsed()) {
     return finish(experiment::run_experiment(run));
   }
   if (report_cmd->parsed()) return finish(experiment::write_report(report));
+  if (summarize_cmd->parsed()) return finish(experiment::summarize_runs(summarize, std::cout));
   return finish(experiment::evaluate_checkpoint(evaluate, std::cout));
 } catch (const std::exception& e) {
   spdlog::error("{}", e.what());

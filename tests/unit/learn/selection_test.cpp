@@ -120,7 +120,8 @@ class BufferCoverageTest : public ::testing::Test {
     BufferCurator curator(store, config);
     EXPECT_TRUE(curator.rebuild(model_, 0, sessions_[0]).ok());
     std::map<std::int32_t, std::int64_t> kept, source;
-    for (const MemorySample& m : *load_all(store)) ++kept[hour_of(m.sample)];
+    const auto memory = load_all(store);  // kept alive: the loop reads into it
+    for (const MemorySample& m : *memory) ++kept[hour_of(m.sample)];
     for (const SessionSample& s : sessions_[0]) ++source[hour_of(*s.sample)];
     *quota = buffer_quota(config, static_cast<std::int64_t>(sessions_[0].size()), 1);
     return {kept, source};
@@ -157,17 +158,17 @@ TEST_F(BufferCoverageTest, TheCuratorAppliesTheConfiguredRule) {
   const auto features = sample_features(model_, std::span<const SessionSample>(sessions_[0]));
   const std::vector<const scene::Sample*> samples = pointers(sessions_[0]);
   quota = buffer_quota(curator.config(), static_cast<std::int64_t>(samples.size()), 1);
-  const SelectionInput input{.features = &features,
-                             .samples = samples,
-                             .quota = quota,
-                             .seed = selection_seed(1, 0, 0)};
+  const SelectionInput input{
+      .features = &features, .samples = samples, .quota = quota, .seed = selection_seed(1, 0, 0)};
   const std::vector<std::int32_t> expected = select_samples(SelectionRule::kRandom, input);
   std::set<SampleKey> expected_keys;
   for (const std::int32_t c : expected) {
     expected_keys.insert(sessions_[0][static_cast<std::size_t>(c)].key);
   }
   std::set<SampleKey> kept_keys;
-  for (const MemorySample& m : *load_all(store)) kept_keys.insert(m.key);
+  const auto memory = load_all(store);  // kept alive: the loop reads into it
+  ASSERT_TRUE(memory.ok());
+  for (const MemorySample& m : *memory) kept_keys.insert(m.key);
   EXPECT_EQ(kept_keys, expected_keys);
 }
 

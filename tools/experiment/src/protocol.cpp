@@ -14,11 +14,14 @@
 #include <spdlog/spdlog.h>
 
 #include "io.hpp"
+#include "report_data.hpp"
+#include "seeds.hpp"
 #include "settings.hpp"
 #include "streak/eval/baselines.hpp"
 #include "streak/eval/evaluation.hpp"
 #include "streak/eval/json.hpp"
 #include "streak/experiment/experiment.hpp"
+#include "streak/experiment/validation_split.hpp"
 #include "streak/learn/gtm_predictor.hpp"
 #include "streak/learn/strategy.hpp"
 #include "streak/scene/dataset.hpp"
@@ -28,9 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-constexpr const char* kStrategyResultsFormat = "streak-experiment-strategy-results";
-constexpr const char* kBaselineResultsFormat = "streak-experiment-baseline-results";
 
 // The embedded synthetic households in OUT/data, generated once (atomically: parallel runs into
 // the same OUT may race here).
@@ -91,7 +91,8 @@ Status run_baselines(const RunOptions& options, const RunData& data) {
   const fs::path dir = options.out_dir / "baselines";
   fs::create_directories(dir);
   const fs::path path = dir / "results.json";
-  const json settings = baseline_settings(options, data.dataset);
+  json settings = baseline_settings(options, data.dataset);
+  record_validation_split(settings, options.validation_days);
   json doc{{"format", kBaselineResultsFormat},
            {"version", 1},
            {"settings", settings},
@@ -145,17 +146,19 @@ std::vector<std::int64_t> planned_sizes(const learn::StrategyConfig& config, con
 
 class StrategyRun {
  public:
-  // config: strategy_config(options, preset).
+  // Writes seed_dir/<preset>: OUT/<preset>, or OUT/seed_<s>/<preset> with --seeds; options carry
+  // the seed, config = strategy_config(options, preset).
   StrategyRun(const RunOptions& options, const RunData& data, const std::string& preset,
-              learn::StrategyConfig config)
+              learn::StrategyConfig config, const fs::path& seed_dir)
       : options_(options),
         data_(data),
         strategy_(config.strategy),
         name_(preset),
-        dir_(options.out_dir / name_),
+        dir_(seed_dir / name_),
         config_(config) {}
 
   Status run() {
+    spdlog::info("{}: seed {} in {}", name_, options_.seed, dir_.string());
     fs::create_directories(dir_);
     if (Status status = load_previous(); !status) return status;
     learn::InMemoryStore store;
@@ -181,8 +184,9 @@ class StrategyRun {
   // Settings check and the resume point: the last session with both a results record and a
   // checkpoint (later records are dropped and their sessions rerun).
   Status load_previous() {
-    const json wanted =
+    json wanted =
         strategy_settings(name_, config_, options_, data_.dataset, data_.session_households);
+    record_validation_split(wanted, options_.validation_days);
     results_ = json{{"format", kStrategyResultsFormat},
                     {"version", 1},
                     {"strategy", name_},
@@ -388,6 +392,11 @@ Status validate_run_options(const RunOptions& options) {
                       options.threshold);
   }
   if (options.out_dir.empty()) return make_error(ErrorCode::kConfig, "--out must not be empty");
+  if (options.validation_days < 0) {
+    return make_error(ErrorCode::kConfig, "--validation-days must be >= 0, got {}",
+                      options.validation_days);
+  }
+  if (Status status = validate_seeds(options.seeds); !status) return status;
   for (const std::string& preset : options.strategies) {
     auto config = strategy_config(options, preset);
     if (!config) return config.error();
@@ -413,6 +422,9 @@ Status run_experiment(const RunOptions& options) {
   const auto load_start = std::chrono::steady_clock::now();
   auto dataset = scene::load_dataset(data_dir);
   if (!dataset) return dataset.error();
+  if (Status status = apply_validation_split(*dataset, options.validation_days); !status) {
+    return make_error(ErrorCode::kConfig, "{}: {}", data_dir.string(), status.error().message);
+  }
 
   RunData data;
   data.dataset = std::move(*dataset);
@@ -431,15 +443,16 @@ Status run_experiment(const RunOptions& options) {
   if (data.session_households.empty()) {
     return make_error(ErrorCode::kConfig, "{}: no household to train on", data_dir.string());
   }
+  const char* evaluation_days = options.validation_days > 0 ? "validation" : "test";
   for (std::size_t k = 0; k < data.session_households.size(); ++k) {
     const scene::Household& household = data.household(static_cast<std::int32_t>(k));
     data.sessions.push_back(learn::session_samples(household, static_cast<std::int32_t>(k)));
     if (data.sessions.back().empty() || household.test.empty()) {
-      return make_error(ErrorCode::kConfig, "{}: {} has no training samples or no test days",
-                        data_dir.string(), household.name);
+      return make_error(ErrorCode::kConfig, "{}: {} has no training samples or no {} days",
+                        data_dir.string(), household.name, evaluation_days);
     }
-    spdlog::info("LS{} = {}: {} train samples, {} test samples", k, household.name,
-                 count_samples(household.train), count_samples(household.test));
+    spdlog::info("LS{} = {}: {} train samples, {} {} samples", k, household.name,
+                 count_samples(household.train), count_samples(household.test), evaluation_days);
   }
   data.eval_mask = data.dataset.vocabulary.dynamic_mask();
   data.model_mask = model::DynamicMask::from_movable(movable_nodes(data.dataset.vocabulary));
@@ -457,9 +470,14 @@ Status run_experiment(const RunOptions& options) {
   if (options.baselines) {
     if (Status status = run_baselines(options, data); !status) return status;
   }
+  // Strategy by strategy, seed by seed: a long run has a complete strategy's first seed early.
   for (const std::string& preset : options.strategies) {
-    StrategyRun run(options, data, preset, *strategy_config(options, preset));
-    if (Status status = run.run(); !status) return status;
+    for (const SeedRun& seed_run : seed_runs(options)) {
+      RunOptions seeded = options;
+      seeded.seed = seed_run.seed;
+      StrategyRun run(seeded, data, preset, *strategy_config(seeded, preset), seed_run.dir);
+      if (Status status = run.run(); !status) return status;
+    }
   }
   ReportOptions report;
   report.out_dir = options.out_dir;
