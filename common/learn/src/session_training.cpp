@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "streak/core/check.hpp"
+#include "streak/model/edges.hpp"
 
 namespace streak::learn {
 namespace {
@@ -35,7 +36,7 @@ struct MoveCounts {
 
 SessionTrainingResult train_session(model::GtmTrainer& trainer, TrainingOrder& order,
                                     const Consolidation* consolidation, std::int32_t n_epochs,
-                                    const ProgressFn& progress) {
+                                    const ProgressFn& progress, const ReplayDistillation* distill) {
   STREAK_CHECK(n_epochs >= 1, "train_session: n_epochs must be >= 1");
   STREAK_CHECK(order.size() > 0, "train_session: empty training order");
   using Clock = std::chrono::steady_clock;
@@ -48,6 +49,7 @@ SessionTrainingResult train_session(model::GtmTrainer& trainer, TrainingOrder& o
     };
   }
 
+  Eigen::MatrixXf teacher_edges;
   SessionTrainingResult result;
   result.epoch_loss.reserve(static_cast<std::size_t>(n_epochs));
   for (std::int32_t epoch = 0; epoch < n_epochs; ++epoch) {
@@ -55,8 +57,18 @@ SessionTrainingResult train_session(model::GtmTrainer& trainer, TrainingOrder& o
     MoveCounts moves;
     const std::vector<SessionSample>& samples = order.epoch(epoch);
     for (const SessionSample& item : samples) {
-      loss_sum +=
-          static_cast<double>(trainer.train_step(*item.sample, penalty_gradient, item.weight));
+      const model::GtmTrainer::SoftTarget* soft = nullptr;
+      model::GtmTrainer::SoftTarget teacher_output;
+      if (distill != nullptr && item.key.session < distill->session) {
+        // The teacher's view stays valid: the student's passes use the student's workspace.
+        model::one_hot_edges(item.sample->before, teacher_edges);
+        teacher_output.probabilities =
+            distill->teacher->forward(teacher_edges, item.sample->time_min).probabilities.data();
+        teacher_output.weight = distill->weight;
+        soft = &teacher_output;
+      }
+      loss_sum += static_cast<double>(
+          trainer.train_step(*item.sample, penalty_gradient, item.weight, soft));
       moves.add(trainer.model(), *item.sample);  // the step's forward pass, before its update
     }
     result.n_steps += static_cast<std::int64_t>(samples.size());

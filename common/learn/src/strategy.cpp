@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include "streak/core/check.hpp"
@@ -19,6 +20,10 @@ Status validate_strategy_config(const StrategyConfig& config) {
                       config.adam.learning_rate);
   }
   if (Status status = validate_consolidation_config(config.consolidation); !status) return status;
+  if (!(config.replay.distill >= 0.0) || !std::isfinite(config.replay.distill)) {
+    return make_error(ErrorCode::kConfig, "the distillation weight must be finite and >= 0, got {}",
+                      config.replay.distill);
+  }
   return validate_buffer_config(config.buffer);
 }
 
@@ -128,8 +133,15 @@ Result<SessionOutcome> StrategyRunner::train_given(std::span<const SessionSample
   outcome.n_train_samples = static_cast<std::int64_t>(order.size());
 
   const bool streak = config_.strategy == Strategy::kStreak;
+  // Distillation toward theta^{k-1}, frozen here before the session trains.
+  std::optional<model::Gtm<float>> teacher;
+  ReplayDistillation distill;
+  if (streak && config_.replay.distill > 0.0 && !others.empty()) {
+    teacher.emplace(mask_, model_->params());
+    distill = {&*teacher, static_cast<float>(config_.replay.distill), k};
+  }
   outcome.training = train_session(*trainer_, order, streak ? &consolidation_ : nullptr,
-                                   config_.n_epochs, progress);
+                                   config_.n_epochs, progress, teacher ? &distill : nullptr);
 
   if (streak) {
     // F at theta^k over this session's training set (or D_k), anchor theta^k.

@@ -40,6 +40,7 @@ void apply_overrides(const StrategyOverrides& o, StrategyConfig& config) {
   set_if(o.selection, config.buffer.selection);
   set_if(o.replay_placement, config.replay.placement);
   set_if(o.replay_weighting, config.replay.weighting);
+  set_if(o.replay_distill, config.replay.distill);
   set_if(o.joint_shuffle, config.joint_shuffle);
 }
 
@@ -73,6 +74,8 @@ void add_strategy_options(CLI::App& app, StrategyOverrides& o) {
                   "replay in the order: interleaved (paper), block (after D_k) or shuffled");
   add_enum_option(app, "--replay-weighting", o.replay_weighting, parse_replay_weighting,
                   "replay loss factor: none (paper), buffer (1/(beta(k-j+1))) or balanced");
+  app.add_option("--replay-distill", o.replay_distill,
+                 "alpha: replay steps also match theta^{k-1}'s distributions (0: off, paper)");
   add_enum_option(app, "--joint-shuffle", o.joint_shuffle, parse_joint_shuffle,
                   "joint: reshuffle every epoch or once");
 }
@@ -95,6 +98,7 @@ std::vector<std::string> strategy_option_args(const StrategyOverrides& o) {
   if (o.selection) add("--selection", selection_rule_name(*o.selection));
   if (o.replay_placement) add("--replay-placement", replay_placement_name(*o.replay_placement));
   if (o.replay_weighting) add("--replay-weighting", replay_weighting_name(*o.replay_weighting));
+  if (o.replay_distill) add("--replay-distill", number(*o.replay_distill));
   if (o.joint_shuffle) add("--joint-shuffle", joint_shuffle_name(*o.joint_shuffle));
   return args;
 }

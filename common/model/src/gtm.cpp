@@ -60,7 +60,28 @@ Scalar Gtm<Scalar>::loss_and_gradient(const Eigen::Ref<const Matrix>& edges,
   check_target(target);
   forward(edges, time_min);
   const Scalar value = detail::loss_from_forward(mask_, target, workspace_);
-  detail::backward_pass(layout_, params_.data(), mask_, target, workspace_, grad.data());
+  detail::backward_pass(layout_, params_.data(), mask_, target, static_cast<const Scalar*>(nullptr),
+                        Scalar(0), workspace_, grad.data());
+  return value;
+}
+
+template <class Scalar>
+Scalar Gtm<Scalar>::soft_loss(const SoftTarget& soft) const {
+  STREAK_CHECK(soft.probabilities != nullptr, "soft_loss: no teacher probabilities");
+  return detail::soft_loss_from_forward(mask_, soft.probabilities, workspace_);
+}
+
+template <class Scalar>
+Scalar Gtm<Scalar>::loss_and_gradient(const Eigen::Ref<const Matrix>& edges,
+                                      const scene::ParentVector& target, const SoftTarget& soft,
+                                      double time_min, Eigen::Ref<Vector> grad) {
+  STREAK_CHECK(grad.size() == layout_.n_params(), "grad must have n_params entries");
+  STREAK_CHECK(soft.probabilities != nullptr, "loss_and_gradient: no teacher probabilities");
+  check_target(target);
+  forward(edges, time_min);
+  const Scalar value = detail::loss_from_forward(mask_, target, workspace_);
+  detail::backward_pass(layout_, params_.data(), mask_, target, soft.probabilities, soft.weight,
+                        workspace_, grad.data());
   return value;
 }
 

@@ -118,7 +118,8 @@ void messages_of_x_backward(const ConstPairMap<Scalar>& weights, const W2Map& w2
 
 template <class Scalar>
 void backward_pass(const ParamLayout& layout, const Scalar* params, const DynamicMask& mask,
-                   const scene::ParentVector& target, GtmWorkspace<Scalar>& ws, Scalar* grad) {
+                   const scene::ParentVector& target, const Scalar* teacher, Scalar soft_weight,
+                   GtmWorkspace<Scalar>& ws, Scalar* grad) {
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
   const Eigen::Index n = layout.n_nodes();
   const Eigen::Index h = kHidden;
@@ -130,13 +131,19 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
   g.w2.setZero();  // W2 and b2 collect contributions from several places
   g.b2.setZero();
 
-  // dL/dz_ij = (p_ij - [j = target_i]) / n_evaluated on evaluated rows, 0 elsewhere.
+  // dL/dz_ij = (p_ij - [j = target_i]) / n_evaluated on evaluated rows, 0 elsewhere; the soft
+  // term adds soft_weight (p_ij - q_ij) / n_evaluated (q_i sums to 1 over the allowed j, where
+  // p_i lives too).
   PairMap<Scalar> grad_z(ws.grad_logits.data(), n, n);
   grad_z.setZero();
   const Scalar inv_count = Scalar(1) / static_cast<Scalar>(mask.n_evaluated());
+  const ConstPairMap<Scalar> q(teacher, n, teacher != nullptr ? n : 0);
   for (const std::int32_t i : mask.evaluated_rows()) {
     grad_z.row(i) = ws.probabilities.row(i) * inv_count;
     grad_z(i, target[static_cast<std::size_t>(i)]) -= inv_count;
+    if (teacher != nullptr) {
+      grad_z.row(i) += (soft_weight * inv_count) * (ws.probabilities.row(i) - q.row(i));
+    }
   }
 
   // Logit layer and U1 (except its x_ij block).
@@ -221,8 +228,10 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
 }
 
 template void backward_pass<float>(const ParamLayout&, const float*, const DynamicMask&,
-                                   const scene::ParentVector&, GtmWorkspace<float>&, float*);
+                                   const scene::ParentVector&, const float*, float,
+                                   GtmWorkspace<float>&, float*);
 template void backward_pass<double>(const ParamLayout&, const double*, const DynamicMask&,
-                                    const scene::ParentVector&, GtmWorkspace<double>&, double*);
+                                    const scene::ParentVector&, const double*, double,
+                                    GtmWorkspace<double>&, double*);
 
 }  // namespace streak::model::detail

@@ -222,12 +222,32 @@ Scalar loss_from_forward(const DynamicMask& mask, const scene::ParentVector& tar
   return static_cast<Scalar>(total / mask.n_evaluated());
 }
 
+template <class Scalar>
+Scalar soft_loss_from_forward(const DynamicMask& mask, const Scalar* teacher,
+                              const GtmWorkspace<Scalar>& ws) {
+  const Eigen::Index n = ws.n;
+  const ConstPairMap<Scalar> logit_map(ws.logits.data(), n, n);
+  const ConstPairMap<Scalar> q(teacher, n, n);
+  // -q_ij log p_ij = q_ij (log_normalizer_i - z_ij) over the allowed j, in double.
+  double total = 0.0;
+  for (const std::int32_t i : mask.evaluated_rows()) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (!mask.allowed(i, static_cast<std::int32_t>(j)) || q(i, j) == Scalar(0)) continue;
+      total += static_cast<double>(q(i, j)) *
+               static_cast<double>(ws.log_normalizer[i] - logit_map(i, j));
+    }
+  }
+  return static_cast<Scalar>(total / mask.n_evaluated());
+}
+
 #define STREAK_INSTANTIATE_FORWARD(Scalar)                                                     \
   template void forward_pass<Scalar>(const ParamLayout&, const Scalar*, const DynamicMask&,    \
                                      const Eigen::Ref<const MatrixX<Scalar>>&, double,         \
                                      GtmWorkspace<Scalar>&);                                   \
   template Scalar loss_from_forward<Scalar>(const DynamicMask&, const scene::ParentVector&,    \
                                             const GtmWorkspace<Scalar>&);                      \
+  template Scalar soft_loss_from_forward<Scalar>(const DynamicMask&, const Scalar*,            \
+                                                 const GtmWorkspace<Scalar>&);                 \
   template void weighted_messages<Scalar>(const ConstPairMap<Scalar>&, const MatrixX<Scalar>&, \
                                           MatrixX<Scalar>&, MatrixX<Scalar>&,                  \
                                           Eigen::Matrix<Scalar, 1, Eigen::Dynamic>&);

@@ -15,18 +15,21 @@ GtmTrainer::GtmTrainer(Gtm<float>& model, AdamRule rule)
       adam_(AdamState<float>::zeros(model.n_params())),
       gradient_(Vector::Zero(model.n_params())) {}
 
-float GtmTrainer::compute_gradient(const scene::Sample& sample) {
+float GtmTrainer::compute_gradient(const scene::Sample& sample, const SoftTarget* soft) {
   STREAK_CHECK(static_cast<std::int32_t>(sample.before.size()) == model_.n_nodes(),
                "sample.before must have size N");
   one_hot_edges(sample.before, edges_);
+  if (soft != nullptr) {
+    return model_.loss_and_gradient(edges_, sample.after, *soft, sample.time_min, gradient_);
+  }
   return model_.loss_and_gradient(edges_, sample.after, sample.time_min, gradient_);
 }
 
 void GtmTrainer::apply_gradient() { rule_.update<float>(model_.params(), gradient_, adam_); }
 
-float GtmTrainer::train_step(const scene::Sample& sample, const ExtraGradient& extra,
-                             float weight) {
-  const float loss = compute_gradient(sample);
+float GtmTrainer::train_step(const scene::Sample& sample, const ExtraGradient& extra, float weight,
+                             const SoftTarget* soft) {
+  const float loss = compute_gradient(sample, soft);
   if (weight != 1.0f) gradient_ *= weight;
   if (extra) {
     extra(model_.params(), gradient_);

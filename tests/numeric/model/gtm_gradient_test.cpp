@@ -39,18 +39,25 @@ class GtmGradientTest : public ::testing::Test {
   // that absolute scale (their finite difference is mostly roundoff).
   static constexpr double kFloor = 1e-4;
 
-  // Checks the listed coordinates of the analytic gradient at (edges, target, time).
+  // Checks the listed coordinates of the analytic gradient at (edges, target, time) of L_model,
+  // plus soft->weight L_soft when soft is given.
   static GradientError check(Gtm<double>& sut, const Eigen::MatrixXd& edges,
                              const scene::ParentVector& target, double time,
-                             const std::vector<Eigen::Index>& coordinates) {
+                             const std::vector<Eigen::Index>& coordinates,
+                             const Gtm<double>::SoftTarget* soft) {
     Eigen::VectorXd grad(sut.n_params());
-    sut.loss_and_gradient(edges, target, time, grad);
+    if (soft != nullptr) {
+      sut.loss_and_gradient(edges, target, *soft, time, grad);
+    } else {
+      sut.loss_and_gradient(edges, target, time, grad);
+    }
     const double floor = kFloor * grad.cwiseAbs().maxCoeff();
     const auto loss_at = [&](Eigen::Index k, double value) {
       const double saved = sut.params()[k];
       sut.params()[k] = value;
       sut.forward(edges, time);
-      const double loss = sut.loss(target);
+      const double loss =
+          sut.loss(target) + (soft != nullptr ? soft->weight * sut.soft_loss(*soft) : 0.0);
       sut.params()[k] = saved;
       return loss;
     };
@@ -71,7 +78,8 @@ class GtmGradientTest : public ::testing::Test {
   // Every block: all its coordinates, or `per_block` of them (first, last and random) if > 0.
   static void check_every_block(Gtm<double>& sut, const Eigen::MatrixXd& edges,
                                 const scene::ParentVector& target, double time, int per_block,
-                                double tolerance, const char* label) {
+                                double tolerance, const char* label,
+                                const Gtm<double>::SoftTarget* soft = nullptr) {
     std::mt19937_64 rng(99);
     for (const BlockInfo& block : sut.layout().blocks()) {
       std::vector<Eigen::Index> coordinates;
@@ -85,7 +93,7 @@ class GtmGradientTest : public ::testing::Test {
               static_cast<Eigen::Index>(rng() % static_cast<std::uint64_t>(block.size())));
         }
       }
-      const GradientError error = check(sut, edges, target, time, coordinates);
+      const GradientError error = check(sut, edges, target, time, coordinates, soft);
       std::printf("[ gradient ] %-12s %-3s max relative error %.2e (%zu coordinates)\n", label,
                   std::string(block.name).c_str(), error.max_relative, coordinates.size());
       EXPECT_LE(error.max_relative, tolerance)
@@ -119,6 +127,38 @@ TEST_F(GtmGradientTest, EveryBlockMatchesFiniteDifferencesAtHomerSize) {
   const auto sample = scene.random_sample(rng);
   check_every_block(sut, one_hot_edges<double>(sample.before), sample.after, sample.time_min, 5,
                     1e-5, "N=108");
+}
+
+TEST_F(GtmGradientTest, DistillationTermMatchesFiniteDifferences) {
+  const auto scene = make_synthetic_scene(6, 5);
+  const DynamicMask mask = DynamicMask::from_movable(scene.movable);
+  Gtm<double> sut(mask, 12);
+  Gtm<double> teacher(mask, 13);  // another model: its distributions differ from sut's
+  std::mt19937_64 rng(4);
+  const auto sample = scene.random_sample(rng);
+  const Eigen::MatrixXd edges = one_hot_edges<double>(sample.before);
+  const detail::RowMatrixX<double> q = teacher.forward(edges, sample.time_min).probabilities;
+  const Gtm<double>::SoftTarget soft{q.data(), 0.7};
+  sut.forward(edges, sample.time_min);
+  EXPECT_GT(sut.soft_loss(soft), 0.0);
+  check_every_block(sut, edges, sample.after, sample.time_min, 0, 1e-5, "N=6 distill", &soft);
+}
+
+TEST_F(GtmGradientTest, DistillationTowardItselfAddsNothing) {
+  // q = p: the soft term's gradient alpha (p - q) is exactly zero.
+  const auto scene = make_synthetic_scene(12, 6);
+  const DynamicMask mask = DynamicMask::from_movable(scene.movable);
+  Gtm<float> sut(mask, 2);
+  Gtm<float> teacher(mask, sut.params());
+  std::mt19937_64 rng(6);
+  const auto sample = scene.random_sample(rng);
+  const Eigen::MatrixXf edges = one_hot_edges<float>(sample.before);
+  Eigen::VectorXf plain(sut.n_params()), distilled(sut.n_params());
+  sut.loss_and_gradient(edges, sample.after, sample.time_min, plain);
+  const Gtm<float>::SoftTarget soft{teacher.forward(edges, sample.time_min).probabilities.data(),
+                                    3.0f};
+  sut.loss_and_gradient(edges, sample.after, soft, sample.time_min, distilled);
+  EXPECT_EQ(plain, distilled);
 }
 
 TEST_F(GtmGradientTest, FloatGradientAgreesWithDoubleGradient) {

@@ -241,13 +241,14 @@ TEST_F(StrategyOptionTest, AdamResetStartsEverySessionWithFreshMoments) {
 
 TEST_F(StrategyOptionTest, EveryOptionChangesTheTrainedWeights) {
   const Eigen::VectorXf paper = run_two(streak_config());
-  std::vector<StrategyConfig> variants(6, streak_config());
+  std::vector<StrategyConfig> variants(7, streak_config());
   variants[0].replay.weighting = ReplayWeighting::kBuffer;
   variants[1].replay.weighting = ReplayWeighting::kBalanced;
   variants[2].replay.placement = ReplayPlacement::kBlock;
   variants[3].replay.placement = ReplayPlacement::kShuffled;
   variants[4].buffer.selection = SelectionRule::kStratified;
   variants[5].reset_adam = true;
+  variants[6].replay.distill = 1.0;
   for (std::size_t v = 0; v < variants.size(); ++v) {
     EXPECT_FALSE(testing::bitwise_equal(run_two(variants[v]), paper)) << "variant " << v;
   }

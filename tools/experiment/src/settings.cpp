@@ -111,6 +111,7 @@ nlohmann::json strategy_settings(const std::string& preset, const learn::Strateg
     doc["selection"] = learn::selection_rule_name(config.buffer.selection);
     doc["replay_placement"] = learn::replay_placement_name(config.replay.placement);
     doc["replay_weighting"] = learn::replay_weighting_name(config.replay.weighting);
+    if (config.replay.distill > 0.0) doc["replay_distill"] = config.replay.distill;
   }
   if (config.strategy == learn::Strategy::kJoint) {
     doc["joint_shuffle"] = learn::joint_shuffle_name(config.joint_shuffle);

@@ -32,10 +32,18 @@ template <class Scalar>
 Scalar loss_from_forward(const DynamicMask& mask, const scene::ParentVector& target,
                          const GtmWorkspace<Scalar>& ws);
 
-// Gradient of L_model (n_params, overwritten) from the forward buffers of ws.
+// mean over evaluated i of sum_j -q_ij log p_ij: the cross-entropy of the forward pass's
+// distributions p against a teacher's q (N x N row-major, evaluated rows read).
+template <class Scalar>
+Scalar soft_loss_from_forward(const DynamicMask& mask, const Scalar* teacher,
+                              const GtmWorkspace<Scalar>& ws);
+
+// Gradient (n_params, overwritten) of L_model, plus soft_weight x soft_loss_from_forward when
+// teacher is not null, from the forward buffers of ws.
 template <class Scalar>
 void backward_pass(const ParamLayout& layout, const Scalar* params, const DynamicMask& mask,
-                   const scene::ParentVector& target, GtmWorkspace<Scalar>& ws, Scalar* grad);
+                   const scene::ParentVector& target, const Scalar* teacher, Scalar soft_weight,
+                   GtmWorkspace<Scalar>& ws, Scalar* grad);
 
 // Messages of a pair tensor `values` (N^2 x h) weighted by `weights` (N x N), for every unit d
 // at once: out (N x h) row i = sum_k w_ik values_ik, in (N x h) row i = sum_k w_ki values_ki.

@@ -16,6 +16,13 @@
 //   kBalanced (ER-GNN): L = b L_new + (1 - b) L_replay with b = m / (n + m) and each L the mean
 //     over its n new or m replay samples, scaled by n + m so an epoch's weights still sum to its
 //     n + m steps: a new sample weighs m / n, a replay sample n / m.
+//
+// Distillation (beyond the paper; DER++/LwF-style, Buzzega et al. 2020, Li & Hoiem 2016): with
+// distill = alpha > 0, a replay step also pulls the model's distributions toward those of
+// theta^{k-1} (the model that finished the previous session) on the same input: the step's loss
+// is L_model + alpha mean_i CE(p_i^{k-1}, p_i). The teacher is the previous model rather than
+// logits stored with each sample, so nothing extra crosses the wire or sits in SQLite; its output
+// is recomputed per step (one more forward pass on replay steps).
 #pragma once
 
 #include <cstdint>
@@ -36,6 +43,7 @@ Result<ReplayWeighting> parse_replay_weighting(std::string_view text);
 struct ReplayConfig {
   ReplayPlacement placement = ReplayPlacement::kInterleaved;
   ReplayWeighting weighting = ReplayWeighting::kNone;
+  double distill = 0.0;  // alpha >= 0; 0 (paper) = no distillation
 };
 
 }  // namespace streak::learn

@@ -42,11 +42,21 @@ struct SessionTrainingResult {
   double seconds = 0.0;      // wall time of the loop
 };
 
+// Distillation on replay steps (replay.hpp): items of a session before `session` are replay;
+// their soft target is the teacher's output on the same input.
+struct ReplayDistillation {
+  model::Gtm<float>* teacher = nullptr;  // theta^{k-1}, not trained
+  float weight = 0.0f;                   // alpha
+  std::int32_t session = 0;              // k
+};
+
 // Trains trainer.model() for n_epochs (>= 1) over order (not empty): for each epoch, for each
 // sample of order.epoch(e), trainer.train_step(sample, penalty gradient if consolidation is
-// given and active, weight item.weight). progress (optional) is called after every epoch.
+// given and active, weight item.weight, the teacher's soft target on replay steps if distill is
+// given). progress (optional) is called after every epoch.
 SessionTrainingResult train_session(model::GtmTrainer& trainer, TrainingOrder& order,
                                     const Consolidation* consolidation, std::int32_t n_epochs,
-                                    const ProgressFn& progress = {});
+                                    const ProgressFn& progress = {},
+                                    const ReplayDistillation* distill = nullptr);
 
 }  // namespace streak::learn

@@ -32,6 +32,7 @@ struct StrategyOverrides {
   std::optional<SelectionRule> selection;
   std::optional<ReplayPlacement> replay_placement;
   std::optional<ReplayWeighting> replay_weighting;
+  std::optional<double> replay_distill;
   std::optional<JointShuffle> joint_shuffle;
 };
 
@@ -43,7 +44,8 @@ Result<StrategyConfig> configure_strategy(const std::string& preset,
                                           const StrategyOverrides& overrides);
 
 // Registers --lr, --reset-adam, --lambda, --fisher, --gamma, --fisher-data,
-// --beta, --buffer-rule, --selection, --replay-placement, --replay-weighting, --joint-shuffle
+// --beta, --buffer-rule, --selection, --replay-placement, --replay-weighting, --replay-distill,
+// --joint-shuffle
 // on app, writing into overrides (which must outlive the parse).
 void add_strategy_options(CLI::App& app, StrategyOverrides& overrides);
 // The flags that reproduce overrides (only the set ones), for a child process.

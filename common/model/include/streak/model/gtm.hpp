@@ -86,6 +86,19 @@ class Gtm {
   Scalar loss_and_gradient(const Eigen::Ref<const Matrix>& edges, const scene::ParentVector& target,
                            double time_min, Eigen::Ref<Vector> grad);
 
+  // A teacher's output for the same input, for distillation (replay.hpp): its probabilities
+  // (N x N row-major, as GtmOutput::probabilities; evaluated rows are read) and the weight alpha
+  // of the term alpha L_soft, L_soft = mean over evaluated i of sum_j -q_ij log p_ij.
+  struct SoftTarget {
+    const Scalar* probabilities = nullptr;  // N x N row-major
+    Scalar weight = 0;
+  };
+  // L_soft of the last forward pass against soft.probabilities.
+  Scalar soft_loss(const SoftTarget& soft) const;
+  // loss_and_gradient with the gradient of L_model + soft.weight L_soft. Returns L_model.
+  Scalar loss_and_gradient(const Eigen::Ref<const Matrix>& edges, const scene::ParentVector& target,
+                           const SoftTarget& soft, double time_min, Eigen::Ref<Vector> grad);
+
   // Argmax of the last forward pass's probabilities per row (kNoParent for a root). Size N.
   scene::ParentVector predicted_parents() const;
 

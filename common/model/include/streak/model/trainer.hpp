@@ -28,15 +28,19 @@ class GtmTrainer {
   // model must outlive the trainer. Adam state starts at zero.
   explicit GtmTrainer(Gtm<float>& model, AdamRule rule = AdamRule{});
 
+  using SoftTarget = Gtm<float>::SoftTarget;
+
   // L_model of sample (before: one-hot input edges, after: target parents, time_min: t) at the
-  // current parameters; its gradient is written to gradient(). No update.
-  float compute_gradient(const scene::Sample& sample);
+  // current parameters; its gradient (with soft's term when given) is written to gradient(). No
+  // update.
+  float compute_gradient(const scene::Sample& sample, const SoftTarget* soft = nullptr);
   // One Adam step on the model's parameters with gradient().
   void apply_gradient();
-  // compute_gradient, gradient() *= weight (unless 1), then extra(params, gradient()) if set, then
-  // apply_gradient. Returns the unweighted L_model before the update (no penalty included).
+  // compute_gradient(sample, soft), gradient() *= weight (unless 1), then extra(params,
+  // gradient()) if set, then apply_gradient. Returns the unweighted L_model before the update (no
+  // penalty or soft term included).
   float train_step(const scene::Sample& sample, const ExtraGradient& extra = {},
-                   float weight = 1.0f);
+                   float weight = 1.0f, const SoftTarget* soft = nullptr);
 
   Gtm<float>& model() { return model_; }
   const AdamRule& rule() const { return rule_; }
