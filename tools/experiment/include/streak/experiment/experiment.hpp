@@ -37,8 +37,8 @@ struct RunOptions {
   std::vector<std::string> strategies = {"finetuned", "joint", "streak"};
   std::int32_t n_epochs = 50;
   learn::StrategyOverrides overrides;  // applied to every preset it concerns
-  std::int32_t horizon_min = 10;  // tables only: lookahead index horizon / 10 - 1
-  double threshold = 0.0;         // evaluation confidence threshold
+  std::int32_t horizon_min = 10;       // tables only: lookahead index horizon / 10 - 1
+  double threshold = 0.0;              // evaluation confidence threshold
   std::uint64_t seed = 1;
   bool baselines = true;
   std::vector<std::int32_t> households;  // dataset household indices in session order; empty = all
