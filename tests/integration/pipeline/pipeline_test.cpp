@@ -23,13 +23,33 @@ using testing::wait_until;
 
 constexpr int kDomain = 121;
 
-// The default STREAK, as streak-train --strategy streak runs it.
-learn::StrategyConfig small_config() {
-  learn::StrategyConfig config = *learn::strategy_preset("streak");
+// A preset as streak-train --strategy PRESET --epochs 2 --seed 3 runs it.
+learn::StrategyConfig small_config(const char* preset = "streak") {
+  learn::StrategyConfig config = *learn::strategy_preset(preset);
   config.n_epochs = 2;
   config.seed = 3;
   return config;
 }
+
+// Every option that crosses the wire or depends on what does: the buffer's weights (kBuffer),
+// its seeded selection, the seeded replay shuffle, the teacher, the Fisher rules, Adam reset.
+learn::StrategyConfig every_option_config() {
+  learn::StrategyConfig config = small_config("streak-paper");
+  config.buffer.selection = learn::SelectionRule::kRandom;
+  config.replay.weighting = learn::ReplayWeighting::kBuffer;
+  config.replay.placement = learn::ReplayPlacement::kShuffled;
+  config.replay.distill = 0.5;
+  config.consolidation.fisher_mode = learn::FisherMode::kPerSession;
+  config.consolidation.fisher_data = learn::FisherData::kNewSamples;
+  config.reset_adam = true;
+  return config;
+}
+
+struct PipelineCase {
+  const char* name;
+  learn::StrategyConfig config;
+  int domain;
+};
 
 class PipelineTest : public ::testing::Test {
  protected:
@@ -45,8 +65,13 @@ class PipelineTest : public ::testing::Test {
   scene::Dataset dataset_;
 };
 
-TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
-  auto probe = testing::loopback_context(kDomain, "probe");
+class PipelineStrategyTest : public PipelineTest,
+                             public ::testing::WithParamInterface<PipelineCase> {};
+
+TEST_P(PipelineStrategyTest, FiveServicesMatchTheOfflineLearningCore) {
+  const learn::StrategyConfig& config = GetParam().config;
+  const int domain = GetParam().domain;
+  auto probe = testing::loopback_context(domain, "probe");
   ASSERT_TRUE(probe);
   Collector<msg::ModelSnapshotPubSubType> snapshots(*probe, dds::topics::kModelSnapshots);
   Collector<msg::RelocationPredictionPubSubType> predictions(*probe, dds::topics::kPredictions);
@@ -55,19 +80,19 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
 
   std::vector<std::unique_ptr<dds::ServiceContext>> contexts;
   auto context = [&](const char* name) -> dds::ServiceContext& {
-    contexts.push_back(testing::loopback_context(kDomain, name));
+    contexts.push_back(testing::loopback_context(domain, name));
     return *contexts.back();
   };
   services::BufferServiceConfig buffer_config;
   buffer_config.data_dir = data();
   buffer_config.db_path = (dir_.path() / "buffer.db").string();
-  buffer_config.strategy = small_config();
+  buffer_config.strategy = config;
   auto buffer = services::BufferService::create(context("buffer"), buffer_config);
   ASSERT_TRUE(buffer.ok()) << buffer.error().message;
   services::TrainServiceConfig train_config;
   train_config.data_dir = data();
   train_config.checkpoint_dir = dir_.path() / "checkpoints";
-  train_config.strategy = small_config();
+  train_config.strategy = config;
   auto train = services::TrainService::create(context("train"), train_config);
   ASSERT_TRUE(train.ok()) << train.error().message;
   services::PredictConfig predict_config;
@@ -169,7 +194,7 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
 
   // The offline learning core on the same data, seed and settings.
   learn::InMemoryStore memory;
-  learn::StrategyRunner offline(learn::model_mask(dataset_.vocabulary), small_config(), memory);
+  learn::StrategyRunner offline(learn::model_mask(dataset_.vocabulary), config, memory);
   std::vector<std::vector<learn::SessionSample>> sessions;
   for (std::size_t k = 0; k < dataset_.households.size(); ++k) {
     sessions.push_back(
@@ -191,6 +216,13 @@ TEST_F(PipelineTest, FiveServicesMatchTheOfflineLearningCore) {
     EXPECT_EQ((*offline_memory)[i].rank, (*pipeline_memory)[i].rank);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Strategies, PipelineStrategyTest,
+    ::testing::Values(PipelineCase{"streak", small_config("streak"), kDomain},
+                      PipelineCase{"streak_paper", small_config("streak-paper"), 141},
+                      PipelineCase{"every_option", every_option_config(), 142}),
+    [](const ::testing::TestParamInfo<PipelineCase>& param_info) { return param_info.param.name; });
 
 TEST_F(PipelineTest, BadSamplesOnTheWireAreRejectedAndTheBufferKeepsRunning) {
   auto probe = testing::loopback_context(kDomain + 1, "probe");
