@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "streak/core/check.hpp"
+#include "streak/core/enum_names.hpp"
 
 namespace streak::learn {
 
@@ -18,10 +19,8 @@ const char* buffer_rule_name(BufferRule rule) {
 }
 
 Result<BufferRule> parse_buffer_rule(std::string_view text) {
-  for (BufferRule rule : {BufferRule::kPaper, BufferRule::kGeometric}) {
-    if (text == buffer_rule_name(rule)) return rule;
-  }
-  return make_error(ErrorCode::kConfig, "unknown buffer rule '{}' (paper or geometric)", text);
+  return parse_enum(text, std::array{BufferRule::kPaper, BufferRule::kGeometric}, buffer_rule_name,
+                    "buffer rule");
 }
 
 Status validate_buffer_config(const BufferConfig& config) {

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "streak/core/check.hpp"
+#include "streak/core/enum_names.hpp"
 #include "streak/model/edges.hpp"
 
 namespace streak::learn {
@@ -20,11 +21,9 @@ const char* fisher_mode_name(FisherMode mode) {
 }
 
 Result<FisherMode> parse_fisher_mode(std::string_view text) {
-  for (FisherMode mode : {FisherMode::kReplace, FisherMode::kOnline, FisherMode::kPerSession}) {
-    if (text == fisher_mode_name(mode)) return mode;
-  }
-  return make_error(ErrorCode::kConfig, "unknown Fisher mode '{}' (replace, online or per-session)",
-                    text);
+  return parse_enum(text,
+                    std::array{FisherMode::kReplace, FisherMode::kOnline, FisherMode::kPerSession},
+                    fisher_mode_name, "Fisher mode");
 }
 
 const char* fisher_data_name(FisherData data) {
@@ -36,10 +35,8 @@ const char* fisher_data_name(FisherData data) {
 }
 
 Result<FisherData> parse_fisher_data(std::string_view text) {
-  for (FisherData data : {FisherData::kTrainingSet, FisherData::kNewSamples}) {
-    if (text == fisher_data_name(data)) return data;
-  }
-  return make_error(ErrorCode::kConfig, "unknown Fisher data '{}' (training-set or new)", text);
+  return parse_enum(text, std::array{FisherData::kTrainingSet, FisherData::kNewSamples},
+                    fisher_data_name, "Fisher data");
 }
 
 Status validate_consolidation_config(const ConsolidationConfig& config) {

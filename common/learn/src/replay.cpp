@@ -2,6 +2,8 @@
 // Names of the replay options (see replay.hpp).
 #include "streak/learn/replay.hpp"
 
+#include "streak/core/enum_names.hpp"
+
 namespace streak::learn {
 
 const char* replay_placement_name(ReplayPlacement placement) {
@@ -14,12 +16,10 @@ const char* replay_placement_name(ReplayPlacement placement) {
 }
 
 Result<ReplayPlacement> parse_replay_placement(std::string_view text) {
-  for (ReplayPlacement placement :
-       {ReplayPlacement::kInterleaved, ReplayPlacement::kBlock, ReplayPlacement::kShuffled}) {
-    if (text == replay_placement_name(placement)) return placement;
-  }
-  return make_error(ErrorCode::kConfig,
-                    "unknown replay placement '{}' (interleaved, block or shuffled)", text);
+  return parse_enum(text,
+                    std::array{ReplayPlacement::kInterleaved, ReplayPlacement::kBlock,
+                               ReplayPlacement::kShuffled},
+                    replay_placement_name, "replay placement");
 }
 
 const char* replay_weighting_name(ReplayWeighting weighting) {
@@ -32,12 +32,10 @@ const char* replay_weighting_name(ReplayWeighting weighting) {
 }
 
 Result<ReplayWeighting> parse_replay_weighting(std::string_view text) {
-  for (ReplayWeighting weighting :
-       {ReplayWeighting::kNone, ReplayWeighting::kBuffer, ReplayWeighting::kBalanced}) {
-    if (text == replay_weighting_name(weighting)) return weighting;
-  }
-  return make_error(ErrorCode::kConfig, "unknown replay weighting '{}' (none, buffer or balanced)",
-                    text);
+  return parse_enum(
+      text,
+      std::array{ReplayWeighting::kNone, ReplayWeighting::kBuffer, ReplayWeighting::kBalanced},
+      replay_weighting_name, "replay weighting");
 }
 
 }  // namespace streak::learn

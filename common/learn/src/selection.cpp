@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "streak/core/check.hpp"
+#include "streak/core/enum_names.hpp"
 #include "streak/learn/training_order.hpp"
 
 namespace streak::learn {
@@ -108,15 +109,11 @@ const char* selection_rule_name(SelectionRule rule) {
 }
 
 Result<SelectionRule> parse_selection_rule(std::string_view text) {
-  for (SelectionRule rule :
-       {SelectionRule::kMeanFeature, SelectionRule::kStandardisedMeanFeature,
-        SelectionRule::kClassMean, SelectionRule::kStratified, SelectionRule::kRandom}) {
-    if (text == selection_rule_name(rule)) return rule;
-  }
-  return make_error(ErrorCode::kConfig,
-                    "unknown selection rule '{}' (mean-feature, standardised-mean-feature, "
-                    "class-mean, stratified, random)",
-                    text);
+  return parse_enum(
+      text,
+      std::array{SelectionRule::kMeanFeature, SelectionRule::kStandardisedMeanFeature,
+                 SelectionRule::kClassMean, SelectionRule::kStratified, SelectionRule::kRandom},
+      selection_rule_name, "selection rule");
 }
 
 std::vector<std::int32_t> rank_by_centroid(const Eigen::MatrixXf& features) {

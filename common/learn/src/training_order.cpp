@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "streak/core/check.hpp"
+#include "streak/core/enum_names.hpp"
 
 namespace streak::learn {
 namespace {
@@ -63,10 +64,8 @@ const char* joint_shuffle_name(JointShuffle shuffle) {
 }
 
 Result<JointShuffle> parse_joint_shuffle(std::string_view text) {
-  for (JointShuffle shuffle : {JointShuffle::kEachEpoch, JointShuffle::kOnce}) {
-    if (text == joint_shuffle_name(shuffle)) return shuffle;
-  }
-  return make_error(ErrorCode::kConfig, "unknown joint shuffle '{}' (epoch or once)", text);
+  return parse_enum(text, std::array{JointShuffle::kEachEpoch, JointShuffle::kOnce},
+                    joint_shuffle_name, "joint shuffle");
 }
 
 std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t bound) {
