@@ -34,7 +34,13 @@ Result<StrategyConfig> strategy_preset(std::string_view name) {
     return config;  // every default is the paper's reading
   }
   if (name == "streak") {
+    // Chosen on validation days (docs/results.md, sweep stages proxy and proxy-replay: households
+    // 0-2, 20 epochs, seed 1): replay that covers the day, no penalty, a fresh Adam per session.
+    // Provisional until the 3-seed and 50-epoch stages confirm it.
     config.strategy = Strategy::kStreak;
+    config.buffer.selection = SelectionRule::kStratified;
+    config.consolidation.lambda = 0.0;
+    config.reset_adam = true;
     return config;
   }
   auto strategy = parse_strategy(name);

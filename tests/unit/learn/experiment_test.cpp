@@ -47,7 +47,7 @@ class ExperimentTest : public ::testing::Test {
 std::filesystem::path ExperimentTest::out_;
 
 TEST_F(ExperimentTest, RunWritesResultsCheckpointsAndEveryTable) {
-  for (const char* strategy : {"finetuned", "joint", "streak"}) {
+  for (const char* strategy : {"finetuned", "joint", "streak", "streak-paper"}) {
     const auto dir = out_ / strategy;
     EXPECT_TRUE(std::filesystem::exists(dir / "session_1.ckpt")) << strategy;
     EXPECT_TRUE(std::filesystem::exists(dir / "session_1.json")) << strategy;
@@ -59,7 +59,7 @@ TEST_F(ExperimentTest, RunWritesResultsCheckpointsAndEveryTable) {
     EXPECT_GT(last.value("train_seconds", 0.0), 0.0);
   }
   const auto merged = read_doc(out_ / "results.json");
-  EXPECT_EQ(merged.at("strategies").size(), 3u);
+  EXPECT_EQ(merged.at("strategies").size(), 4u);
   EXPECT_EQ(merged.at("baselines").at("households").size(), 2u);
   const std::string report = read_text(out_ / "report.md");
   for (const char* table :

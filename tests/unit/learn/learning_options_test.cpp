@@ -257,7 +257,11 @@ TEST_F(StrategyOptionTest, EveryOptionChangesTheTrainedWeights) {
 TEST(StrategyPresetTest, NamesMapToTheirLearnersAndUnknownNamesAreRefused) {
   EXPECT_EQ(strategy_preset("finetuned")->strategy, Strategy::kFinetuned);
   EXPECT_EQ(strategy_preset("complete")->strategy, Strategy::kJoint);
-  EXPECT_EQ(strategy_preset("streak")->strategy, Strategy::kStreak);
+  const StrategyConfig chosen = *strategy_preset("streak");
+  EXPECT_EQ(chosen.strategy, Strategy::kStreak);
+  EXPECT_EQ(chosen.buffer.selection, SelectionRule::kStratified);
+  EXPECT_EQ(chosen.consolidation.lambda, 0.0);
+  EXPECT_TRUE(chosen.reset_adam);
   const StrategyConfig paper = *strategy_preset("streak-paper");
   EXPECT_EQ(paper.consolidation.lambda, 200.0);
   EXPECT_EQ(paper.buffer.beta, 10.0);

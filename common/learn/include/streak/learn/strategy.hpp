@@ -16,7 +16,8 @@
 // Adam, as the reference GTM code builds a new optimiser per session. joint always restarts it.
 //
 // Named presets (strategy_preset): "finetuned", "joint", "streak" (the default STREAK, chosen on
-// validation days) and "streak-paper" (the paper's recipe as algorithm.md reads it).
+// validation days: stratified selection, lambda 0, Adam reset per session) and "streak-paper"
+// (the paper's recipe as algorithm.md reads it: mean-feature selection, lambda 200, Adam kept).
 #pragma once
 
 #include <cstdint>

@@ -34,7 +34,7 @@ struct RunOptions {
   std::filesystem::path data_dir;  // empty: the embedded synthetic households, in OUT/data
   std::filesystem::path out_dir = "experiment-out";
   // Strategy presets (learn::strategy_preset); each runs into OUT/<name>.
-  std::vector<std::string> strategies = {"finetuned", "joint", "streak"};
+  std::vector<std::string> strategies = {"finetuned", "joint", "streak", "streak-paper"};
   std::int32_t n_epochs = 50;
   learn::StrategyOverrides overrides;  // applied to every preset it concerns
   std::int32_t horizon_min = 10;       // tables only: lookahead index horizon / 10 - 1
