@@ -35,12 +35,13 @@ Result<StrategyConfig> strategy_preset(std::string_view name) {
   }
   if (name == "streak") {
     // Chosen on validation days (docs/results.md, sweep stages proxy and proxy-replay: households
-    // 0-2, 20 epochs, seed 1): replay that covers the day, no penalty, a fresh Adam per session.
-    // Provisional until the 3-seed and 50-epoch stages confirm it.
+    // 0-2, 20 epochs, seed 1): replay that covers the day, twice the paper's memory (beta 5, the
+    // smallest of the paper's 5, 10, 15), no penalty. Provisional until the 3-seed and 50-epoch
+    // stages confirm it.
     config.strategy = Strategy::kStreak;
     config.buffer.selection = SelectionRule::kStratified;
+    config.buffer.beta = 5.0;
     config.consolidation.lambda = 0.0;
-    config.reset_adam = true;
     return config;
   }
   auto strategy = parse_strategy(name);

@@ -260,8 +260,9 @@ TEST(StrategyPresetTest, NamesMapToTheirLearnersAndUnknownNamesAreRefused) {
   const StrategyConfig chosen = *strategy_preset("streak");
   EXPECT_EQ(chosen.strategy, Strategy::kStreak);
   EXPECT_EQ(chosen.buffer.selection, SelectionRule::kStratified);
+  EXPECT_EQ(chosen.buffer.beta, 5.0);
   EXPECT_EQ(chosen.consolidation.lambda, 0.0);
-  EXPECT_TRUE(chosen.reset_adam);
+  EXPECT_FALSE(chosen.reset_adam);
   const StrategyConfig paper = *strategy_preset("streak-paper");
   EXPECT_EQ(paper.consolidation.lambda, 200.0);
   EXPECT_EQ(paper.buffer.beta, 10.0);

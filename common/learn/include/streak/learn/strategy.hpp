@@ -16,7 +16,7 @@
 // Adam, as the reference GTM code builds a new optimiser per session. joint always restarts it.
 //
 // Named presets (strategy_preset): "finetuned", "joint", "streak" (the default STREAK, chosen on
-// validation days: stratified selection, lambda 0, Adam reset per session) and "streak-paper"
+// validation days: stratified selection, beta 5, lambda 0) and "streak-paper"
 // (the paper's recipe as algorithm.md reads it: mean-feature selection, lambda 200, Adam kept).
 #pragma once
 
