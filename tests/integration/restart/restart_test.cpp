@@ -48,7 +48,8 @@ class RestartTest : public ::testing::Test {
     return std::move(*child);
   }
   launch::ChildProcess start_buffer() {
-    return start("buffer", STREAK_BUFFER_EXE, {"--data", data_dir().string(), "--db", db()});
+    return start("buffer", STREAK_BUFFER_EXE,
+                 {"--data", data_dir().string(), "--db", db(), "--seed", std::to_string(kSeed)});
   }
   launch::ChildProcess start_train() {
     return start("train", STREAK_TRAIN_EXE,
@@ -114,8 +115,8 @@ TEST_F(RestartTest, KilledBufferAndTrainerResumeToTheUninterruptedResult) {
   EXPECT_EQ(train.stop(), 0);
   EXPECT_EQ(buffer.stop(), 0);
 
-  // The uninterrupted result.
-  learn::StrategyConfig config;
+  // The uninterrupted result: the services' default preset.
+  learn::StrategyConfig config = *learn::strategy_preset("streak");
   config.n_epochs = kEpochs;
   config.seed = kSeed;
   learn::InMemoryStore memory;
