@@ -192,9 +192,7 @@ std::vector<std::int32_t> select_samples(SelectionRule rule, const SelectionInpu
       std::vector<std::int32_t> order(n);
       std::iota(order.begin(), order.end(), 0);
       std::mt19937_64 rng(input.seed);
-      for (std::size_t i = n; i > 1; --i) {
-        std::swap(order[i - 1], order[static_cast<std::size_t>(uniform_below(rng, i))]);
-      }
+      shuffle_in_place(order, rng);
       return first(std::move(order), input.quota);
     }
   }

@@ -78,13 +78,6 @@ std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t bound) {
   }
 }
 
-void shuffle_samples(std::vector<SessionSample>& samples, std::mt19937_64& rng) {
-  for (std::size_t i = samples.size(); i > 1; --i) {
-    const auto j = static_cast<std::size_t>(uniform_below(rng, i));
-    std::swap(samples[i - 1], samples[j]);
-  }
-}
-
 std::vector<SessionSample> interleave_evenly(std::span<const SessionSample> stream,
                                              std::span<const SessionSample> replay) {
   const std::size_t n = stream.size();
@@ -126,7 +119,7 @@ const std::vector<SessionSample>& TrainingOrder::epoch(std::int32_t epoch) {
   current_epoch_ = epoch;
   if (epoch == 0 || mode_ == JointShuffle::kEachEpoch) {
     current_ = canonical_;
-    shuffle_samples(current_, rng_);
+    shuffle_in_place(current_, rng_);
   }
   return current_;
 }

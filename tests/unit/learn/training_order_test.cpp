@@ -116,7 +116,7 @@ TEST_F(TrainingOrderTest, HandRolledShuffleIsPinned) {
   EXPECT_EQ(uniform_below(rng, 10), 8u);  // 2469588189546311528 % 10
   std::vector<SessionSample> samples = keys(0, 8);
   std::mt19937_64 shuffle_rng(1);
-  shuffle_samples(samples, shuffle_rng);
+  shuffle_in_place(samples, shuffle_rng);
   std::vector<std::int32_t> indices;
   for (const auto& s : samples) indices.push_back(s.key.index + 10 * s.key.day);
   EXPECT_EQ(indices, (std::vector<std::int32_t>{4, 6, 3, 5, 1, 7, 2, 0}));

@@ -17,7 +17,7 @@
 //   kStratified: the same allocation over strata (hour of the day of the target time t,
 //     0..23) x (some node moves or none), nearest the stratum's mean standardised feature first:
 //     the kept set covers the day.
-//   kRandom: a uniform random subset (Fisher-Yates with uniform_below), the control.
+//   kRandom: a uniform random subset (shuffle_in_place, training_order.hpp), the control.
 #pragma once
 
 #include <cstdint>

@@ -22,6 +22,7 @@
 #include <random>
 #include <span>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "streak/core/result.hpp"
@@ -49,8 +50,15 @@ Result<JointShuffle> parse_joint_shuffle(std::string_view text);
 
 // Uniform integer in [0, bound) from rng by rejection (no modulo bias); bound >= 1.
 std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t bound);
-// Fisher-Yates: for i = n-1 .. 1, swap samples[i] with samples[uniform_below(rng, i + 1)].
-void shuffle_samples(std::vector<SessionSample>& samples, std::mt19937_64& rng);
+// Fisher-Yates: for i = n-1 .. 1, swap items[i] with items[uniform_below(rng, i + 1)]. The one
+// shuffle of the learning code (training orders, random buffer selection): ours, not
+// std::shuffle, whose draws the standard leaves to the library.
+template <class T>
+void shuffle_in_place(std::vector<T>& items, std::mt19937_64& rng) {
+  for (std::size_t i = items.size(); i > 1; --i) {
+    std::swap(items[i - 1], items[static_cast<std::size_t>(uniform_below(rng, i))]);
+  }
+}
 // stream with replay interleaved evenly (rule above); sizes n + m.
 std::vector<SessionSample> interleave_evenly(std::span<const SessionSample> stream,
                                              std::span<const SessionSample> replay);
