@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev libsqlite3-dev sqlite3 zlib1g-dev
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox docker-compose clang-format
+  gnuplot-nox docker-compose clang-format openssl libssl-dev
 )
 
 missing=()

@@ -8,6 +8,8 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <spdlog/spdlog.h>
 
+#include "detail/peer_roles.hpp"
+
 namespace streak::dds {
 namespace fdds = eprosima::fastdds::dds;
 namespace {
@@ -66,12 +68,14 @@ Result<std::unique_ptr<ServiceContext>> ServiceContext::create(const DdsConfig& 
     return make_error(ErrorCode::kConfig, "{}: cannot load Fast DDS XML profiles",
                       config.profile_file);
   }
-  std::unique_ptr<ServiceContext> ctx(new ServiceContext(config));
+  fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
   if (!config.participant_profile.empty()) {
-    ctx->participant_ = factory->create_participant_with_profile(
-        static_cast<fdds::DomainId_t>(config.domain_id), config.participant_profile);
+    if (factory->get_participant_qos_from_profile(config.participant_profile, qos) !=
+        ReturnCode_t::RETCODE_OK) {
+      return make_error(ErrorCode::kConfig, "no participant profile '{}' in the XML profiles",
+                        config.participant_profile);
+    }
   } else {
-    fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
     qos.name(config.participant_name);
     // A crashed peer is dropped after 3 s (default 20 s), so writers stop waiting for its
     // acknowledgments and a restarted service is matched afresh quickly.
@@ -80,12 +84,22 @@ Result<std::unique_ptr<ServiceContext>> ServiceContext::create(const DdsConfig& 
     qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
         eprosima::fastrtps::Duration_t(1, 0);
     apply_transport(config.transport, qos);
-    ctx->participant_ =
-        factory->create_participant(static_cast<fdds::DomainId_t>(config.domain_id), qos);
   }
+  if (auto secured = apply_security(config.security, qos); !secured) return secured.error();
+  std::unique_ptr<ServiceContext> ctx(new ServiceContext(config));
+  // The listener takes participant discovery only (mask none), so readers keep their own
+  // on_data_available.
+  if (!config.security.dir.empty()) ctx->peer_roles_ = std::make_unique<detail::PeerRoles>();
+  ctx->participant_ =
+      factory->create_participant(static_cast<fdds::DomainId_t>(config.domain_id), qos,
+                                  ctx->peer_roles_.get(), fdds::StatusMask::none());
   if (ctx->participant_ == nullptr) {
-    return make_error(ErrorCode::kDds, "cannot create a DomainParticipant on domain {}",
-                      config.domain_id);
+    // With DDS Security, Fast DDS logs the reason (certificate, permissions) just before.
+    return make_error(
+        ErrorCode::kDds, "cannot create a DomainParticipant on domain {}{}", config.domain_id,
+        config.security.dir.empty() ? ""
+                                    : fmt::format(" with identity {} of {}",
+                                                  config.security.identity, config.security.dir));
   }
   ctx->publisher_ = ctx->participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   ctx->subscriber_ = ctx->participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -97,12 +111,23 @@ Result<std::unique_ptr<ServiceContext>> ServiceContext::create(const DdsConfig& 
   return ctx;
 }
 
+ServiceContext::ServiceContext(const DdsConfig& config) : config_(config) {}
+
 ServiceContext::~ServiceContext() {
   if (participant_ != nullptr) {
     // Readers and writers belong to the services, which are destroyed before the context.
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
+}
+
+bool ServiceContext::writer_has_role(const eprosima::fastrtps::rtps::InstanceHandle_t& publication,
+                                     RoleSet writers) const {
+  if (!peer_roles_) return true;
+  const auto writer = eprosima::fastrtps::rtps::iHandle2GUID(publication);
+  if (writer.guidPrefix == participant_->guid().guidPrefix) return true;
+  const std::optional<Role> role = peer_roles_->role_of(writer.guidPrefix);
+  return role && writers.contains(*role);
 }
 
 Result<fdds::Topic*> ServiceContext::topic_of(const char* name, fdds::TypeSupport (*make_type)()) {

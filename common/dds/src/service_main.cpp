@@ -29,8 +29,12 @@ void add_reader_wait_options(CLI::App& app, ReaderWait& wait, const std::string&
       ->capture_default_str();
 }
 
-void add_common_options(CLI::App& app, CommonOptions& options, const std::string& service_name) {
+void add_common_options(CLI::App& app, CommonOptions& options, const std::string& service_name,
+                        const std::string& identity) {
   options.dds.participant_name = "streak-" + service_name;
+  options.dds.security.dir = env_or("STREAK_SECURITY", "");
+  options.dds.security.identity =
+      env_or("STREAK_IDENTITY", identity.empty() ? service_name : identity);
   options.dds.domain_id = std::atoi(env_or("STREAK_DOMAIN_ID", "0").c_str());
   options.transport = env_or("STREAK_TRANSPORT", options.transport);
   auto* group = app.add_option_group("DDS", "Fast DDS settings");
@@ -46,6 +50,13 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
                     "Fast DDS XML profiles file (also FASTRTPS_DEFAULT_PROFILES_FILE)");
   group->add_option("--participant-profile", options.dds.participant_profile,
                     "participant profile name inside --profile");
+  group->add_option("--security", options.dds.security.dir,
+                    "DDS Security folder made by deploy/security/make-certs.sh; empty: "
+                    "unsecured (env STREAK_SECURITY)");
+  group
+      ->add_option("--identity", options.dds.security.identity,
+                   "identity folder inside --security (env STREAK_IDENTITY)")
+      ->capture_default_str();
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error")
       ->capture_default_str();
 }

@@ -16,9 +16,13 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "streak/core/result.hpp"
+#include "streak/dds/security.hpp"
 #include "streak/dds/topics.hpp"
 
 namespace streak::dds {
+namespace detail {
+class PeerRoles;
+}
 
 enum class Transport {
   kDefault,   // Fast DDS builtin transports (UDPv4 on every interface + SHM), or the XML profile
@@ -32,6 +36,7 @@ struct DdsConfig {
   std::string profile_file;         // Fast DDS XML profiles; empty: FASTRTPS_DEFAULT_PROFILES_FILE
   std::string participant_profile;  // profile name inside profile_file; empty: defaults
   std::string participant_name = "streak";
+  SecurityConfig security;  // DDS Security identity; off by default
 };
 
 Result<Transport> parse_transport(const std::string& text);
@@ -53,13 +58,21 @@ class ServiceContext {
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
   eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
   int domain_id() const { return config_.domain_id; }
+  const SecurityConfig& security() const { return config_.security; }
+
+  // Whether the writer of a received sample (SampleInfo::publication_handle) may write a topic
+  // written by `writers`: always when unsecured; with DDS Security, when it is one of ours or its
+  // participant's certificate names one of those roles (OU=ROLE).
+  bool writer_has_role(const eprosima::fastrtps::rtps::InstanceHandle_t& publication,
+                       RoleSet writers) const;
 
  private:
-  explicit ServiceContext(const DdsConfig& config) : config_(config) {}
+  explicit ServiceContext(const DdsConfig& config);
   Result<eprosima::fastdds::dds::Topic*> topic_of(
       const char* name, eprosima::fastdds::dds::TypeSupport (*make_type)());
 
   DdsConfig config_;
+  std::unique_ptr<detail::PeerRoles> peer_roles_;  // with DDS Security; outlives participant_
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

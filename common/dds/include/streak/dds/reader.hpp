@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Reader<T>: a DataReader on a topic of the table, with the topic's QoS, handing every valid
 // sample to a callback on Fast DDS's listener thread. Services keep that callback short: they
-// push into their Inbox and do the work on their own thread.
+// push into their Inbox and do the work on their own thread. With DDS Security a sample whose
+// writer's participant has no role the table lets write the topic is dropped and logged.
 #pragma once
 
 #include <functional>
@@ -10,6 +11,7 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <spdlog/spdlog.h>
 
 #include "streak/dds/context.hpp"
 
@@ -26,15 +28,17 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
                                                 Callback on_sample) {
     auto topic = ctx.topic(def);
     if (!topic) return topic.error();
-    std::unique_ptr<Reader> self(new Reader(ctx, std::move(on_sample)));
+    std::unique_ptr<Reader> self(new Reader(ctx, def, std::move(on_sample)));
     self->reader_ = ctx.subscriber()->create_datareader(*topic, reader_qos(def.qos), self.get());
     if (self->reader_ == nullptr) {
-      return make_error(ErrorCode::kDds, "cannot create reader on {}", def.name);
+      return make_error(ErrorCode::kDds, "cannot create reader on {}{}", def.name,
+                        denial_hint(ctx.security(), "subscribe"));
     }
     return self;
   }
 
   ~Reader() override {
+    if (reader_ == nullptr) return;  // create() failed (e.g. access control denied the reader)
     reader_->set_listener(nullptr);
     ctx_.subscriber()->delete_datareader(reader_);
   }
@@ -48,18 +52,27 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
   }
 
  private:
-  Reader(ServiceContext& ctx, Callback on_sample) : ctx_(ctx), on_sample_(std::move(on_sample)) {}
+  Reader(ServiceContext& ctx, const TopicDef<TypeSupportT>& def, Callback on_sample)
+      : ctx_(ctx), name_(def.name), writers_(def.writers), on_sample_(std::move(on_sample)) {}
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     Data data;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&data, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) on_sample_(std::move(data));
+      if (!info.valid_data) continue;
+      if (ctx_.writer_has_role(info.publication_handle, writers_)) {
+        on_sample_(std::move(data));
+      } else if (n_refused_++ == 0) {  // once per reader: a flood must not flood the log
+        spdlog::warn("{}: dropped a sample from a writer whose role may not write it", name_);
+      }
       data = Data();
     }
   }
 
   ServiceContext& ctx_;
+  const char* name_;
+  RoleSet writers_;
+  std::uint64_t n_refused_ = 0;  // listener thread only
   Callback on_sample_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };

@@ -21,9 +21,12 @@ struct CommonOptions {
   std::string log_level = "info";     // trace, debug, info, warn, error
 };
 
-// Adds --domain, --transport, --profile, --participant-profile, --log-level. Defaults come from
-// STREAK_DOMAIN_ID and STREAK_TRANSPORT when set (docker-compose passes them).
-void add_common_options(CLI::App& app, CommonOptions& options, const std::string& service_name);
+// Adds --domain, --transport, --profile, --participant-profile, --security, --identity,
+// --log-level. Defaults come from STREAK_DOMAIN_ID, STREAK_TRANSPORT, STREAK_SECURITY and
+// STREAK_IDENTITY when set (docker-compose passes them). The identity defaults to `identity`, or
+// to the service name when that is empty.
+void add_common_options(CLI::App& app, CommonOptions& options, const std::string& service_name,
+                        const std::string& identity = "");
 
 // Adds --wait-FLAG_NAME (what: why to wait) and --wait-timeout for a service's ReaderWait.
 void add_reader_wait_options(CLI::App& app, ReaderWait& wait, const std::string& flag_name,

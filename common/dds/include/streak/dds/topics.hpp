@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// The topic table: every topic's name, type and QoS profile, written down once. Services create
-// readers and writers only from these definitions; the README's topic table mirrors this file.
+// The topic table: every topic's name, type, QoS profile and the roles that write and read it,
+// written down once. Services create readers and writers only from these definitions, the DDS
+// Security permissions are generated from the writers and readers (streak-security), and the
+// README's topic table mirrors this file.
 #pragma once
+
+#include <array>
 
 #include <streak/msg/graphPubSubTypes.h>
 #include <streak/msg/modelPubSubTypes.h>
@@ -12,11 +16,12 @@
 #include <streak/msg/statusPubSubTypes.h>
 
 #include "streak/dds/qos.hpp"
+#include "streak/dds/roles.hpp"
 
 namespace streak::dds {
 
-// A topic: its DDS name, the fastddsgen type support (TypeSupportT::type is the data type) and
-// its QoS profile.
+// A topic: its DDS name, the fastddsgen type support (TypeSupportT::type is the data type), its
+// QoS profile and who may write and read it (least privilege: exactly what the code does).
 template <class TypeSupportT>
 struct TopicDef {
   using TypeSupport = TypeSupportT;
@@ -24,46 +29,127 @@ struct TopicDef {
   const char* name;
   QosProfile qos;
   const char* summary;
+  RoleSet writers;
+  RoleSet readers;
 };
 
 namespace topics {
-// robot -> ingest: unvalidated observations (live mode).
+using R = Role;
 inline constexpr TopicDef<msg::ObservationPubSubType> kRawObservations{
-    "streak/observations/raw", QosProfile::kStream, "unvalidated observations from a robot"};
-// ingest -> graph
+    .name = "streak/observations/raw",
+    .qos = QosProfile::kStream,
+    .summary = "unvalidated observations from a robot",
+    .writers = {R::kRobot},
+    .readers = {R::kIngest, R::kEcho}};
 inline constexpr TopicDef<msg::ObservationPubSubType> kObservations{
-    "streak/observations", QosProfile::kStream, "validated observations"};
+    .name = "streak/observations",
+    .qos = QosProfile::kStream,
+    .summary = "validated observations",
+    .writers = {R::kIngest},
+    .readers = {R::kGraph, R::kEcho}};
 inline constexpr TopicDef<msg::SessionEventPubSubType> kSessionEvents{
-    "streak/session", QosProfile::kControl, "session and day boundaries in observation seqs"};
-// graph -> buffer, predict, echo
+    .name = "streak/session",
+    .qos = QosProfile::kControl,
+    .summary = "session and day boundaries in observation seqs",
+    .writers = {R::kIngest},
+    .readers = {R::kGraph, R::kEcho}};
 inline constexpr TopicDef<msg::GraphDeltaPubSubType> kGraphDeltas{
-    "streak/graph/delta", QosProfile::kStream, "parent changes per dt tick"};
+    .name = "streak/graph/delta",
+    .qos = QosProfile::kStream,
+    .summary = "parent changes per dt tick",
+    .writers = {R::kGraph},
+    .readers = {R::kEcho}};
 inline constexpr TopicDef<msg::GraphStatePubSubType> kGraphStates{
-    "streak/graph/state", QosProfile::kStream, "graph state per dt tick"};
+    .name = "streak/graph/state",
+    .qos = QosProfile::kStream,
+    .summary = "graph state per dt tick",
+    .writers = {R::kGraph},
+    .readers = {R::kPredict, R::kEcho}};
 inline constexpr TopicDef<msg::TrainingSamplePubSubType> kSamples{
-    "streak/samples", QosProfile::kDurableStream, "training and test samples (G_t-dt, G_t, t)"};
+    .name = "streak/samples",
+    .qos = QosProfile::kDurableStream,
+    .summary = "training and test samples (G_t-dt, G_t, t)",
+    .writers = {R::kGraph},
+    .readers = {R::kBuffer, R::kEcho}};
 inline constexpr TopicDef<msg::SessionEventPubSubType> kSampleEvents{
-    "streak/samples/session", QosProfile::kControl, "session and day boundaries in sample seqs"};
-// buffer -> train
+    .name = "streak/samples/session",
+    .qos = QosProfile::kControl,
+    .summary = "session and day boundaries in sample seqs",
+    .writers = {R::kGraph},
+    .readers = {R::kBuffer, R::kEcho}};
 inline constexpr TopicDef<msg::TrainingSetPubSubType> kTrainingSets{
-    "streak/buffer/training_set", QosProfile::kReplayable, "weighted training + replay set"};
-// train -> buffer, predict
+    .name = "streak/buffer/training_set",
+    .qos = QosProfile::kReplayable,
+    .summary = "weighted training + replay set",
+    .writers = {R::kBuffer},
+    .readers = {R::kTrain, R::kEcho}};
+// ingest reads it only to await the first model (--await-model).
 inline constexpr TopicDef<msg::ModelSnapshotPubSubType> kModelSnapshots{
-    "streak/model/snapshot", QosProfile::kLatest, "newest model parameters"};
+    .name = "streak/model/snapshot",
+    .qos = QosProfile::kLatest,
+    .summary = "newest model parameters",
+    .writers = {R::kTrain},
+    .readers = {R::kIngest, R::kPredict, R::kEcho}};
 inline constexpr TopicDef<msg::SampleFeaturesPubSubType> kSampleFeatures{
-    "streak/model/features", QosProfile::kReplayable, "curation features of a training set"};
+    .name = "streak/model/features",
+    .qos = QosProfile::kReplayable,
+    .summary = "curation features of a training set",
+    .writers = {R::kTrain},
+    .readers = {R::kBuffer, R::kEcho}};
 inline constexpr TopicDef<msg::TrainingProgressPubSubType> kTrainingProgress{
-    "streak/train/progress", QosProfile::kStatus, "epoch, loss, ETA"};
-// predict <-> robot
+    .name = "streak/train/progress",
+    .qos = QosProfile::kStatus,
+    .summary = "epoch, loss, ETA",
+    .writers = {R::kTrain},
+    .readers = {R::kEcho}};
 inline constexpr TopicDef<msg::PredictionRequestPubSubType> kPredictionRequests{
-    "streak/predict/request", QosProfile::kStream, "explicit prediction requests"};
+    .name = "streak/predict/request",
+    .qos = QosProfile::kStream,
+    .summary = "explicit prediction requests",
+    .writers = {R::kRobot},
+    .readers = {R::kPredict, R::kEcho}};
 inline constexpr TopicDef<msg::RelocationPredictionPubSubType> kPredictions{
-    "streak/predict/relocations", QosProfile::kStream, "predicted relocations per state"};
-// every service
+    .name = "streak/predict/relocations",
+    .qos = QosProfile::kStream,
+    .summary = "predicted relocations per state",
+    .writers = {R::kPredict},
+    .readers = {R::kRobot, R::kEcho}};
+// Written by every service's StatusReporter.
 inline constexpr TopicDef<msg::ServiceStatusPubSubType> kStatus{
-    "streak/status", QosProfile::kStatus, "service heartbeat and counters"};
-inline constexpr TopicDef<msg::RejectPubSubType> kRejects{"streak/rejects", QosProfile::kControl,
-                                                          "rejected input with the reason"};
+    .name = "streak/status",
+    .qos = QosProfile::kStatus,
+    .summary = "service heartbeat and counters",
+    .writers = {R::kIngest, R::kGraph, R::kBuffer, R::kTrain, R::kPredict},
+    .readers = {R::kEcho}};
+inline constexpr TopicDef<msg::RejectPubSubType> kRejects{
+    .name = "streak/rejects",
+    .qos = QosProfile::kControl,
+    .summary = "rejected input with the reason",
+    .writers = {R::kIngest, R::kGraph, R::kBuffer, R::kTrain, R::kPredict},
+    .readers = {R::kEcho}};
 }  // namespace topics
+
+// A topic's name and access, without its type: what the permissions generator needs.
+struct TopicAccess {
+  const char* name;
+  RoleSet writers;
+  RoleSet readers;
+};
+
+template <class TypeSupportT>
+constexpr TopicAccess access_of(const TopicDef<TypeSupportT>& def) {
+  return {def.name, def.writers, def.readers};
+}
+
+inline constexpr std::array<TopicAccess, 15> kTopicAccess = {
+    access_of(topics::kRawObservations),  access_of(topics::kObservations),
+    access_of(topics::kSessionEvents),    access_of(topics::kGraphDeltas),
+    access_of(topics::kGraphStates),      access_of(topics::kSamples),
+    access_of(topics::kSampleEvents),     access_of(topics::kTrainingSets),
+    access_of(topics::kModelSnapshots),   access_of(topics::kSampleFeatures),
+    access_of(topics::kTrainingProgress), access_of(topics::kPredictionRequests),
+    access_of(topics::kPredictions),      access_of(topics::kStatus),
+    access_of(topics::kRejects),
+};
 
 }  // namespace streak::dds

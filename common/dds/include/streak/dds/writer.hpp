@@ -23,8 +23,10 @@ class Writer {
     auto topic = ctx.topic(def);
     if (!topic) return topic.error();
     auto* writer = ctx.publisher()->create_datawriter(*topic, writer_qos(def.qos));
-    if (writer == nullptr)
-      return make_error(ErrorCode::kDds, "cannot create writer on {}", def.name);
+    if (writer == nullptr) {
+      return make_error(ErrorCode::kDds, "cannot create writer on {}{}", def.name,
+                        denial_hint(ctx.security(), "publish"));
+    }
     return std::unique_ptr<Writer>(new Writer(ctx, writer, def.name));
   }
 
