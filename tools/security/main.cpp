@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: Apache-2.0
+// streak-security: prints the DDS Security governance or one identity's permissions as XML, for
+// deploy/security/make-certs.sh to sign. The permissions come from the topic table.
+#include <iostream>
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "security_documents.hpp"
+#include "streak/dds/service_main.hpp"
+
+int main(int argc, char** argv) {
+  spdlog::set_default_logger(spdlog::stderr_color_mt("streak-security"));  // stdout: the XML
+  CLI::App app{"Prints the DDS Security governance or an identity's permissions (XML to sign).",
+               "streak-security"};
+  app.require_subcommand(1);
+  auto* governance = app.add_subcommand("governance", "the domain rules of the pipeline");
+  auto* permissions = app.add_subcommand(
+      "permissions", "what one identity may publish and subscribe, from the topic table");
+  streak::security::Grant grant;
+  std::string role;
+  permissions->add_option("--identity", grant.identity, "identity name, e.g. kitchen-robot")
+      ->required();
+  permissions->add_option("--role", role, "ingest, graph, buffer, train, predict, echo or robot")
+      ->required();
+  permissions->add_option("--subject", grant.subject, "certificate subject, RFC 2253")->required();
+  permissions->add_option("--not-before", grant.not_before, "UTC YYYY-MM-DDTHH:MM:SS")->required();
+  permissions->add_option("--not-after", grant.not_after, "UTC YYYY-MM-DDTHH:MM:SS")->required();
+  return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
+    if (governance->parsed()) {
+      std::cout << streak::security::governance_xml();
+      return streak::ok_status();
+    }
+    auto parsed = streak::dds::parse_role(role);
+    if (!parsed) return parsed.error();
+    grant.role = *parsed;
+    auto xml = streak::security::permissions_xml(grant);
+    if (!xml) return xml.error();
+    std::cout << *xml;
+    return streak::ok_status();
+  });
+}
