@@ -12,6 +12,10 @@
 namespace streak::services {
 namespace {
 
+// Trained GTM parameters stay within a few units; a snapshot with any beyond this is not a model
+// the trainer made (the forgeries seen were +-1e30), and would overflow float activations.
+constexpr float kMaxAbsParameter = 1e3f;
+
 model::DynamicMask mask_of(const scene::Vocabulary& vocabulary) {
   std::vector<bool> movable(static_cast<std::size_t>(vocabulary.size()), false);
   for (const scene::NodeIndex i : vocabulary.evaluated_nodes()) {
@@ -83,6 +87,12 @@ PredictCounts PredictService::counts() const {
 void PredictService::on_snapshot(msg::ModelSnapshot&& snapshot) {
   {
     std::lock_guard lock(pending_mutex_);
+    // An older snapshot arriving before the newer pending one was adopted must not displace it.
+    if (pending_model_ && snapshot.version() <= pending_model_->version()) {
+      spdlog::warn("predict: model v{} dropped: v{} is already waiting to be adopted",
+                   snapshot.version(), pending_model_->version());
+      return;
+    }
     pending_model_ = std::move(snapshot);
   }
   inbox_.push(ModelArrived{});
@@ -138,6 +148,10 @@ void PredictService::adopt_pending_model() {
   std::string reason;
   if (snapshot->version() == 0) {
     reason = "version 0 is reserved for 'no model yet'";
+  } else if (snapshot->version() <= model_version_) {
+    // The trainer's versions only grow (sessions completed); an equal or older one is a replay
+    // or a forgery, never a model to go back to.
+    reason = fmt::format("version is not newer than v{} in use", model_version_.load());
   } else if (snapshot->n_nodes() != static_cast<std::uint32_t>(vocabulary_.size())) {
     reason = fmt::format("n_nodes {} but the vocabulary has {}", snapshot->n_nodes(),
                          vocabulary_.size());
@@ -148,7 +162,12 @@ void PredictService::adopt_pending_model() {
                          vocabulary_.size());
   } else {
     for (std::size_t i = 0; i < parameters.size() && reason.empty(); ++i) {
-      if (!std::isfinite(parameters[i])) reason = fmt::format("parameter {} is not finite", i);
+      if (!std::isfinite(parameters[i])) {
+        reason = fmt::format("parameter {} is not finite", i);
+      } else if (std::abs(parameters[i]) > kMaxAbsParameter) {
+        reason = fmt::format("parameter {} = {:g} is outside +-{:g}", i, parameters[i],
+                             kMaxAbsParameter);
+      }
     }
   }
   if (!reason.empty()) {
@@ -157,10 +176,6 @@ void PredictService::adopt_pending_model() {
   }
   const Eigen::Map<const Eigen::VectorXf> params(parameters.data(), n_params_);
   model_ = std::make_unique<model::Gtm<float>>(mask_, params);
-  if (snapshot->version() <= model_version_) {
-    spdlog::warn("predict: {} replaces v{} (version did not increase)", source,
-                 model_version_.load());
-  }
   model_version_ = snapshot->version();
   {
     std::lock_guard lock(counts_mutex_);

@@ -10,9 +10,10 @@
 // consumer sees one prediction per tick from the start. The relocations come from rollout.hpp.
 // Bad input (a parent vector of the wrong length or with an index outside [-1, N), an evaluated
 // node without a parent, n_steps outside 1..12, request_id 0, a snapshot whose n_nodes, hidden
-// width or parameter count does not fit the vocabulary, version 0, non-finite parameters) is
-// rejected with a logged reason on streak/rejects and counted; the service keeps running and a
-// rejected snapshot leaves the previous model in place.
+// width or parameter count does not fit the vocabulary, version 0 or not newer than the version
+// in use, non-finite parameters or any beyond +-1e3) is rejected with a logged reason on
+// streak/rejects and counted; the service keeps running and a rejected snapshot leaves the
+// previous model in place. With DDS Security only the train identity may publish snapshots.
 #pragma once
 
 #include <atomic>

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// streak-predict in a test process over loopback, each test on its own domain (150-155), fed
+// streak-predict in a test process over loopback, each test on its own domain (150-155, 159), fed
 // synthetic graph states: one prediction per state tick (model version 0 and no relocations
 // before any model), the newest snapshot used as soon as it arrived, the relocations equal to a
 // rollout written here from algorithm.md with the model library (and to a hand-built model whose
 // one move is certain), requests answered with their id and n_steps, and bad states, requests
-// and snapshots rejected and counted while the service keeps answering.
+// and snapshots rejected and counted while the service keeps answering, and forged snapshots
+// (an older or equal version, weights beyond the bound) never adopted.
 #include <algorithm>
 #include <set>
 
@@ -419,6 +420,41 @@ TEST_F(PredictServiceTest, BadInputIsRejectedAndCountedAndTheServiceKeepsAnsweri
   EXPECT_EQ(rejects[0].topic(), dds::topics::kGraphStates.name);
   EXPECT_EQ(rejects[3].topic(), dds::topics::kPredictionRequests.name);
   EXPECT_EQ(rejects[7].topic(), dds::topics::kModelSnapshots.name);
+}
+
+// The forgeries of issue 8: all weights zero with an older (then the same) version, and a newer
+// version with a weight of 1e30. Each is rejected and the genuine model keeps predicting.
+TEST_F(PredictServiceTest, ForgedSnapshotsAreNeverAdopted) {
+  start(159);
+  model::Gtm<float> genuine = sticky_model(21);
+  publish_model(3, genuine.params());
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 3; }, kWait));
+  const Eigen::VectorXf zeros = Eigen::VectorXf::Zero(genuine.params().size());
+  publish_model(1, zeros);
+  ASSERT_TRUE(wait_until([&] { return sut_->n_rejected() == 1; }, kWait));
+  publish_model(3, zeros);
+  ASSERT_TRUE(wait_until([&] { return sut_->n_rejected() == 2; }, kWait));
+  Eigen::VectorXf huge = genuine.params();
+  huge(7) = 1e30F;
+  publish_model(4, huge);
+  ASSERT_TRUE(wait_until([&] { return sut_->n_rejected() == 3; }, kWait));
+  EXPECT_EQ(sut_->model_version(), 3u);
+  EXPECT_EQ(sut_->counts().n_models, 1u);
+
+  publish_state(0);
+  ASSERT_TRUE(wait_predictions(1));
+  const auto prediction = predictions_->items().front();
+  EXPECT_EQ(prediction.model_version(), 3u);
+  expect_same(reference_rollout(genuine, vocabulary_, states_[0], times_[0], 12, 0.0),
+              prediction.relocations());
+  ASSERT_TRUE(wait_until([&] { return rejects_->size() == 3; }, kWait));
+  const char* reasons[] = {"not newer than v3", "not newer than v3", "parameter 7 = 1e+30"};
+  const auto rejects = rejects_->items();
+  for (std::size_t r = 0; r < 3; ++r) {
+    SCOPED_TRACE(r);
+    EXPECT_EQ(rejects[r].topic(), dds::topics::kModelSnapshots.name);
+    EXPECT_NE(rejects[r].reason().find(reasons[r]), std::string::npos) << rejects[r].reason();
+  }
 }
 
 }  // namespace
