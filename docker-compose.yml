@@ -4,6 +4,10 @@
 # `docker-compose config -q`. Point DATA_DIR at a dataset (e.g. your HOMER download).
 # The buffer's SQLite database and the trainer's checkpoints live in named volumes, so a restarted
 # container resumes where it stopped.
+# Secured by default (DDS Security): the one-shot `certs` service makes the CA, the identities
+# and their permissions into the `security` volume on the first run (kept afterwards, never in
+# the image or the repository), and each service uses the identity of its name.
+# `STREAK_SECURITY= docker-compose up` (set but empty) runs unsecured, the old behaviour.
 # Optional Discovery Server: `docker-compose --profile discovery up` with
 # STREAK_PROFILE=/etc/streak/profiles/discovery-client.xml.
 version: "3.8"
@@ -19,10 +23,22 @@ x-streak-service: &streak-service
     STREAK_TRANSPORT: default
     FASTRTPS_DEFAULT_PROFILES_FILE: "${STREAK_PROFILE:-/etc/streak/profiles/hosts.xml}"
     SKIP_DEFAULT_XML_FILE: "1"
+    STREAK_SECURITY: "${STREAK_SECURITY-/var/lib/streak/security}"
+  depends_on: &after-certs
+    certs:
+      condition: service_completed_successfully
   volumes:
     - "${DATA_DIR:-./data}:/data:ro"
+    - security:/var/lib/streak/security:ro
 
 services:
+  certs:
+    image: streak:latest
+    restart: "no"
+    command: ["streak-make-certs", "/var/lib/streak/security"]
+    volumes:
+      - security:/var/lib/streak/security
+
   buffer:
     <<: *streak-service
     hostname: buffer
@@ -30,6 +46,7 @@ services:
               "--strategy", "${STREAK_STRATEGY:-streak}", "--beta", "${STREAK_BETA:-10}"]
     volumes:
       - "${DATA_DIR:-./data}:/data:ro"
+      - security:/var/lib/streak/security:ro
       - buffer-db:/var/lib/streak/db
 
   train:
@@ -40,6 +57,7 @@ services:
               "--lambda", "${STREAK_LAMBDA:-200}"]
     volumes:
       - "${DATA_DIR:-./data}:/data:ro"
+      - security:/var/lib/streak/security:ro
       - checkpoints:/var/lib/streak/checkpoints
 
   predict:
@@ -56,7 +74,12 @@ services:
     <<: *streak-service
     hostname: ingest
     restart: "no"
-    depends_on: [graph, buffer, train, predict]
+    depends_on:
+      <<: *after-certs
+      graph: {condition: service_started}
+      buffer: {condition: service_started}
+      train: {condition: service_started}
+      predict: {condition: service_started}
     command: ["streak-ingest", "--data", "/data", "--await-model",
               "--realtime", "${STREAK_REALTIME:-0}"]
 
@@ -67,5 +90,6 @@ services:
     command: ["fast-discovery-server", "-i", "0", "-l", "0.0.0.0", "-p", "11811"]
 
 volumes:
+  security:
   buffer-db:
   checkpoints:

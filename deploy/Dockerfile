@@ -15,12 +15,14 @@ RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release -DSTREAK_BUILD_TESTS=OFF 
 FROM debian:12-slim
 RUN apt-get update -qq \
  && apt-get install -y -qq --no-install-recommends libfastrtps2.9 libfastcdr1 libsqlite3-0 \
-      libspdlog1.10 libfmt9 zlib1g gnuplot-nox fastdds-tools \
+      libspdlog1.10 libfmt9 zlib1g gnuplot-nox fastdds-tools openssl \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --create-home --uid 10001 streak \
-  && mkdir -p /var/lib/streak/db /var/lib/streak/checkpoints /data \
+  && mkdir -p /var/lib/streak/db /var/lib/streak/checkpoints /var/lib/streak/security /data \
  && chown -R streak:streak /var/lib/streak
 COPY --from=build /out/bin/ /usr/local/bin/
+# Beside streak-security, which it calls to generate the permissions (docker-compose's certs).
+COPY deploy/security/make-certs.sh /usr/local/bin/streak-make-certs
 COPY deploy/profiles/ /etc/streak/profiles/
 USER streak
 WORKDIR /var/lib/streak

@@ -3,8 +3,10 @@
 # The README's main job: installs the Debian packages, builds, and runs the pipeline's services as
 # separate processes over DDS on this host (loopback + shared memory) on the embedded synthetic
 # households, or on --data DIR (e.g. ../shared/homer). Every process it starts is stopped at the
-# end, and Fast DDS shared-memory leftovers are cleaned.
+# end, and Fast DDS shared-memory leftovers are cleaned. Secured with DDS Security (identities
+# made into OUT/security on the first run) unless --insecure.
 #   bash deploy/run.sh [--data DIR] [--households household0,...] [--domain N] [--out DIR]
+#                      [--insecure]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${STREAK_BUILD_DIR:-$root/build}
@@ -12,13 +14,15 @@ data=""
 households=""
 domain=${STREAK_DOMAIN_ID:-37}
 out=${STREAK_OUT:-$root/out/run}
+insecure=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --data) data=$2; shift 2 ;;
     --households) households=$2; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    --insecure) insecure=--insecure; shift ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -29,4 +33,4 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
   -DSTREAK_ARCH="${STREAK_ARCH:-native}" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 exec "$build/tools/launch/streak-launch" --bin "$build" --out "$out" --domain "$domain" \
-  ${data:+--data "$data"} ${households:+--households "$households"}
+  ${data:+--data "$data"} ${households:+--households "$households"} $insecure

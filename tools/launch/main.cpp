@@ -3,6 +3,8 @@
 // DDS like any subscriber would, prints the predictions the robot would act on, stops and reaps
 // every process it started whatever happens, and ends with the evaluation tables of the models
 // the trainer checkpointed (streak-experiment evaluate) and the memory per session (SQLite).
+// Secured by default: the DDS Security folder (CA, identities, permissions) is made on the first
+// run into OUT/security, and every participant, ours included, uses its identity of it.
 // deploy/run.sh calls it.
 #include <cstdlib>
 #include <thread>
@@ -34,6 +36,7 @@ struct LaunchOptions {
   streak::learn::StrategyOverrides learning;  // handed on to buffer and train as given
   double realtime = 0.0;
   int predictions_per_model = 5;
+  bool insecure = false;  // no DDS Security: any participant on the domain may read and publish
   sdds::CommonOptions common;
 };
 
@@ -51,6 +54,28 @@ Status run_foreground(const std::vector<std::string>& argv) {
   return streak::ok_status();
 }
 
+// The security folder of the run: --security DIR, else OUT/security. make-certs.sh only makes
+// what is missing, so the first run makes the CA and the identities and later runs keep them.
+Status prepare_security(LaunchOptions& options) {
+  auto& security = options.common.dds.security;
+  if (options.insecure) {
+    security.dir.clear();
+    spdlog::warn(
+        "DDS Security off (--insecure): any participant on the domain may join, read "
+        "and publish");
+    return streak::ok_status();
+  }
+  if (security.dir.empty()) security.dir = (options.out_dir / "security").string();
+  const fs::path tools = options.bin_dir / "tools" / "security";
+  if (auto made = run_foreground({"bash", (tools / "make-certs.sh").string(), "--tool",
+                                  (tools / "streak-security").string(), security.dir});
+      !made) {
+    return made;
+  }
+  spdlog::info("DDS Security on: identities in {}", security.dir);
+  return streak::ok_status();
+}
+
 class Pipeline {
  public:
   explicit Pipeline(const LaunchOptions& options) : options_(options) {}
@@ -64,6 +89,8 @@ class Pipeline {
           std::string("--transport"), options_.common.transport}) {
       argv.push_back(arg);
     }
+    // Each service takes the identity of its own name (not an inherited STREAK_IDENTITY).
+    argv.insert(argv.end(), {"--security", options_.common.dds.security.dir, "--identity", name});
     const fs::path log = options_.out_dir / "logs" / (name + ".log");
     auto child = launch::ChildProcess::spawn(name, argv, log);
     if (!child) return child.error();
@@ -107,6 +134,7 @@ Status launch_pipeline(LaunchOptions& options) {
   fs::remove(options.out_dir / "buffer.db-wal");
   fs::remove(options.out_dir / "buffer.db-shm");
   fs::create_directories(options.out_dir / "logs");
+  if (auto secured = prepare_security(options); !secured) return secured;
   if (options.data_dir.empty()) {
     const fs::path generated = options.out_dir / "data";
     spdlog::info("generating the embedded synthetic households into {}", generated.string());
@@ -225,7 +253,7 @@ int main(int argc, char** argv) {
       "streak-launch"};
   LaunchOptions options;
   options.common.transport = "shm";
-  sdds::add_common_options(app, options.common, "launch");
+  sdds::add_common_options(app, options.common, "launch", "echo");
   app.add_option("--bin", options.bin_dir, "build directory with the executables")->required();
   app.add_option("--out", options.out_dir, "logs, database, checkpoints")->capture_default_str();
   app.add_option("--data", options.data_dir,
@@ -241,6 +269,8 @@ int main(int argc, char** argv) {
   app.add_option("--show-predictions", options.predictions_per_model,
                  "predictions printed per model version")
       ->capture_default_str();
+  app.add_flag("--insecure", options.insecure,
+               "run without DDS Security (any participant on the domain may read and publish)");
   const int code = streak::dds::run_main(app, argc, argv, [&] { return launch_pipeline(options); });
   // Segments of killed processes stay in /dev/shm; only zombie segments are removed.
   if (std::system("fastdds shm clean > /dev/null 2>&1") != 0) spdlog::debug("shm clean failed");

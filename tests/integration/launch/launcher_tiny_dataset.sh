@@ -10,6 +10,8 @@ trap 'rm -rf "$work"' EXIT
   --epochs 2 > "$work/launch.log" 2>&1 || { cat "$work/launch.log"; exit 1; }
 fail() { echo "launcher_tiny_dataset: $*"; cat "$work/launch.log"; exit 1; }
 grep -q "pipeline done" "$work/launch.log" || fail "no completion line"
+grep -q "DDS Security on" "$work/launch.log" || fail "not secured by default"
+[ -f "$work/out/security/predict/permissions.p7s" ] || fail "no identities made in out/security"
 line=$(grep "pipeline done" "$work/launch.log")
 predictions=$(echo "$line" | sed -E 's/.* ([0-9]+) predictions for ([0-9]+) state ticks.*/\1/')
 ticks=$(echo "$line" | sed -E 's/.* ([0-9]+) predictions for ([0-9]+) state ticks.*/\2/')
