@@ -50,3 +50,12 @@ function(streak_add_gtest)
   include(GoogleTest)
   gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
+
+# streak_use_make_certs(<test>): for a test that includes security_fixture.hpp, where the
+# project's certificate script and the streak-security it calls are.
+function(streak_use_make_certs target)
+  add_dependencies(${target} streak-security)
+  target_compile_definitions(${target} PRIVATE
+    STREAK_MAKE_CERTS="${PROJECT_SOURCE_DIR}/deploy/security/make-certs.sh"
+    STREAK_SECURITY_TOOL="$<TARGET_FILE:streak-security>")
+endfunction()

@@ -3,12 +3,14 @@
 // domain, on a small synthetic stream of three sessions: no sample lost or duplicated, the memory
 // per session equals the quotas, one model version per session, a prediction for every state tick,
 // and the final weights equal, bit for bit, those of the offline learning core (StrategyRunner on
-// the same data, seed and settings). Bad samples on the wire are rejected and counted.
+// the same data, seed and settings), also with DDS Security on (each service with its own
+// identity, certificates made at test time). Bad samples on the wire are rejected and counted.
 #include "buffer_service.hpp"
 #include "dds_test_support.hpp"
 #include "graph_service.hpp"
 #include "ingest_service.hpp"
 #include "predict_service.hpp"
+#include "security_fixture.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/learn/model_mask.hpp"
 #include "streak/scene/dataset.hpp"
@@ -49,6 +51,7 @@ struct PipelineCase {
   const char* name;
   learn::StrategyConfig config;
   int domain;
+  bool secured = false;  // DDS Security: each participant with the identity of its role
 };
 
 class PipelineTest : public ::testing::Test {
@@ -71,7 +74,13 @@ class PipelineStrategyTest : public PipelineTest,
 TEST_P(PipelineStrategyTest, FiveServicesMatchTheOfflineLearningCore) {
   const learn::StrategyConfig& config = GetParam().config;
   const int domain = GetParam().domain;
-  auto probe = testing::loopback_context(domain, "probe");
+  std::filesystem::path security;
+  if (GetParam().secured) {
+    security = dir_.path() / "security";
+    const Status made = testing::make_certs(security);
+    ASSERT_TRUE(made.ok()) << made.error().message;
+  }
+  auto probe = testing::participant(domain, security, "echo");  // the observer reads everything
   ASSERT_TRUE(probe);
   Collector<msg::ModelSnapshotPubSubType> snapshots(*probe, dds::topics::kModelSnapshots);
   Collector<msg::RelocationPredictionPubSubType> predictions(*probe, dds::topics::kPredictions);
@@ -80,7 +89,7 @@ TEST_P(PipelineStrategyTest, FiveServicesMatchTheOfflineLearningCore) {
 
   std::vector<std::unique_ptr<dds::ServiceContext>> contexts;
   auto context = [&](const char* name) -> dds::ServiceContext& {
-    contexts.push_back(testing::loopback_context(domain, name));
+    contexts.push_back(testing::participant(domain, security, name));
     return *contexts.back();
   };
   services::BufferServiceConfig buffer_config;
@@ -221,7 +230,8 @@ INSTANTIATE_TEST_SUITE_P(
     Strategies, PipelineStrategyTest,
     ::testing::Values(PipelineCase{"streak", small_config("streak"), kDomain},
                       PipelineCase{"streak_paper", small_config("streak-paper"), 141},
-                      PipelineCase{"every_option", every_option_config(), 142}),
+                      PipelineCase{"every_option", every_option_config(), 142},
+                      PipelineCase{"streak_secured", small_config("streak"), 143, true}),
     [](const ::testing::TestParamInfo<PipelineCase>& param_info) { return param_info.param.name; });
 
 TEST_F(PipelineTest, BadSamplesOnTheWireAreRejectedAndTheBufferKeepsRunning) {

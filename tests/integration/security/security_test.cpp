@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: Apache-2.0
+// DDS Security over loopback, each test on its own domain (170-173), with a security folder made
+// once per run by the project's script: a permitted writer/reader pair gets every sample through;
+// a participant without certificates neither reads nor gets anything through; an identity is
+// refused a writer its permissions do not grant (echo may not publish snapshots); expired
+// certificates and certificates of another CA are refused, with the reason, before a participant
+// exists.
+#include "dds_test_support.hpp"
+#include "security_fixture.hpp"
+#include "streak/dds/writer.hpp"
+
+namespace streak {
+namespace {
+
+using testing::Collector;
+using testing::wait_until;
+
+constexpr auto kWait = std::chrono::seconds(30);
+constexpr std::uint32_t kSamples = 16;
+
+class SecurityTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir();
+    const auto& root = dir_->path();
+    // The seven identities, one that expired in 2021, and a graph identity of another CA.
+    Status made = testing::make_certs(root / "pipeline");
+    if (made) {
+      made = testing::make_certs(root / "pipeline", "--start 20200101000000Z --end 20210101000000Z",
+                                 "expired:graph");
+    }
+    if (made) made = testing::make_certs(root / "other", "", "graph");
+    if (made) {
+      std::filesystem::copy(root / "other" / "graph", root / "pipeline" / "foreign-graph");
+    }
+    made_ = new Status(made);
+  }
+  static void TearDownTestSuite() {
+    delete made_;
+    delete dir_;
+  }
+  void SetUp() override { ASSERT_TRUE(made_->ok()) << made_->error().message; }
+
+  static std::filesystem::path pipeline() { return dir_->path() / "pipeline"; }
+
+  static std::unique_ptr<dds::ServiceContext> secured(int domain, const std::string& identity) {
+    auto ctx = testing::secured_context(domain, pipeline(), identity);
+    EXPECT_TRUE(ctx.ok()) << (ctx.ok() ? "" : ctx.error().message);
+    return ctx.ok() ? std::move(*ctx) : nullptr;
+  }
+
+  static msg::GraphState state(std::uint32_t tick) {
+    msg::GraphState message;
+    message.household("household0");
+    message.tick(tick);
+    message.seq(tick + 1);
+    message.parent({1, 2, 3});
+    return message;
+  }
+
+  static inline testing::TempDir* dir_ = nullptr;
+  static inline Status* made_ = nullptr;
+};
+
+TEST_F(SecurityTest, PermittedPairExchangesEverySample) {
+  auto graph = secured(170, "graph");
+  auto predict = secured(170, "predict");
+  ASSERT_TRUE(graph && predict);
+  Collector<msg::GraphStatePubSubType> received(*predict, dds::topics::kGraphStates);
+  auto writer = dds::Writer<msg::GraphStatePubSubType>::create(*graph, dds::topics::kGraphStates);
+  ASSERT_TRUE(writer.ok()) << writer.error().message;
+  ASSERT_TRUE((*writer)->wait_for_readers(1, kWait));
+  for (std::uint32_t k = 0; k < kSamples; ++k) ASSERT_TRUE((*writer)->write(state(k)).ok());
+  ASSERT_TRUE(wait_until([&] { return received.size() == kSamples; }, kWait));
+  EXPECT_EQ(received.items().back().tick(), kSamples - 1);
+}
+
+TEST_F(SecurityTest, RogueParticipantWithoutCertificatesGetsNothingEitherWay) {
+  // The rogue is up first, so it is on the domain for the whole secured exchange.
+  auto rogue = testing::loopback_context(171, "test-rogue");
+  ASSERT_TRUE(rogue);
+  Collector<msg::GraphStatePubSubType> rogue_received(*rogue, dds::topics::kGraphStates);
+  auto rogue_writer =
+      dds::Writer<msg::GraphStatePubSubType>::create(*rogue, dds::topics::kGraphStates);
+  ASSERT_TRUE(rogue_writer.ok());
+  for (std::uint32_t k = 0; k < kSamples; ++k) ASSERT_TRUE((*rogue_writer)->write(state(k)).ok());
+
+  auto graph = secured(171, "graph");
+  auto predict = secured(171, "predict");
+  ASSERT_TRUE(graph && predict);
+  Collector<msg::GraphStatePubSubType> received(*predict, dds::topics::kGraphStates);
+  auto writer = dds::Writer<msg::GraphStatePubSubType>::create(*graph, dds::topics::kGraphStates);
+  ASSERT_TRUE(writer.ok());
+  ASSERT_TRUE((*writer)->wait_for_readers(1, kWait));
+  for (std::uint32_t k = 0; k < kSamples; ++k) {
+    ASSERT_TRUE((*writer)->write(state(100 + k)).ok());
+    ASSERT_TRUE((*rogue_writer)->write(state(200 + k)).ok());
+  }
+  ASSERT_TRUE(wait_until([&] { return received.size() == kSamples; }, kWait));
+  ASSERT_TRUE((*writer)->wait_for_acknowledgments(kWait));
+
+  // The rogue's reader and writer match each other and nothing else.
+  std::size_t n_rogue_got_secured = 0;
+  for (const msg::GraphState& sample : rogue_received.items()) {
+    n_rogue_got_secured += sample.tick() >= 100 && sample.tick() < 100 + kSamples;
+  }
+  EXPECT_EQ(n_rogue_got_secured, 0u);
+  EXPECT_TRUE(wait_until([&] { return rogue_received.size() == 2 * kSamples; }, kWait));  // its own
+  EXPECT_EQ(rogue_received.matched(), 1);
+  EXPECT_EQ((*rogue_writer)->matched(), 1);
+  EXPECT_EQ((*writer)->matched(), 1);  // the secured reader only
+  for (const msg::GraphState& sample : received.items()) {
+    EXPECT_GE(sample.tick(), 100u);
+    EXPECT_LT(sample.tick(), 100u + kSamples);
+  }
+}
+
+TEST_F(SecurityTest, IdentityIsRefusedAWriterItsPermissionsDoNotGrant) {
+  auto echo = secured(172, "echo");
+  auto train = secured(172, "train");
+  auto robot = secured(172, "robot");
+  ASSERT_TRUE(echo && train && robot);
+  auto forged =
+      dds::Writer<msg::ModelSnapshotPubSubType>::create(*echo, dds::topics::kModelSnapshots);
+  ASSERT_FALSE(forged.ok());
+  EXPECT_NE(forged.error().message.find("may identity echo publish it"), std::string::npos)
+      << forged.error().message;
+  EXPECT_FALSE(
+      dds::Writer<msg::ModelSnapshotPubSubType>::create(*robot, dds::topics::kModelSnapshots).ok());
+  EXPECT_FALSE(
+      dds::Writer<msg::TrainingSamplePubSubType>::create(*robot, dds::topics::kSamples).ok());
+  // What the table grants is granted.
+  EXPECT_TRUE(
+      dds::Writer<msg::ModelSnapshotPubSubType>::create(*train, dds::topics::kModelSnapshots).ok());
+  EXPECT_TRUE(dds::Writer<msg::PredictionRequestPubSubType>::create(
+                  *robot, dds::topics::kPredictionRequests)
+                  .ok());
+  auto ignore = [](msg::ModelSnapshot&&) {};
+  EXPECT_TRUE(
+      dds::Reader<msg::ModelSnapshotPubSubType>::create(*echo, dds::topics::kModelSnapshots, ignore)
+          .ok());
+  EXPECT_FALSE(dds::Reader<msg::ModelSnapshotPubSubType>::create(
+                   *robot, dds::topics::kModelSnapshots, ignore)
+                   .ok());
+}
+
+TEST_F(SecurityTest, ExpiredCertificateIsRefused) {
+  auto expired = testing::secured_context(173, pipeline(), "expired");
+  ASSERT_FALSE(expired.ok());
+  EXPECT_NE(expired.error().message.find("expired/cert.pem: the certificate has expired"),
+            std::string::npos)
+      << expired.error().message;
+}
+
+TEST_F(SecurityTest, CertificateOfAnotherCaIsRefused) {
+  auto foreign = testing::secured_context(173, pipeline(), "foreign-graph");
+  ASSERT_FALSE(foreign.ok());
+  EXPECT_NE(
+      foreign.error().message.find("foreign-graph/cert.pem: the certificate is not issued by"),
+      std::string::npos)
+      << foreign.error().message;
+}
+
+TEST_F(SecurityTest, MissingIdentityNamesTheFile) {
+  auto missing = testing::secured_context(173, pipeline(), "kitchen-robot");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("kitchen-robot/cert.pem: missing"), std::string::npos)
+      << missing.error().message;
+}
+
+}  // namespace
+}  // namespace streak
