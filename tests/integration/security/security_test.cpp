@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// DDS Security over loopback, each test on its own domain (170-173), with a security folder made
+// DDS Security over loopback, each test on its own domain (170-174), with a security folder made
 // once per run by the project's script: a permitted writer/reader pair gets every sample through;
 // a participant without certificates neither reads nor gets anything through; an identity is
 // refused a writer its permissions do not grant (echo may not publish snapshots); expired
 // certificates and certificates of another CA are refused, with the reason, before a participant
-// exists.
+// exists; and a writer that access control let in by a permissions mistake is still dropped by
+// the readers when its certificate's role may not write the topic.
 #include "dds_test_support.hpp"
 #include "security_fixture.hpp"
 #include "streak/dds/writer.hpp"
@@ -33,8 +34,33 @@ class SecurityTest : public ::testing::Test {
     if (made) {
       std::filesystem::copy(root / "other" / "graph", root / "pipeline" / "foreign-graph");
     }
+    if (made) made = testing::make_certs(root / "pipeline", "", "misissued:robot");
+    if (made) made = misissue_graph_permissions(root / "pipeline");
     made_ = new Status(made);
   }
+  // A permissions mistake made on purpose: identity "misissued" keeps its robot certificate
+  // (OU=robot) but gets, signed by the CA, the permissions of the graph role. Access control then
+  // lets it publish graph states; only the readers' role check stands in its way.
+  static Status misissue_graph_permissions(const std::filesystem::path& dir) {
+    const std::filesystem::path id = dir / "misissued";
+    const std::string command = fmt::format(
+        "subject=$(openssl x509 -in '{0}/cert.pem' -noout -subject -nameopt RFC2253) && "
+        "'{1}' permissions --identity misissued --role graph --subject \"${{subject#subject=}}\" "
+        "--not-before 2020-01-01T00:00:00 --not-after 2100-01-01T00:00:00 > '{0}/graph.xml' && "
+        "openssl smime -sign -text -in '{0}/graph.xml' -out '{0}/permissions.p7s' "
+        "-signer '{2}/ca/ca.pem' -inkey '{2}/ca/ca.key'",
+        id.string(), STREAK_SECURITY_TOOL, dir.string());
+    if (std::system(("bash -c '" + escape_single_quotes(command) + "'").c_str()) == 0) {
+      return ok_status();
+    }
+    return make_error(ErrorCode::kIo, "cannot misissue permissions: {}", command);
+  }
+  static std::string escape_single_quotes(const std::string& text) {
+    std::string out;
+    for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out;
+  }
+
   static void TearDownTestSuite() {
     delete made_;
     delete dir_;
@@ -142,6 +168,29 @@ TEST_F(SecurityTest, IdentityIsRefusedAWriterItsPermissionsDoNotGrant) {
   EXPECT_FALSE(dds::Reader<msg::ModelSnapshotPubSubType>::create(
                    *robot, dds::topics::kModelSnapshots, ignore)
                    .ok());
+}
+
+TEST_F(SecurityTest, ReaderDropsSamplesOfAWriterWhoseCertificateRoleMayNotWriteTheTopic) {
+  auto graph = secured(174, "graph");
+  auto predict = secured(174, "predict");
+  auto misissued = secured(174, "misissued");
+  ASSERT_TRUE(graph && predict && misissued);
+  Collector<msg::GraphStatePubSubType> received(*predict, dds::topics::kGraphStates);
+  auto writer = dds::Writer<msg::GraphStatePubSubType>::create(*graph, dds::topics::kGraphStates);
+  auto forger =
+      dds::Writer<msg::GraphStatePubSubType>::create(*misissued, dds::topics::kGraphStates);
+  ASSERT_TRUE(writer.ok() && forger.ok());  // access control let both in
+  ASSERT_TRUE((*writer)->wait_for_readers(1, kWait));
+  ASSERT_TRUE((*forger)->wait_for_readers(1, kWait));
+  for (std::uint32_t k = 0; k < kSamples; ++k) {
+    ASSERT_TRUE((*forger)->write(state(200 + k)).ok());
+    ASSERT_TRUE((*writer)->write(state(100 + k)).ok());
+  }
+  ASSERT_TRUE((*forger)->wait_for_acknowledgments(kWait));  // delivered, then dropped
+  ASSERT_TRUE(wait_until([&] { return received.size() == kSamples; }, kWait));
+  ASSERT_TRUE((*writer)->wait_for_acknowledgments(kWait));
+  EXPECT_EQ(received.size(), kSamples);
+  for (const msg::GraphState& sample : received.items()) EXPECT_LT(sample.tick(), 200u);
 }
 
 TEST_F(SecurityTest, ExpiredCertificateIsRefused) {
