@@ -5,6 +5,8 @@
 // and the final weights equal, bit for bit, those of the offline learning core (StrategyRunner on
 // the same data, seed and settings), also with DDS Security on (each service with its own
 // identity, certificates made at test time). Bad samples on the wire are rejected and counted.
+#include <ostream>
+
 #include "buffer_service.hpp"
 #include "dds_test_support.hpp"
 #include "graph_service.hpp"
@@ -53,6 +55,8 @@ struct PipelineCase {
   int domain;
   bool secured = false;  // DDS Security: each participant with the identity of its role
 };
+// gtest (and ctest's test names) print a case by its name, not its bytes.
+void PrintTo(const PipelineCase& c, std::ostream* os) { *os << c.name; }
 
 class PipelineTest : public ::testing::Test {
  protected:
