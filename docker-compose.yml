@@ -8,6 +8,9 @@
 # and their permissions into the `security` volume on the first run (kept afterwards, never in
 # the image or the repository), and each service uses the identity of its name.
 # `STREAK_SECURITY= docker-compose up` (set but empty) runs unsecured, the old behaviour.
+# STREAK_STRATEGY names the learning preset the buffer and the trainer share (`streak`, the
+# validated default, or `streak-paper`, the paper's recipe; see docs/results.md): its beta and
+# lambda come with it, so the two services cannot disagree.
 # Optional Discovery Server: `docker-compose --profile discovery up` with
 # STREAK_PROFILE=/etc/streak/profiles/discovery-client.xml.
 version: "3.8"
@@ -43,7 +46,7 @@ services:
     <<: *streak-service
     hostname: buffer
     command: ["streak-buffer", "--data", "/data", "--db", "/var/lib/streak/db/buffer.db",
-              "--strategy", "${STREAK_STRATEGY:-streak}", "--beta", "${STREAK_BETA:-10}"]
+              "--strategy", "${STREAK_STRATEGY:-streak}"]
     volumes:
       - "${DATA_DIR:-./data}:/data:ro"
       - security:/var/lib/streak/security:ro
@@ -53,8 +56,7 @@ services:
     <<: *streak-service
     hostname: train
     command: ["streak-train", "--data", "/data", "--checkpoints", "/var/lib/streak/checkpoints",
-              "--strategy", "${STREAK_STRATEGY:-streak}", "--epochs", "${STREAK_EPOCHS:-50}",
-              "--lambda", "${STREAK_LAMBDA:-200}"]
+              "--strategy", "${STREAK_STRATEGY:-streak}", "--epochs", "${STREAK_EPOCHS:-50}"]
     volumes:
       - "${DATA_DIR:-./data}:/data:ro"
       - security:/var/lib/streak/security:ro
