@@ -65,7 +65,7 @@ services:
   predict:
     <<: *streak-service
     hostname: predict
-    command: ["streak-predict", "--data", "/data"]
+    command: ["streak-predict", "--data", "/data", "--await-model"]
 
   graph:
     <<: *streak-service

@@ -108,20 +108,29 @@ Status PredictService::run(const std::atomic<bool>& stop) {
   while (!stop) {
     auto item = inbox_.pop(std::chrono::milliseconds(100));
     adopt_pending_model();  // the newest model serves every prediction from here on
+    if (auto released = release_held_states(); !released) return released;
     if (!item) {
       status_->heartbeat(msg::STATE_IDLE, fmt::format("model v{}", model_version_.load()));
       continue;
     }
     Status handled = ok_status();
-    if (const auto* state = std::get_if<msg::GraphState>(&*item)) {
+    if (auto* state = std::get_if<msg::GraphState>(&*item)) {
       status_->count_received();
-      handled = on_state(*state);
+      if (!held_.empty() || needs_newer_model(*state)) {
+        hold(std::move(*state));
+      } else {
+        handled = on_state(*state);
+      }
     } else if (const auto* request = std::get_if<msg::PredictionRequest>(&*item)) {
       status_->count_received();
       handled = on_request(*request);
     }
     if (!handled) return handled;
     status_->heartbeat(msg::STATE_BUSY, fmt::format("model v{}", model_version_.load()));
+  }
+  if (!held_.empty()) {
+    spdlog::warn("predict: stopped with {} states unanswered, waiting for model v{}", held_.size(),
+                 held_.front().session() + 1);
   }
   predictions_->wait_for_acknowledgments(std::chrono::seconds(10));
   const PredictCounts counts = this->counts();
@@ -131,6 +140,32 @@ Status PredictService::run(const std::atomic<bool>& stop) {
       counts.n_states, counts.n_requests, counts.n_relocations, counts.n_models,
       model_version_.load(), status_->n_rejected());
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
+  return ok_status();
+}
+
+bool PredictService::needs_newer_model(const msg::GraphState& state) const {
+  return config_.await_model && state.split() == dds::split_octet(scene::Split::kTest) &&
+         static_cast<std::int64_t>(model_version_.load()) <
+             static_cast<std::int64_t>(state.session()) + 1;
+}
+
+void PredictService::hold(msg::GraphState&& state) {
+  if (held_.empty()) {
+    spdlog::info("predict: holding {} session {}'s test days until model v{} (in use: v{})",
+                 state.household(), state.session(), state.session() + 1, model_version_.load());
+  }
+  held_.push_back(std::move(state));
+  std::lock_guard lock(counts_mutex_);
+  counts_.n_held = held_.size();
+}
+
+Status PredictService::release_held_states() {
+  while (!held_.empty() && !needs_newer_model(held_.front())) {
+    if (auto handled = on_state(held_.front()); !handled) return handled;
+    held_.pop_front();
+    std::lock_guard lock(counts_mutex_);
+    counts_.n_held = held_.size();
+  }
   return ok_status();
 }
 

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <atomic>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -42,6 +43,10 @@ struct PredictConfig {
   // Take no state before this many readers of streak/predict/relocations matched (the robot, a
   // watcher): predictions are volatile, one written before they match is lost to them.
   dds::ReaderWait prediction_readers;
+  // Hold each session's test-day states (and every state after them, to keep the order) until
+  // that session's model, version session + 1, is in use. Ingest's --await-model waits for the
+  // model too, but on another host the snapshot can reach predict after the test-day states.
+  bool await_model = false;
 };
 
 // What the service did, for the exit summary and tests.
@@ -50,6 +55,7 @@ struct PredictCounts {
   std::uint64_t n_requests = 0;     // requests answered
   std::uint64_t n_relocations = 0;  // relocations over all published predictions
   std::uint64_t n_models = 0;       // snapshots adopted
+  std::uint64_t n_held = 0;         // states waiting for their session's model now (await_model)
 };
 
 class PredictService {
@@ -79,6 +85,11 @@ class PredictService {
                  scene::Vocabulary vocabulary);
   void on_snapshot(msg::ModelSnapshot&& snapshot);
   void adopt_pending_model();
+  // With await_model: a test-day state of session k before model v(k+1) is in use.
+  bool needs_newer_model(const msg::GraphState& state) const;
+  void hold(msg::GraphState&& state);
+  // Answers the held states, in order, up to the first that still needs a newer model.
+  Status release_held_states();
   Status on_state(const msg::GraphState& state);
   Status on_request(const msg::PredictionRequest& request);
   // Rolls out `state` (validated) and publishes the prediction filled in so far.
@@ -102,6 +113,7 @@ class PredictService {
   std::optional<msg::ModelSnapshot> pending_model_;  // newest snapshot not yet adopted
 
   std::unique_ptr<model::Gtm<float>> model_;  // service thread only
+  std::deque<msg::GraphState> held_;          // service thread only (await_model)
   std::atomic<std::uint32_t> model_version_{0};
   std::atomic<std::uint64_t> n_predictions_{0};
   mutable std::mutex counts_mutex_;

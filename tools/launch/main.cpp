@@ -173,7 +173,7 @@ Status launch_pipeline(LaunchOptions& options) {
   std::vector<std::pair<std::string, std::vector<std::string>>> services = {
       {"buffer", buffer_args},
       {"train", train_args},
-      {"predict", {"--data", options.data_dir, "--wait-prediction-readers", "1"}},
+      {"predict", {"--data", options.data_dir, "--await-model", "--wait-prediction-readers", "1"}},
   };
   // Graph states and predictions are volatile: a reader gets only what was written after the
   // writer matched it. So the graph service holds its stream until the predictor and our watcher

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// streak-predict in a test process over loopback, each test on its own domain (150-155, 159), fed
-// synthetic graph states: one prediction per state tick (model version 0 and no relocations
+// streak-predict in a test process over loopback, each test on its own domain (150-155, 159-161),
+// fed synthetic graph states: one prediction per state tick (model version 0 and no relocations
 // before any model), the newest snapshot used as soon as it arrived, the relocations equal to a
 // rollout written here from algorithm.md with the model library (and to a hand-built model whose
 // one move is certain), requests answered with their id and n_steps, and bad states, requests
@@ -162,10 +162,14 @@ class PredictServiceTest : public ::testing::Test {
   }
 
   void publish_state(std::size_t k, std::vector<std::int16_t> parent = {}) {
+    publish_state_of(k, 0, scene::Split::kTrain, std::move(parent));
+  }
+  void publish_state_of(std::size_t k, std::int32_t session, scene::Split split,
+                        std::vector<std::int16_t> parent = {}) {
     msg::GraphState state;
     state.household("household0");
-    state.session(0);
-    state.split(0);
+    state.session(session);
+    state.split(dds::split_octet(split));
     state.day(3);
     state.tick(static_cast<std::uint32_t>(k));
     state.time_min(times_[k]);
@@ -338,6 +342,49 @@ TEST_F(PredictServiceTest, NewestModelIsUsedAsSoonAsItArrives) {
                 });
   }
   EXPECT_GT(n_differ, 0u);
+}
+
+// The stale-model bug across hosts: the snapshot of session 1 (v2) reaches predict after that
+// session's test-day states. With await_model they wait for it, in order, and so does every
+// state behind them; training-day states and session 0's test days need no newer model.
+TEST_F(PredictServiceTest, AwaitModelHoldsTestDayStatesUntilTheirSessionsModelIsInUse) {
+  services::PredictConfig config;
+  config.await_model = true;
+  start(160, config);
+  model::Gtm<float> v1 = sticky_model(21);
+  model::Gtm<float> v2 = sticky_model(22);
+  publish_model(1, v1.params());
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 1; }, kWait));
+  publish_state_of(0, 0, scene::Split::kTest);   // session 0's test day: v1 serves it
+  publish_state_of(1, 1, scene::Split::kTrain);  // session 1's training days: no model needed
+  ASSERT_TRUE(wait_predictions(2));
+  publish_state_of(2, 1, scene::Split::kTest);  // needs v2
+  publish_state_of(3, 1, scene::Split::kTest);
+  publish_state_of(4, 2, scene::Split::kTrain);  // behind them: keeps its place
+  // All three arrived and wait: nothing was answered with v1.
+  ASSERT_TRUE(wait_until([&] { return sut_->counts().n_held == 3; }, kWait));
+  EXPECT_EQ(sut_->counts().n_states, 2u);
+  publish_model(2, v2.params());
+  ASSERT_TRUE(wait_predictions(5));
+  const auto predictions = predictions_->items();
+  ASSERT_EQ(predictions.size(), 5u);
+  const std::uint32_t expected_version[] = {1, 1, 2, 2, 2};
+  for (std::size_t k = 0; k < 5; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(predictions[k].tick(), k);
+    EXPECT_EQ(predictions[k].model_version(), expected_version[k]);
+    expect_same(reference_rollout(k < 2 ? v1 : v2, vocabulary_, states_[k], times_[k], 12, 0.0),
+                predictions[k].relocations());
+  }
+  EXPECT_EQ(sut_->counts().n_held, 0u);
+}
+
+// Without await_model (live use) a state is answered at once by the model in use.
+TEST_F(PredictServiceTest, WithoutAwaitModelTestDayStatesAreAnsweredByTheModelInUse) {
+  start(161);
+  publish_state_of(0, 1, scene::Split::kTest);
+  ASSERT_TRUE(wait_predictions(1));
+  EXPECT_EQ(predictions_->items().front().model_version(), 0u);
 }
 
 TEST_F(PredictServiceTest, RequestsAreAnsweredWithTheirIdAndSteps) {
