@@ -17,6 +17,19 @@ option(STREAK_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # Portable by default (a Docker image may run on another CPU); `native` for benchmarks and
 # long experiments on the machine that runs them.
 set(STREAK_ARCH "" CACHE STRING "Value for -march= (empty: compiler default, e.g. native)")
+# A portable build still runs the GTM at the CPU's speed: streak_model is then also compiled for
+# these x86-64 levels and the dynamic loader picks the best one (common/model/CMakeLists.txt).
+set(STREAK_DISPATCH_LEVELS "x86-64-v3;x86-64-v4" CACHE STRING
+    "x86-64 levels the portable streak_model is also built for (empty: no runtime dispatch)")
+if(STREAK_ARCH OR NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  set(STREAK_DISPATCH_LEVELS "")  # one architecture given: nothing to dispatch
+endif()
+if(STREAK_DISPATCH_LEVELS)
+  # Eigen objects cross between portable code and the AVX-512 copy of the model: one alignment
+  # (the widest packet's) everywhere, so the layouts and the aligned-load assumptions agree.
+  add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=64 EIGEN_MAX_STATIC_ALIGN_BYTES=64)
+endif()
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)

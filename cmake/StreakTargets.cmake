@@ -35,6 +35,9 @@ function(streak_add_executable)
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS})
   streak_target_options(${ARG_NAME})
+  if(ARG_NAME MATCHES "^streak-")  # the programs, not the benchmarks
+    install(TARGETS ${ARG_NAME} RUNTIME DESTINATION bin)
+  endif()
 endfunction()
 
 # streak_add_gtest(NAME <test> SOURCES ... DEPS ... [LABELS ...]): one executable per suite,

@@ -5,12 +5,14 @@ FROM debian:12 AS build
 COPY deploy/install-deps.sh /tmp/install-deps.sh
 RUN bash /tmp/install-deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . /src
-# Portable code (no -march): the image may run on another CPU than the one that built it.
+# Portable by default: the image may run on another CPU than the one that built it, and the GTM
+# still runs at that CPU's speed (its library is also built for x86-64-v3 and v4, and the loader
+# picks the best copy: common/model/CMakeLists.txt). --build-arg STREAK_ARCH=... for one -march.
+ARG STREAK_ARCH=""
 RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release -DSTREAK_BUILD_TESTS=OFF \
-          -DSTREAK_BUILD_BENCH=OFF \
+          -DSTREAK_BUILD_BENCH=OFF -DSTREAK_ARCH="${STREAK_ARCH}" \
  && cmake --build /build -j"$(nproc)" \
- && mkdir -p /out/bin \
- && find /build -maxdepth 4 -type f -name 'streak-*' -perm -u+x -exec cp {} /out/bin/ \;
+ && cmake --install /build --prefix /out
 
 FROM debian:12-slim
 RUN apt-get update -qq \
@@ -20,7 +22,7 @@ RUN apt-get update -qq \
  && useradd --create-home --uid 10001 streak \
   && mkdir -p /var/lib/streak/db /var/lib/streak/checkpoints /var/lib/streak/security /data \
  && chown -R streak:streak /var/lib/streak
-COPY --from=build /out/bin/ /usr/local/bin/
+COPY --from=build /out/ /usr/local/
 # Beside streak-security, which it calls to generate the permissions (docker-compose's certs).
 COPY deploy/security/make-certs.sh /usr/local/bin/streak-make-certs
 COPY deploy/profiles/ /etc/streak/profiles/

@@ -18,5 +18,11 @@ trap 'fastdds shm clean >/dev/null 2>&1 || true' EXIT
 # No retries: tests on volatile topics wait until both ends matched (in-process delivery does not
 # resend a sample the reader's side had not matched yet).
 ctest --test-dir "$build" --output-on-failure --timeout 600
+# The portable build's runtime dispatch (a native build has nothing to dispatch): the model's
+# copies for each x86-64 level, and the test that the loader runs the right one.
+cmake -S "$root" -B "$build/portable" -DCMAKE_BUILD_TYPE=Release -DSTREAK_ARCH= \
+  -DSTREAK_BUILD_BENCH=OFF -DSTREAK_WERROR=ON >/dev/null
+cmake --build "$build/portable" -j"$(nproc)" --target kernel_dispatch_tests kernel_isa_probe
+ctest --test-dir "$build/portable" --output-on-failure -R '^KernelDispatch\.'
 docker-compose -f "$root/docker-compose.yml" config -q
 echo "docker-compose.yml: valid"

@@ -4,11 +4,13 @@
 // forward pass, and a 12-step rollout that feeds each step's soft output back as edges
 // (algorithm.md section 5). Targets on the 2-vCPU machine: step <= 2 ms, forward <= 0.5 ms.
 #include <random>
+#include <string>
 
 #include <benchmark/benchmark.h>
 
 #include "streak/model/edges.hpp"
 #include "streak/model/gtm.hpp"
+#include "streak/model/kernel_isa.hpp"
 #include "streak/model/trainer.hpp"
 #include "synthetic_scene.hpp"
 
@@ -67,4 +69,12 @@ BENCHMARK(BM_Rollout12)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace streak::model
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // In the report's context block: which compiled copy of the model ran (kernel_isa.hpp).
+  benchmark::AddCustomContext("streak_kernel_isa", std::string(streak::model::kernel_isa()));
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

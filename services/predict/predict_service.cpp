@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "streak/dds/wire.hpp"
+#include "streak/model/kernel_isa.hpp"
 #include "streak/scene/dataset.hpp"
 
 namespace streak::services {
@@ -64,9 +65,9 @@ Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceConte
       [owner](msg::PredictionRequest&& request) { owner->inbox_.push(std::move(request)); });
   if (!requests) return requests.error();
   self->requests_ = std::move(*requests);
-  spdlog::info("predict: {} nodes ({} evaluated), {} steps of {} min, threshold {}",
+  spdlog::info("predict: {} nodes ({} evaluated), {} steps of {} min, threshold {}; GTM kernels {}",
                self->vocabulary_.size(), self->mask_.n_evaluated(), config.n_steps, config.dt_min,
-               config.threshold);
+               config.threshold, model::kernel_isa());
   return self;
 }
 

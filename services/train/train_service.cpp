@@ -11,6 +11,7 @@
 #include "streak/learn/curation.hpp"
 #include "streak/learn/model_mask.hpp"
 #include "streak/learn/strategy_checkpoint.hpp"
+#include "streak/model/kernel_isa.hpp"
 #include "streak/model/param_layout.hpp"
 #include "streak/scene/dataset.hpp"
 
@@ -85,10 +86,10 @@ Status TrainService::resume_from_checkpoint() {
 
 Status TrainService::run(const std::atomic<bool>& stop) {
   status_->heartbeat(msg::STATE_RUNNING, "waiting for training sets", true);
-  spdlog::info("train: {} strategy, {} epochs, lambda {}, seed {}; next session {}",
+  spdlog::info("train: {} strategy, {} epochs, lambda {}, seed {}; next session {}; GTM kernels {}",
                learn::strategy_name(config_.strategy.strategy), config_.strategy.n_epochs,
                config_.strategy.consolidation.lambda, config_.strategy.seed,
-               runner_->n_completed_sessions());
+               runner_->n_completed_sessions(), model::kernel_isa());
   while (!stop) {
     auto chunk = inbox_.pop(std::chrono::milliseconds(100));
     if (!chunk) {

@@ -24,6 +24,7 @@
 #include "streak/experiment/validation_split.hpp"
 #include "streak/learn/gtm_predictor.hpp"
 #include "streak/learn/strategy.hpp"
+#include "streak/model/kernel_isa.hpp"
 #include "streak/scene/dataset.hpp"
 
 namespace streak::experiment {
@@ -158,7 +159,8 @@ class StrategyRun {
         config_(config) {}
 
   Status run() {
-    spdlog::info("{}: seed {} in {}", name_, options_.seed, dir_.string());
+    spdlog::info("{}: seed {} in {} (GTM kernels {})", name_, options_.seed, dir_.string(),
+                 model::kernel_isa());
     fs::create_directories(dir_);
     if (Status status = load_previous(); !status) return status;
     learn::InMemoryStore store;
