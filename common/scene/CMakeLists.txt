@@ -12,6 +12,7 @@ streak_add_library(NAME scene
     src/event_log.cpp
     src/gz_file.cpp
     src/household_nodes.cpp
+    src/input_file.cpp
     src/json_scan.cpp
     src/load_dataset.cpp
     src/node_row.cpp

@@ -29,7 +29,7 @@ Result<std::unique_ptr<BufferService>> BufferService::create(dds::ServiceContext
   auto source = scene::DatasetSource::open(config.data_dir);
   if (!source) return source.error();
   self->n_nodes_ = source->vocabulary().size();
-  auto store = store::BufferStore::open(config.db_path, self->n_nodes_);
+  auto store = store::BufferStore::open(config.db_path, self->n_nodes_, config.initialise_empty_db);
   if (!store) return store.error();
   self->store_ = std::move(*store);
   auto sets = dds::Writer<msg::TrainingSetPubSubType>::create(ctx, dds::topics::kTrainingSets);
@@ -123,6 +123,10 @@ Status BufferService::store_item(const Item& item) {
       status_->reject(dds::topics::kSamples.name, source, sample.error().message);
       return ok_status();
     }
+    if (Status known = check_household(message->session(), message->household()); !known) {
+      status_->reject(dds::topics::kSamples.name, source, known.error().message);
+      return ok_status();
+    }
     if (auto upserted = store_->upsert_session(message->session(), message->household());
         !upserted) {
       return upserted;
@@ -138,6 +142,14 @@ Status BufferService::store_item(const Item& item) {
     return ok_status();
   }
   if (const auto* event = std::get_if<msg::SessionEvent>(&item)) {
+    const std::string source =
+        fmt::format("{} session {} seq {}", event->household(), event->session(), event->seq());
+    Status valid = dds::check_session_event(*event);
+    if (valid) valid = check_household(event->session(), event->household());
+    if (!valid) {
+      status_->reject(dds::topics::kSampleEvents.name, source, valid.error().message);
+      return ok_status();
+    }
     if (event->kind() == msg::SESSION_BEGIN) {
       return store_->upsert_session(event->session(), event->household());
     }
@@ -164,6 +176,16 @@ Status BufferService::store_item(const Item& item) {
     if (auto stored = store_->insert_feature(features.session(), key, row.feature()); !stored) {
       return stored;
     }
+  }
+  return ok_status();
+}
+
+Status BufferService::check_household(std::int32_t session, const std::string& household) {
+  auto stored = store_->household_of(session);
+  if (!stored) return stored.error();
+  if (*stored && **stored != household) {
+    return make_error(ErrorCode::kValidation, "session {} is {}'s, not {}'s", session, **stored,
+                      household);
   }
   return ok_status();
 }

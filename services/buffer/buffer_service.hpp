@@ -25,6 +25,7 @@ namespace streak::services {
 struct BufferServiceConfig {
   std::string data_dir;                      // dataset: the vocabulary size N
   std::string db_path = "streak-buffer.db";  // SQLite file (created if missing)
+  bool initialise_empty_db = false;          // --create: an empty file becomes a new database
   // The trainer's settings (the same flags): the buffer uses the learner, its buffer config
   // (quota rule, beta, selection) and the seed (random selection).
   learn::StrategyConfig strategy;
@@ -45,6 +46,8 @@ class BufferService {
   BufferService(dds::ServiceContext& ctx, const BufferServiceConfig& config);
   Status store_batch(std::vector<Item>& batch);
   Status store_item(const Item& item);
+  // kValidation if the store holds `session` under another household (a forged or stray message).
+  Status check_household(std::int32_t session, const std::string& household);
   // Moves sessions forward: complete -> training set published -> memory curated.
   Status advance();
   Status publish_training_set(const store::SessionRecord& session);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-buffer: the SQLite system of record for samples and the curated memory buffer.
+#include <filesystem>
 #include <iostream>
 
 #include "buffer_service.hpp"
@@ -10,6 +11,9 @@ namespace {
 
 // --inspect: the sessions and the memory after every rebuild, from the database alone.
 streak::Status inspect(const streak::services::BufferServiceConfig& config) {
+  if (!std::filesystem::exists(config.db_path)) {
+    return streak::make_error(streak::ErrorCode::kConfig, "{}: no such database", config.db_path);
+  }
   auto store = streak::store::BufferStore::open(config.db_path, 0);
   if (!store) return store.error();
   auto sessions = (*store)->sessions();
@@ -43,7 +47,11 @@ int main(int argc, char** argv) {
   bool inspect_only = false;
   streak::dds::add_common_options(app, common, "buffer");
   app.add_option("--data", config.data_dir, "dataset directory (vocabulary)");
-  app.add_option("--db", config.db_path, "SQLite database file")->capture_default_str();
+  app.add_option("--db", config.db_path, "SQLite database file (created if missing)")
+      ->capture_default_str();
+  app.add_flag("--create", config.initialise_empty_db,
+               "start a new database in an existing empty (0-byte) file; without it such a file "
+               "is refused, as a truncated database would be");
   app.add_option("--strategy", strategy,
                  "the trainer's preset: streak, streak-paper, finetuned or joint")
       ->capture_default_str();

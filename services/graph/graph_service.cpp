@@ -95,6 +95,10 @@ Status GraphService::handle(const StreamItem& item) {
 
 Status GraphService::on_event(const msg::SessionEvent& event) {
   const std::string source = fmt::format("{} seq {}", event.household(), event.seq());
+  if (Status valid = dds::check_session_event(event); !valid) {
+    status_->reject(dds::topics::kSessionEvents.name, source, valid.error().message);
+    return ok_status();
+  }
   switch (event.kind()) {
     case msg::SESSION_BEGIN: {
       auto nodes = source_->household_nodes(event.household());

@@ -100,7 +100,7 @@ Status IngestService::run_dataset(const std::atomic<bool>& stop) {
       status_->reject(config_.data_dir, name, nodes.error().message);
       continue;
     }
-    auto logs = source_->day_logs(name, *nodes);
+    auto logs = source_->day_logs(name, *nodes, scene::BadRows::kSkip);
     if (!logs) {
       status_->reject(config_.data_dir, name, logs.error().message);
       continue;
@@ -126,6 +126,9 @@ Status IngestService::run_dataset(const std::atomic<bool>& stop) {
         }
       }
       if (auto begun = begin_day(log.split, log.index, log.first_time_min); !begun) return begun;
+      for (const std::string& skipped : log.skipped_rows) {  // "FILE:LINE: reason"
+        status_->reject(config_.data_dir, log.source, "row skipped: " + skipped);
+      }
       for (std::size_t row = 0; row < log.observations.size() && !stop; ++row) {
         pace(log.observations[row].time_min, stop);
         if (auto offered = offer(log.observations[row], log.where(row)); !offered) return offered;

@@ -2,6 +2,8 @@
 // Scene <-> IDL conversions with their validation.
 #include "streak/dds/wire.hpp"
 
+#include "streak/scene/limits.hpp"
+
 namespace streak::dds {
 
 msg::Split to_msg(scene::Split split) {
@@ -49,7 +51,71 @@ Result<scene::Observation> from_msg(const msg::Observation& message) {
   return row;
 }
 
+namespace {
+
+// The fields a sample and a session event share.
+Status check_place(const std::string& household, std::int32_t session, std::uint8_t split,
+                   std::int32_t day) {
+  if (household.empty() || household.size() > scene::kMaxNameLength) {
+    return make_error(ErrorCode::kValidation, "household name of {} characters, expected 1..{}",
+                      household.size(), scene::kMaxNameLength);
+  }
+  if (session < 0 || session >= scene::kMaxSessions) {
+    return make_error(ErrorCode::kValidation, "session {} outside [0, {})", session,
+                      scene::kMaxSessions);
+  }
+  if (split > 1) {
+    return make_error(ErrorCode::kValidation, "split {} is neither 0 (train) nor 1 (test)",
+                      static_cast<int>(split));
+  }
+  if (day < 0 || day >= scene::kMaxDays) {
+    return make_error(ErrorCode::kValidation, "day {} outside [0, {})", day, scene::kMaxDays);
+  }
+  return ok_status();
+}
+
+}  // namespace
+
+Status check_session_event(const msg::SessionEvent& event) {
+  if (Status place = check_place(event.household(), event.session(), event.split(), event.day());
+      !place) {
+    return place;
+  }
+  if (event.kind() > msg::TRAIN_END) {
+    return make_error(ErrorCode::kValidation, "unknown event kind {}",
+                      static_cast<int>(event.kind()));
+  }
+  for (const std::uint32_t days : {event.n_train_days(), event.n_test_days()}) {
+    if (days > static_cast<std::uint32_t>(scene::kMaxDays)) {
+      return make_error(ErrorCode::kValidation, "{} days in a split, above {}", days,
+                        scene::kMaxDays);
+    }
+  }
+  if (event.kind() == msg::DAY_BEGIN && !scene::is_day_time(event.first_time_min())) {
+    return make_error(ErrorCode::kValidation, "first time {} outside a day's [0, {}] minutes",
+                      event.first_time_min(), scene::kMaxDayMinutes);
+  }
+  if (event.kind() == msg::DAY_END && !scene::is_day_time(event.last_time_min())) {
+    return make_error(ErrorCode::kValidation, "last time {} outside a day's [0, {}] minutes",
+                      event.last_time_min(), scene::kMaxDayMinutes);
+  }
+  return ok_status();
+}
+
 Result<scene::Sample> from_msg(const msg::TrainingSample& message, std::size_t n_nodes) {
+  if (Status place =
+          check_place(message.household(), message.session(), message.split(), message.day());
+      !place) {
+    return place.error();
+  }
+  if (message.index_in_day() >= static_cast<std::uint32_t>(scene::kMaxSamplesPerDay)) {
+    return make_error(ErrorCode::kValidation, "sample index {} outside [0, {})",
+                      message.index_in_day(), scene::kMaxSamplesPerDay);
+  }
+  if (!scene::is_day_time(message.time_min())) {
+    return make_error(ErrorCode::kValidation, "time {} outside a day's [0, {}] minutes",
+                      message.time_min(), scene::kMaxDayMinutes);
+  }
   auto before = from_wire(message.before(), n_nodes);
   if (!before) return make_error(ErrorCode::kValidation, "before: {}", before.error().message);
   auto after = from_wire(message.after(), n_nodes);

@@ -5,7 +5,8 @@
 
 namespace streak::scene::detail {
 
-Result<CompactDays> read_compact_days(const std::filesystem::path& household_dir) {
+Result<CompactDays> read_compact_days(const std::filesystem::path& household_dir,
+                                      BadRows bad_rows) {
   auto records = read_day_records(household_dir / "days.csv");
   if (!records) return records.error();
   CompactDays days;
@@ -13,7 +14,7 @@ Result<CompactDays> read_compact_days(const std::filesystem::path& household_dir
   for (const DayRecord& record : days.records) {
     const auto path =
         household_dir / split_name(record.split) / fmt::format("{:03d}.csv", record.index);
-    auto log = read_event_log(path);
+    auto log = read_event_log(path, bad_rows);
     if (!log) return log.error();
     DayLog day;
     day.split = record.split;
@@ -23,6 +24,7 @@ Result<CompactDays> read_compact_days(const std::filesystem::path& household_dir
     day.observations = std::move(log->observations);
     day.source = path.string();
     day.origins = std::move(log->lines);
+    day.skipped_rows = std::move(log->skipped);
     days.logs.push_back(std::move(day));
   }
   return days;

@@ -8,12 +8,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "detail/input_file.hpp"
+
 namespace streak::scene::detail {
 
 CsvReader::CsvReader(std::string label, std::string text)
     : label_(std::move(label)), text_(std::move(text)) {}
 
 Result<CsvReader> CsvReader::open(const std::filesystem::path& path) {
+  if (Status readable = check_input_file(path); !readable) return readable.error();
   std::ifstream in(path, std::ios::binary);
   if (!in) return make_error(ErrorCode::kIo, "{}: cannot open file", path.string());
   std::ostringstream buffer;

@@ -131,9 +131,10 @@ Result<HouseholdNodes> DatasetSource::household_nodes(const std::string& name) c
 }
 
 Result<std::vector<DayLog>> DatasetSource::day_logs(const std::string& name,
-                                                    const HouseholdNodes& nodes) const {
+                                                    const HouseholdNodes& nodes,
+                                                    BadRows bad_rows) const {
   if (form_ == DatasetForm::kCompact) {
-    auto days = detail::read_compact_days(root_ / name);
+    auto days = detail::read_compact_days(root_ / name, bad_rows);
     if (!days) return days.error();
     return std::move(days->logs);
   }

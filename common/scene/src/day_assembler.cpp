@@ -5,10 +5,18 @@
 #include <cmath>
 #include <limits>
 
+#include "streak/scene/limits.hpp"
+
 namespace streak::scene {
 namespace {
 
 constexpr double kNever = -std::numeric_limits<double>::infinity();
+
+Status check_day_time(const char* what, double minutes) {
+  if (is_day_time(minutes)) return ok_status();
+  return make_error(ErrorCode::kValidation, "{} {} is outside a day's [0, {}] minutes", what,
+                    minutes, kMaxDayMinutes);
+}
 
 }  // namespace
 
@@ -31,6 +39,10 @@ DayAssembler::DayAssembler(const Vocabulary& vocabulary, const HouseholdNodes& h
 Result<AssembledSteps> DayAssembler::add(const Observation& observation) {
   if (finished_) return make_error(ErrorCode::kState, "row after the end of the day");
   const double time = observation.time_min;
+  if (Status valid = check_day_time("the day's first time", first_time_min_); !valid) {
+    return valid.error();
+  }
+  if (Status valid = check_day_time("time", time); !valid) return valid.error();
   if (time < first_time_min_) {
     return make_error(ErrorCode::kValidation, "time {} is before the day's first time {}", time,
                       first_time_min_);
@@ -81,6 +93,12 @@ Result<AssembledSteps> DayAssembler::add(const Observation& observation) {
 
 Result<AssembledSteps> DayAssembler::finish(double last_time_min) {
   if (finished_) return make_error(ErrorCode::kState, "day finished twice");
+  if (Status valid = check_day_time("the day's first time", first_time_min_); !valid) {
+    return valid.error();
+  }
+  if (Status valid = check_day_time("the day's last time", last_time_min); !valid) {
+    return valid.error();
+  }
   if (last_time_min < last_row_time_) {
     return make_error(ErrorCode::kValidation, "day ends at {}, before its last row at {}",
                       last_time_min, last_row_time_);

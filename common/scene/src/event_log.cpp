@@ -3,29 +3,40 @@
 #include "streak/scene/event_log.hpp"
 
 #include "detail/csv_reader.hpp"
+#include "streak/scene/limits.hpp"
 
 namespace streak::scene {
 namespace {
 
-Result<EventLog> read_rows(detail::CsvReader& reader) {
+// One data row as an Observation; kParse naming the column or the relation.
+Result<Observation> parse_row(const detail::CsvReader& reader) {
+  auto time = reader.real(0, "time_min");
+  if (!time) return time.error();
+  auto object = reader.integer(1, "object_id");
+  if (!object) return object.error();
+  auto location = reader.integer(3, "location_id");
+  if (!location) return location.error();
+  const auto relation = parse_relation(reader.field(2));
+  if (!relation) {
+    return make_error(ErrorCode::kParse, "{}: unknown relation '{}' (expected INSIDE or ON)",
+                      reader.where(), reader.field(2));
+  }
+  return Observation{*time, *object, *relation, *location};
+}
+
+Result<EventLog> read_rows(detail::CsvReader& reader, BadRows bad_rows) {
   if (auto header = reader.expect_header(kEventLogHeader); !header) return header.error();
   EventLog log;
   while (true) {
     auto more = reader.next_row(4);
-    if (!more) return more.error();
-    if (!*more) break;
-    auto time = reader.real(0, "time_min");
-    if (!time) return time.error();
-    auto object = reader.integer(1, "object_id");
-    if (!object) return object.error();
-    auto location = reader.integer(3, "location_id");
-    if (!location) return location.error();
-    const auto relation = parse_relation(reader.field(2));
-    if (!relation) {
-      return make_error(ErrorCode::kParse, "{}: unknown relation '{}' (expected INSIDE or ON)",
-                        reader.where(), reader.field(2));
+    if (more && !*more) break;
+    Result<Observation> row = more ? parse_row(reader) : Result<Observation>(more.error());
+    if (!row) {
+      if (bad_rows == BadRows::kFail) return row.error();
+      log.skipped.push_back(row.error().message);  // the reader is already past the bad line
+      continue;
     }
-    log.observations.push_back(Observation{*time, *object, *relation, *location});
+    log.observations.push_back(*row);
     log.lines.push_back(reader.line());
   }
   return log;
@@ -33,15 +44,15 @@ Result<EventLog> read_rows(detail::CsvReader& reader) {
 
 }  // namespace
 
-Result<EventLog> read_event_log(const std::filesystem::path& path) {
+Result<EventLog> read_event_log(const std::filesystem::path& path, BadRows bad_rows) {
   auto reader = detail::CsvReader::open(path);
   if (!reader) return reader.error();
-  return read_rows(*reader);
+  return read_rows(*reader, bad_rows);
 }
 
-Result<EventLog> parse_event_log(std::string label, std::string text) {
+Result<EventLog> parse_event_log(std::string label, std::string text, BadRows bad_rows) {
   auto reader = detail::CsvReader::from_text(std::move(label), std::move(text));
-  return read_rows(reader);
+  return read_rows(reader, bad_rows);
 }
 
 const char* split_name(Split split) { return split == Split::kTrain ? "train" : "test"; }
@@ -75,6 +86,13 @@ Result<std::vector<DayRecord>> read_day_records(const std::filesystem::path& pat
     if (!last) return last.error();
     for (const auto* field : {&index, &states, &samples, &moves, &moved}) {
       if (!*field) return field->error();
+    }
+    for (const auto& [name, minutes] :
+         {std::pair{"first_time_min", *first}, {"last_time_min", *last}}) {
+      if (!is_day_time(minutes)) {
+        return make_error(ErrorCode::kValidation, "{}: {} {} is outside a day's [0, {}] minutes",
+                          reader->where(), name, minutes, kMaxDayMinutes);
+      }
     }
     if (*last < *first) {
       return make_error(ErrorCode::kValidation, "{}: last_time_min {} before first_time_min {}",

@@ -6,9 +6,13 @@
 
 #include <zlib.h>
 
+#include "detail/input_file.hpp"
+#include "streak/scene/limits.hpp"
+
 namespace streak::scene::detail {
 
 Result<std::string> read_gz_file(const std::filesystem::path& path) {
+  if (Status readable = check_input_file(path); !readable) return readable.error();
   const std::unique_ptr<gzFile_s, decltype(&gzclose)> file(gzopen(path.c_str(), "rb"), &gzclose);
   if (!file) return make_error(ErrorCode::kIo, "{}: cannot open file", path.string());
   gzbuffer(file.get(), 1U << 17U);
@@ -25,6 +29,10 @@ Result<std::string> read_gz_file(const std::filesystem::path& path) {
     }
     text.resize(old_size + static_cast<std::size_t>(n));
     if (n == 0) break;
+    if (text.size() > kMaxInputBytes) {
+      return make_error(ErrorCode::kIo, "{}: decompresses to more than {} bytes (a gzip bomb?)",
+                        path.string(), kMaxInputBytes);
+    }
   }
   return text;
 }

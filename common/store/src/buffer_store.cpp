@@ -51,12 +51,54 @@ const char* session_state_name(SessionState state) {
 }
 
 Result<std::unique_ptr<BufferStore>> BufferStore::open(const std::filesystem::path& path,
-                                                       std::int32_t n_nodes) {
+                                                       std::int32_t n_nodes,
+                                                       bool initialise_empty_file) {
+  std::error_code ec;
+  const std::filesystem::file_status file = std::filesystem::status(path, ec);
+  const bool exists = std::filesystem::exists(file);
+  if (exists && !std::filesystem::is_regular_file(file)) {
+    return make_error(ErrorCode::kStorage, "{}: not a regular file", path.string());
+  }
+  const bool empty = exists && std::filesystem::file_size(path, ec) == 0 && !ec;
+  if (empty && !initialise_empty_file) {
+    return make_error(ErrorCode::kStorage,
+                      "{}: the file is empty (0 bytes), not a buffer database; if it is a "
+                      "truncated database restore it, if it is meant to be a new one pass --create",
+                      path.string());
+  }
   auto db = Database::open(path);
   if (!db) return db.error();
   std::unique_ptr<BufferStore> self(new BufferStore(std::move(*db), n_nodes));
+  if (exists && !empty) {
+    if (auto sound = self->check_existing(); !sound) return sound.error();
+  }
   if (auto created = self->create_schema(); !created) return created.error();
   return self;
+}
+
+Status BufferStore::check_existing() {
+  auto check = db_->prepare("PRAGMA quick_check");
+  if (!check) return check.error();
+  auto row = check->step();
+  if (!row) return row.error();
+  if (!*row || check->column_text(0) != "ok") {
+    return make_error(ErrorCode::kStorage,
+                      "{}: the database is damaged (PRAGMA quick_check: {}); restore it from a "
+                      "copy, the service does not run on it",
+                      db_->path(), *row ? check->column_text(0) : std::string("no answer"));
+  }
+  auto schema = db_->prepare(
+      "SELECT COUNT(*) FROM sqlite_schema WHERE type = 'table' AND name = 'schema_info'");
+  if (!schema) return schema.error();
+  auto counted = schema->step();
+  if (!counted) return counted.error();
+  if (schema->column_int(0) == 0) {
+    return make_error(ErrorCode::kStorage,
+                      "{}: an SQLite database, but not a buffer database (no schema_info table); "
+                      "give --db a path of its own",
+                      db_->path());
+  }
+  return ok_status();
 }
 
 Status BufferStore::create_schema() {
@@ -117,10 +159,20 @@ Result<std::vector<SessionRecord>> BufferStore::sessions() const {
   return records;
 }
 
+Result<std::optional<std::string>> BufferStore::household_of(std::int32_t session) const {
+  auto statement = db_->prepare("SELECT household FROM sessions WHERE session = ?");
+  if (!statement) return statement.error();
+  statement->bind(1, std::int64_t{session});
+  auto row = statement->step();
+  if (!row) return row.error();
+  if (!*row) return std::optional<std::string>();
+  return std::optional<std::string>(statement->column_text(0));
+}
+
 Result<bool> BufferStore::insert_sample(const StoredSample& sample) {
   auto statement = db_->prepare(
-      "INSERT OR IGNORE INTO samples(session, split, day, idx, time_min, before, after) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?)");
+      "INSERT INTO samples(session, split, day, idx, time_min, before, after) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?) ON CONFLICT(session, split, day, idx) DO NOTHING");
   if (!statement) return statement.error();
   const auto before = to_blob_values(sample.sample.before);
   const auto after = to_blob_values(sample.sample.after);

@@ -61,8 +61,11 @@ class IngestGraphTest : public ::testing::Test {
 };
 
 TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
-  // Three bad rows in household1's second training day, right after its first move (at time T):
-  // an unknown object id, a room given a parent, and a row whose time goes backwards.
+  // Three rows breaking a rule in household1's second training day, right after its first move
+  // (at time T): an unknown object id, a room given a parent, and a row whose time goes
+  // backwards; then two malformed rows (one column; a time that is not a number), and a
+  // truncated last line in its third day. Each is rejected on its own: the household and the
+  // rest of its days go through unchanged.
   const auto day_file = dirty_.path() / "household1" / "train" / "001.csv";
   const std::string first_time = field_at(day_file, 2, 0);
   int first_move_line = 2;
@@ -76,10 +79,18 @@ TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
     if (vocabulary.is_room(*vocabulary.index_of(node.id))) room_id = node.id;
   }
   const std::string earlier = std::to_string(std::stod(move_time) - 0.25);
-  insert_lines(day_file, first_move_line,
-               {move_time + ",987654,INSIDE," + location,
-                move_time + "," + std::to_string(room_id) + ",ON," + location,
-                earlier + "," + object + ",ON," + location});
+  insert_lines(
+      day_file, first_move_line,
+      {move_time + ",987654,INSIDE," + location,
+       move_time + "," + std::to_string(room_id) + ",ON," + location,
+       earlier + "," + object + ",ON," + location, "garbage", "abc," + object + ",ON," + location});
+  const auto third_day = dirty_.path() / "household1" / "train" / "002.csv";
+  std::ofstream(third_day, std::ios::app) << "400.5,3";  // no newline: a cut-off write
+  int third_day_lines = 0;
+  {
+    std::ifstream in(third_day);
+    for (std::string line; std::getline(in, line);) ++third_day_lines;
+  }
 
   auto graph_ctx = testing::loopback_context(kDomain, "test-graph");
   auto ingest_ctx = testing::loopback_context(kDomain, "test-ingest");
@@ -112,16 +123,30 @@ TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
     return n;
   };
   ASSERT_TRUE(wait_until([&] { return session_ends() == 2; }));
-  EXPECT_EQ((*sut)->n_rejected(), 3u);
-  ASSERT_TRUE(wait_until([&] { return rejects.size() == 3; }));
+  EXPECT_EQ((*sut)->n_rejected(), 6u);
+  ASSERT_TRUE(wait_until([&] { return rejects.size() == 6; }));
   const auto reported = rejects.items();
-  const char* reasons[] = {"unknown object id 987654", "given a parent", "time goes backwards"};
-  for (std::size_t i = 0; i < reported.size(); ++i) {
-    EXPECT_NE(reported[i].source().find("001.csv:" + std::to_string(first_move_line + 1 + i)),
-              std::string::npos)
-        << reported[i].source();
-    EXPECT_NE(reported[i].reason().find(reasons[i]), std::string::npos) << reported[i].reason();
+  // Malformed rows are reported as their day begins, rule breaks as they are offered.
+  const std::string skipped[] = {
+      "row skipped: " + day_file.string() + ":" + std::to_string(first_move_line + 4) +
+          ": expected 4 columns, got 1",
+      "row skipped: " + day_file.string() + ":" + std::to_string(first_move_line + 5) +
+          ": column time_min: 'abc' is not a number"};
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(reported[i].source(), day_file.string());
+    EXPECT_EQ(reported[i].reason(), skipped[i]);
   }
+  const char* reasons[] = {"unknown object id 987654", "given a parent", "time goes backwards"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NE(reported[2 + i].source().find("001.csv:" + std::to_string(first_move_line + 1 + i)),
+              std::string::npos)
+        << reported[2 + i].source();
+    EXPECT_NE(reported[2 + i].reason().find(reasons[i]), std::string::npos)
+        << reported[2 + i].reason();
+  }
+  EXPECT_EQ(reported[5].reason(),
+            "row skipped: " + third_day.string() + ":" + std::to_string(third_day_lines) +
+                ": truncated last line (no trailing newline, 2 of 4 columns)");
   EXPECT_EQ((*graph)->n_rejected(), 0u);
 
   // Every sample, in order, per household: train days then test days.

@@ -5,6 +5,7 @@
 // and the final weights equal, bit for bit, those of the offline learning core (StrategyRunner on
 // the same data, seed and settings), also with DDS Security on (each service with its own
 // identity, certificates made at test time). Bad samples on the wire are rejected and counted.
+#include <cmath>
 #include <ostream>
 
 #include "buffer_service.hpp"
@@ -273,16 +274,41 @@ TEST_F(PipelineTest, BadSamplesOnTheWireAreRejectedAndTheBufferKeepsRunning) {
   ASSERT_TRUE((*writer)->write(out_of_range).ok());
   ASSERT_TRUE((*writer)->write(too_short).ok());
   ASSERT_TRUE((*writer)->write(message_of(2)).ok());
+  // Forged keys (the robustness issue's table): each once created a session row that stalled
+  // the buffer's session loop for good.
+  msg::TrainingSample negative_session = message_of(3);
+  negative_session.session(-7);
+  msg::TrainingSample negative_day = message_of(4);
+  negative_day.day(-5);
+  msg::TrainingSample nan_time = message_of(5);
+  nan_time.time_min(std::nan(""));
+  msg::TrainingSample other_household = message_of(6);
+  other_household.household("household9");
+  for (const auto* forged : {&negative_session, &negative_day, &nan_time, &other_household}) {
+    ASSERT_TRUE((*writer)->write(*forged).ok());
+  }
 
-  ASSERT_TRUE(wait_until([&] { return rejects.size() == 2; }));
+  ASSERT_TRUE(wait_until([&] { return rejects.size() == 6; }));
   const auto reported = rejects.items();
   EXPECT_NE(reported[0].reason().find("outside"), std::string::npos) << reported[0].reason();
   EXPECT_NE(reported[1].reason().find("entries"), std::string::npos) << reported[1].reason();
+  EXPECT_NE(reported[2].reason().find("session -7 outside"), std::string::npos)
+      << reported[2].reason();
+  EXPECT_NE(reported[3].reason().find("day -5 outside"), std::string::npos) << reported[3].reason();
+  EXPECT_NE(reported[4].reason().find("time nan outside"), std::string::npos)
+      << reported[4].reason();
+  EXPECT_NE(reported[5].reason().find("session 0 is household0's, not household9's"),
+            std::string::npos)
+      << reported[5].reason();
   ASSERT_TRUE(wait_until([&] {
     auto count = (*sut)->store().count_samples(0, scene::Split::kTrain);
     return count.ok() && *count == 1;
   }));
-  EXPECT_EQ((*sut)->n_rejected(), 2u);
+  EXPECT_EQ((*sut)->n_rejected(), 6u);
+  auto sessions = (*sut)->store().sessions();
+  ASSERT_TRUE(sessions.ok());
+  ASSERT_EQ(sessions->size(), 1u) << "a rejected sample creates no session";
+  EXPECT_EQ((*sessions)[0].household, "household0");
   thread.stop();
   EXPECT_TRUE(thread.ok());
 }

@@ -3,6 +3,8 @@
 // incremental ticks, and every validation rule (each error naming file and line via assemble_day).
 #include "streak/scene/day_assembler.hpp"
 
+#include <cmath>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -125,6 +127,33 @@ TEST_F(DayAssemblerTest, TimeGoingBackwardsNamesTheLine) {
   ASSERT_FALSE(sut.ok());
   EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
   EXPECT_THAT(sut.error().message, StartsWith("day.csv:7: time goes backwards"));
+}
+
+TEST_F(DayAssemblerTest, TimeBeyondADayNamesTheLine) {
+  const auto sut = assemble(testing::tiny_first_rows("360") + "1e7,10,ON,2\n", 360, 1e7);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
+  EXPECT_THAT(sut.error().message,
+              StartsWith("day.csv:6: time 10000000 is outside a day's [0, 2880] minutes"));
+}
+
+TEST_F(DayAssemblerTest, LastTimeBeyondADayIsRefusedWithoutEmittingTicks) {
+  // What a forged DAY_END gives the graph service: no grid of a million ticks, an error.
+  DayAssembler sut(vocabulary_, household_, 360.0);
+  for (const double last : {1e7, std::nan(""), -1.0}) {
+    const auto steps = sut.finish(last);
+    ASSERT_FALSE(steps.ok()) << last;
+    EXPECT_EQ(steps.error().code, ErrorCode::kValidation);
+    EXPECT_THAT(steps.error().message, StartsWith("the day's last time"));
+  }
+  EXPECT_FALSE(sut.finished());
+}
+
+TEST_F(DayAssemblerTest, FirstTimeBeyondADayIsRefusedAtTheFirstRow) {
+  DayAssembler sut(vocabulary_, household_, 1e9);
+  const auto steps = sut.add(Observation{1e9, 2, Relation::kInside, 1});
+  ASSERT_FALSE(steps.ok());
+  EXPECT_THAT(steps.error().message, StartsWith("the day's first time 1000000000 is outside"));
 }
 
 TEST_F(DayAssemblerTest, UnknownObjectIdNamesTheLine) {

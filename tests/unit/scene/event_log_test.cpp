@@ -2,6 +2,8 @@
 // Event-log and days.csv parsing: good rows, and every syntax error naming its file and line.
 #include "streak/scene/event_log.hpp"
 
+#include <sys/stat.h>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -19,6 +21,7 @@ class EventLogTest : public ::testing::Test {
     return parse_event_log("day.csv", text);
   }
   static const std::string header_;
+  testing::ScratchDir scratch_;
 };
 
 const std::string EventLogTest::header_ = "time_min,object_id,relation,location_id\n";
@@ -99,6 +102,35 @@ TEST_F(EventLogTest, BlankLineInsideTheFileFails) {
   EXPECT_THAT(sut.error().message, StartsWith("day.csv:3: blank line"));
 }
 
+TEST_F(EventLogTest, AFifoIsRefusedWithoutBlocking) {
+  // Opening a FIFO for reading blocks until a writer comes; the check comes first.
+  const auto path = scratch_.path() / "000.csv";
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  const auto sut = read_event_log(path);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kIo);
+  EXPECT_THAT(sut.error().message, HasSubstr("000.csv: not a regular file"));
+}
+
+TEST_F(EventLogTest, MalformedRowsAreSkippedAndListedWhenAsked) {
+  const std::string text = std::string(kEventLogHeader) +
+                           "\n360,2,INSIDE,1\ngarbage\n370,x,ON,2\n380,3,NEAR,1\n390,3,ON,2\n400,3";
+  const auto strict = parse_event_log("day.csv", text);
+  ASSERT_FALSE(strict.ok());
+  EXPECT_THAT(strict.error().message, HasSubstr("day.csv:3: expected 4 columns, got 1"));
+
+  const auto sut = parse_event_log("day.csv", text, BadRows::kSkip);
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  ASSERT_EQ(sut->observations.size(), 2U);
+  EXPECT_EQ(sut->lines, (std::vector<std::int32_t>{2, 6}));
+  ASSERT_EQ(sut->skipped.size(), 4U);
+  EXPECT_EQ(sut->skipped[0], "day.csv:3: expected 4 columns, got 1");
+  EXPECT_EQ(sut->skipped[1], "day.csv:4: column object_id: 'x' is not an integer");
+  EXPECT_THAT(sut->skipped[2], HasSubstr("day.csv:5: unknown relation 'NEAR'"));
+  EXPECT_EQ(sut->skipped[3],
+            "day.csv:7: truncated last line (no trailing newline, 2 of 4 columns)");
+}
+
 TEST_F(EventLogTest, MissingFileIsAnIoError) {
   const auto sut = read_event_log("/nonexistent/streak/000.csv");
   ASSERT_FALSE(sut.ok());
@@ -132,6 +164,32 @@ TEST_F(DayRecordsTest, UnknownSplitNamesTheLine) {
   const auto sut = read_day_records(path);
   ASSERT_FALSE(sut.ok());
   EXPECT_THAT(sut.error().message, HasSubstr("days.csv:2: unknown split 'valid'"));
+}
+
+TEST_F(DayRecordsTest, TimeBeyondADayNamesTheLineBeforeAnythingIsAllocated) {
+  // A last time of 1e9 minutes once made the loader build a grid of 1e8 ticks (std::bad_alloc).
+  const auto path = scratch_.write("days.csv", std::string(kDaysHeader) +
+                                                   "\ntrain,000,370,1464,1,1,1,1\n"
+                                                   "train,001,370,1e9,1,1,1,1\n");
+  const auto sut = read_day_records(path);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
+  EXPECT_THAT(
+      sut.error().message,
+      HasSubstr("days.csv:3: last_time_min 1000000000 is outside a day's [0, 2880] minutes"));
+}
+
+TEST_F(DayRecordsTest, NegativeOrNanFirstTimeIsRefused) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"-5", "days.csv:2: first_time_min -5 is outside a day's [0, 2880] minutes"},
+      {"nan", "days.csv:2: column first_time_min: 'nan' is not a number"}};
+  for (const auto& [first, reason] : cases) {
+    const auto path = scratch_.write(
+        "days.csv", std::string(kDaysHeader) + "\ntrain,000," + first + ",1464,1,1,1,1\n");
+    const auto sut = read_day_records(path);
+    ASSERT_FALSE(sut.ok()) << first;
+    EXPECT_THAT(sut.error().message, HasSubstr(reason)) << first;
+  }
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "scene_fixture.hpp"
 #include "streak/scene/dataset.hpp"
+#include "streak/scene/limits.hpp"
 
 namespace streak::scene {
 namespace {
@@ -220,6 +221,31 @@ TEST_F(RawReaderTest, RawDatasetWithoutUnionFileBuildsItsVocabulary) {
   EXPECT_EQ(day.samples[1].after[3], 2);
   EXPECT_EQ(day.n_moves, 2);
   EXPECT_EQ(sut->households[0].home[3], 1);
+}
+
+TEST_F(RawReaderTest, AGzipBombStopsAtTheInputLimit) {
+  // 260 MiB of spaces compress to about 250 KB; reading stops once 256 MiB are out.
+  const auto path = scratch_.path() / "routines_train" / "000.json.gz";
+  std::filesystem::create_directories(path.parent_path());
+  gzFile file = gzopen(path.c_str(), "wb1");
+  ASSERT_NE(file, nullptr);
+  const std::string chunk(1U << 20U, ' ');
+  for (int i = 0; i < 260; ++i) gzwrite(file, chunk.data(), static_cast<unsigned>(chunk.size()));
+  gzclose(file);
+  ASSERT_LT(std::filesystem::file_size(path), kMaxInputBytes / 100);
+  const auto sut = read_raw_routine(path, nodes());
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kIo);
+  EXPECT_THAT(sut.error().message, HasSubstr("000.json.gz: decompresses to more than 268435456"));
+}
+
+TEST_F(RawReaderTest, ASymlinkToADeviceIsNotARoutine) {
+  const auto path = scratch_.path() / "routines_train" / "000.json.gz";
+  std::filesystem::create_directories(path.parent_path());
+  std::filesystem::create_symlink("/dev/zero", path);
+  const auto sut = read_raw_routine(path, nodes());
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, HasSubstr("000.json.gz: not a regular file"));
 }
 
 }  // namespace

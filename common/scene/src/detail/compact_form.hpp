@@ -16,7 +16,9 @@ struct CompactDays {
   std::vector<DayLog> logs;        // logs[i] belongs to records[i]
 };
 
-// Reads household_dir/days.csv and household_dir/{train,test}/NNN.csv for each of its rows.
-Result<CompactDays> read_compact_days(const std::filesystem::path& household_dir);
+// Reads household_dir/days.csv and household_dir/{train,test}/NNN.csv for each of its rows;
+// bad_rows applies to the event logs' rows (days.csv is always whole).
+Result<CompactDays> read_compact_days(const std::filesystem::path& household_dir,
+                                      BadRows bad_rows = BadRows::kFail);
 
 }  // namespace streak::scene::detail

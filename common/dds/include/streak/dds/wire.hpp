@@ -9,6 +9,7 @@
 #include <streak/msg/graph.h>
 #include <streak/msg/observation.h>
 #include <streak/msg/sample.h>
+#include <streak/msg/session.h>
 
 #include "streak/core/result.hpp"
 #include "streak/scene/observation.hpp"
@@ -27,7 +28,14 @@ Result<scene::ParentVector> from_wire(const std::vector<std::int16_t>& parent, s
 // Observation message -> scene row; kValidation for a relation outside the enum.
 Result<scene::Observation> from_msg(const msg::Observation& message);
 
-// A TrainingSample message -> scene Sample, checking both vectors against the vocabulary size.
+// A TrainingSample message -> scene Sample, checking its key and time against scene/limits.hpp
+// (session, day and index in range, split 0 or 1, a household name, a finite day time) and both
+// vectors against the vocabulary size. The key itself is the caller's (message fields).
 Result<scene::Sample> from_msg(const msg::TrainingSample& message, std::size_t n_nodes);
+
+// The checks a SessionEvent must pass before it may open a session or a day: a household name,
+// session, split, day and day counts in range (scene/limits.hpp), a known kind, and day times for
+// DAY_BEGIN / DAY_END. kValidation with the reason.
+Status check_session_event(const msg::SessionEvent& event);
 
 }  // namespace streak::dds

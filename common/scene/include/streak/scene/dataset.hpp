@@ -14,6 +14,7 @@
 
 #include "streak/core/result.hpp"
 #include "streak/scene/day_log.hpp"
+#include "streak/scene/event_log.hpp"
 #include "streak/scene/types.hpp"
 #include "streak/scene/vocabulary.hpp"
 
@@ -71,7 +72,9 @@ class DatasetSource {
   // The household's nodes (nodes.csv, or classes.json without clothes_* nodes).
   Result<HouseholdNodes> household_nodes(const std::string& name) const;
   // Every day of the household as rows, train days then test days, each in day order.
-  Result<std::vector<DayLog>> day_logs(const std::string& name, const HouseholdNodes& nodes) const;
+  // bad_rows: what a malformed row of a compact event log does (DayLog::skipped_rows).
+  Result<std::vector<DayLog>> day_logs(const std::string& name, const HouseholdNodes& nodes,
+                                       BadRows bad_rows = BadRows::kFail) const;
 
  private:
   DatasetForm form_ = DatasetForm::kCompact;

@@ -26,6 +26,8 @@ struct DayLog {
   std::string source;
   std::vector<std::int32_t> origins;
   bool origins_are_graphs = false;
+  // "FILE:LINE: reason" of each malformed row left out when read with BadRows::kSkip.
+  std::vector<std::string> skipped_rows;
 
   // "FILE:LINE" or "FILE: graph K" of row i.
   std::string where(std::size_t row) const;

@@ -20,17 +20,27 @@ inline constexpr const char* kEventLogHeader = "time_min,object_id,relation,loca
 inline constexpr const char* kDaysHeader =
     "split,day,first_time_min,last_time_min,num_states,num_samples,num_moves,num_moved_objects";
 
-// The rows of one event-log file; lines[i] is the file line of observations[i].
+// What a malformed row does: fail the file (the batch loader and `streak-dataset validate`, which
+// must see a dataset whole), or be skipped and listed (streak-ingest: a bad row, not a bad
+// household).
+enum class BadRows { kFail, kSkip };
+
+// The rows of one event-log file; lines[i] is the file line of observations[i]. skipped holds a
+// "FILE:LINE: reason" per malformed row left out (BadRows::kSkip only).
 struct EventLog {
   std::vector<Observation> observations;
   std::vector<std::int32_t> lines;
+  std::vector<std::string> skipped;
 };
 
-// kIo if unreadable; kParse for an empty file, a wrong header, a wrong column count (also a
-// truncated last line), a non-numeric field or a relation other than INSIDE/ON.
-Result<EventLog> read_event_log(const std::filesystem::path& path);
+// kIo if unreadable; kParse for an empty file or a wrong header, and with BadRows::kFail for a
+// row with a wrong column count (also a truncated last line), a blank line, a non-numeric field
+// or a relation other than INSIDE/ON.
+Result<EventLog> read_event_log(const std::filesystem::path& path,
+                                BadRows bad_rows = BadRows::kFail);
 // The same for text already in memory; label stands for the file name in messages.
-Result<EventLog> parse_event_log(std::string label, std::string text);
+Result<EventLog> parse_event_log(std::string label, std::string text,
+                                 BadRows bad_rows = BadRows::kFail);
 
 // One row of days.csv.
 struct DayRecord {

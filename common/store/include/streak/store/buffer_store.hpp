@@ -54,9 +54,14 @@ struct MemoryLogRow {
 
 class BufferStore final : public learn::MemoryStore {
  public:
-  // Opens or creates the database; kStorage on failure or an unknown schema version.
+  // Opens the database, or creates it if the file is missing. An existing file must be a sound
+  // buffer database, else kStorage and the file is left as it is: not a regular file, failing
+  // PRAGMA quick_check, without the schema table (a foreign database) or of another schema
+  // version. An empty (0-byte) file is refused too unless initialise_empty_file (--create):
+  // a truncated database and a touched new file look the same, and only the user knows which.
   static Result<std::unique_ptr<BufferStore>> open(const std::filesystem::path& path,
-                                                   std::int32_t n_nodes);
+                                                   std::int32_t n_nodes,
+                                                   bool initialise_empty_file = false);
 
   Database& database() { return *db_; }
 
@@ -65,6 +70,8 @@ class BufferStore final : public learn::MemoryStore {
   Status set_expected(std::int32_t session, std::int64_t n_train);
   Status set_state(std::int32_t session, SessionState state);
   Result<std::vector<SessionRecord>> sessions() const;
+  // The household a session was opened for; nullopt if the session is not stored.
+  Result<std::optional<std::string>> household_of(std::int32_t session) const;
 
   // Samples: false if it was already stored (a redelivery).
   Result<bool> insert_sample(const StoredSample& sample);
@@ -94,6 +101,8 @@ class BufferStore final : public learn::MemoryStore {
   BufferStore(std::unique_ptr<Database> db, std::int32_t n_nodes)
       : db_(std::move(db)), n_nodes_(n_nodes) {}
   Status create_schema();
+  // quick_check and the schema table, on a file that held something before open().
+  Status check_existing();
   Result<scene::ParentVector> parents_of(const std::vector<std::byte>& blob) const;
 
   std::unique_ptr<Database> db_;
