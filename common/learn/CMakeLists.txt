@@ -18,5 +18,6 @@ streak_add_library(NAME learn
     src/strategy_options.cpp
     src/strategy_checkpoint.cpp
     src/training_order.cpp
+    src/training_set.cpp
   DEPS streak_model streak_eval streak_scene streak_core Eigen3::Eigen nlohmann_json::nlohmann_json
        fmt::fmt CLI11::CLI11)

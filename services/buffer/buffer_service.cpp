@@ -6,18 +6,19 @@
 
 #include "streak/dds/wire.hpp"
 #include "streak/learn/curation.hpp"
+#include "streak/learn/training_set.hpp"
 #include "streak/model/gtm.hpp"
 #include "streak/scene/dataset.hpp"
 
 namespace streak::services {
 namespace {
 
-// A training-set entry: the sample with its key and weight.
-struct SetEntry {
-  learn::SampleKey key;
-  double weight = 1.0;
-  const scene::Sample* sample = nullptr;
-};
+std::vector<learn::SessionSample> keyed(const std::vector<store::StoredSample>& stored) {
+  std::vector<learn::SessionSample> out;
+  out.reserve(stored.size());
+  for (const auto& each : stored) out.push_back({each.key, &each.sample});
+  return out;
+}
 
 }  // namespace
 
@@ -210,26 +211,27 @@ Status BufferService::advance() {
 
 Status BufferService::publish_training_set(const store::SessionRecord& session) {
   const std::int32_t k = session.session;
+  const learn::Strategy strategy = config_.strategy.strategy;
   auto fresh = store_->load_samples(k, scene::Split::kTrain);
   if (!fresh) return fresh.error();
-  std::vector<SetEntry> entries;
-  for (const auto& stored : *fresh) entries.push_back({stored.key, 1.0, &stored.sample});
   std::vector<learn::MemorySample> memory;
-  std::vector<std::vector<store::StoredSample>> history;
-  if (config_.strategy.strategy == learn::Strategy::kStreak) {
+  if (learn::TrainingSet::draws_on_memory(strategy)) {
     auto loaded = learn::load_all(*store_);
     if (!loaded) return loaded.error();
     memory = std::move(*loaded);
-    for (const auto& kept : memory) entries.push_back({kept.key, kept.weight, &kept.sample});
-  } else if (config_.strategy.strategy == learn::Strategy::kJoint) {
+  }
+  std::vector<std::vector<store::StoredSample>> past_stored;
+  std::vector<std::vector<learn::SessionSample>> past_sessions;
+  if (learn::TrainingSet::draws_on_past_sessions(strategy)) {
     for (std::int32_t j = 0; j < k; ++j) {
       auto old = store_->load_samples(j, scene::Split::kTrain);
       if (!old) return old.error();
-      history.push_back(std::move(*old));
-      for (const auto& stored : history.back())
-        entries.push_back({stored.key, 1.0, &stored.sample});
+      past_stored.push_back(std::move(*old));
+      past_sessions.push_back(keyed(past_stored.back()));
     }
   }
+  const std::vector<learn::SessionSample> entries =
+      learn::TrainingSet::compose(strategy, keyed(*fresh), past_sessions, memory).all();
   const auto n_replay = static_cast<std::uint32_t>(entries.size() - fresh->size());
   const auto n_chunks =
       static_cast<std::uint32_t>((entries.size() + config_.chunk_size - 1) / config_.chunk_size);
@@ -247,7 +249,7 @@ Status BufferService::publish_training_set(const store::SessionRecord& session) 
       sample.source_session(entries[i].key.session);
       sample.day(entries[i].key.day);
       sample.index_in_day(static_cast<std::uint32_t>(entries[i].key.index));
-      sample.weight(static_cast<float>(entries[i].weight));
+      sample.weight(entries[i].weight);
       sample.time_min(entries[i].sample->time_min);
       sample.before(dds::to_wire(entries[i].sample->before));
       sample.after(dds::to_wire(entries[i].sample->after));
@@ -273,8 +275,7 @@ Status BufferService::curate(std::int32_t session) {
   if (!n_features) return n_features.error();
   if (*n_features < expected) return ok_status();  // the trainer has not sent them all yet
 
-  std::vector<learn::SessionSample> new_samples;
-  for (const auto& stored : *fresh) new_samples.push_back({stored.key, &stored.sample});
+  const std::vector<learn::SessionSample> new_samples = keyed(*fresh);
   const learn::BufferCurator::FeatureSource from_trainer =
       [this, session](std::span<const learn::SampleKey> keys,
                       std::span<const scene::Sample* const>) {

@@ -178,17 +178,13 @@ Result<TrainService::SessionSet> TrainService::assemble(std::int32_t session,
       set.weights.push_back(weighted.weight());
     }
   }
+  std::vector<learn::SessionSample> received;
+  received.reserve(set.samples.size());
   for (std::size_t i = 0; i < set.samples.size(); ++i) {
-    const learn::SessionSample item{set.keys[i], &set.samples[i], set.weights[i]};
-    (set.keys[i].session == session ? set.fresh : set.others).push_back(item);
+    received.push_back({set.keys[i], &set.samples[i], set.weights[i]});
   }
-  // The offline runner takes D_k in stream order and the others sessions ascending in key order.
-  const auto by_key = [](const learn::SessionSample& a, const learn::SessionSample& b) {
-    return a.key < b.key;
-  };
-  std::sort(set.fresh.begin(), set.fresh.end(), by_key);
-  std::sort(set.others.begin(), set.others.end(), by_key);
-  if (set.fresh.empty()) {
+  set.split = learn::TrainingSet::split(session, received);
+  if (set.split.fresh.empty()) {
     return make_error(ErrorCode::kValidation, "training set without samples of session {}",
                       session);
   }
@@ -196,8 +192,8 @@ Result<TrainService::SessionSet> TrainService::assemble(std::int32_t session,
 }
 
 Status TrainService::train(std::int32_t session, const SessionSet& set) {
-  spdlog::info("train: session {}: {} new + {} other samples, {} epochs", session, set.fresh.size(),
-               set.others.size(), config_.strategy.n_epochs);
+  spdlog::info("train: session {}: {} new + {} other samples, {} epochs", session,
+               set.split.fresh.size(), set.split.others.size(), config_.strategy.n_epochs);
   status_->heartbeat(msg::STATE_BUSY, fmt::format("training session {}", session), true);
   const auto report = [this, session](const learn::EpochProgress& p) {
     spdlog::info("train: session {} epoch {}/{} loss {:.4f} ({:.0f} samples/s, ETA {:.0f} s)",
@@ -213,7 +209,7 @@ Status TrainService::train(std::int32_t session, const SessionSet& set) {
     progress.state("training");
     (void)progress_->write(progress, std::chrono::seconds(1));
   };
-  auto outcome = runner_->train_given(set.fresh, set.others, report);
+  auto outcome = runner_->train_given(set.split.fresh, set.split.others, report);
   if (!outcome) return outcome.error();
   auto checkpoint = runner_->checkpoint();
   if (!checkpoint) return checkpoint.error();
@@ -230,8 +226,7 @@ Status TrainService::train(std::int32_t session, const SessionSet& set) {
 }
 
 Status TrainService::publish_features(std::int32_t session, const SessionSet& set) {
-  std::vector<learn::SessionSample> all = set.fresh;
-  all.insert(all.end(), set.others.begin(), set.others.end());
+  const std::vector<learn::SessionSample> all = set.split.all();
   const Eigen::MatrixXf features = learn::sample_features(runner_->model(), all);
   const auto n = static_cast<std::uint32_t>(all.size());
   const std::uint32_t n_chunks = (n + config_.feature_chunk_size - 1) / config_.feature_chunk_size;

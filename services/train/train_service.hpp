@@ -19,6 +19,7 @@
 #include "streak/dds/writer.hpp"
 #include "streak/learn/memory_store.hpp"
 #include "streak/learn/strategy.hpp"
+#include "streak/learn/training_set.hpp"
 
 namespace streak::services {
 
@@ -45,13 +46,12 @@ class TrainService {
     std::map<std::uint32_t, msg::TrainingSet> chunks;
     bool complete() const { return n_chunks > 0 && chunks.size() == n_chunks; }
   };
-  // The set as the learning core wants it: samples owned here, D_k and the others in key order.
+  // The set as the learning core wants it: samples owned here, split into D_k and the others.
   struct SessionSet {
     std::vector<scene::Sample> samples;
     std::vector<learn::SampleKey> keys;
     std::vector<float> weights;  // the buffer's, per sample
-    std::vector<learn::SessionSample> fresh;
-    std::vector<learn::SessionSample> others;
+    learn::TrainingSet split;
     std::string household;
   };
 

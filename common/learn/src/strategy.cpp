@@ -82,23 +82,15 @@ Result<SessionOutcome> StrategyRunner::run_session(
   STREAK_CHECK(static_cast<std::int32_t>(sessions.size()) > k, "run_session: D_k is missing");
   const std::vector<SessionSample>& fresh = sessions[static_cast<std::size_t>(k)];
 
-  std::vector<SessionSample> others;  // joint: D_0..D_{k-1}; streak: M_{k-1}
-  std::vector<MemorySample> memory;   // M_{k-1}: owned here while training
-  if (config_.strategy == Strategy::kJoint) {
-    for (std::int32_t j = 0; j < k; ++j) {
-      const auto& d = sessions[static_cast<std::size_t>(j)];
-      others.insert(others.end(), d.begin(), d.end());
-    }
-  } else if (config_.strategy == Strategy::kStreak) {
+  std::vector<MemorySample> memory;  // M_{k-1}: owned here while training
+  if (TrainingSet::draws_on_memory(config_.strategy)) {
     auto loaded = load_all(store_);
     if (!loaded) return loaded.error();
     memory = std::move(*loaded);
-    others.reserve(memory.size());
-    for (const MemorySample& m : memory) {
-      others.push_back(SessionSample{m.key, &m.sample, static_cast<float>(m.weight)});
-    }
   }
-  auto outcome = train_given(fresh, others, progress);
+  const TrainingSet set = TrainingSet::compose(config_.strategy, fresh,
+                                               sessions.first(static_cast<std::size_t>(k)), memory);
+  auto outcome = train_given(set.fresh, set.others, progress);
   if (!outcome || config_.strategy != Strategy::kStreak) return outcome;
   // M_k under theta^k.
   BufferCurator curator(store_, config_.buffer, config_.seed);

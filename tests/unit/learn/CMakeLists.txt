@@ -14,6 +14,7 @@ streak_add_gtest(NAME learn_tests
     selection_test.cpp
     strategy_test.cpp
     training_order_test.cpp
+    training_set_test.cpp
     validation_split_test.cpp
   DEPS streak_learn streak_experiment
   LABELS unit)

@@ -38,6 +38,7 @@
 #include "streak/learn/session_training.hpp"
 #include "streak/learn/strategy_checkpoint.hpp"
 #include "streak/learn/training_order.hpp"
+#include "streak/learn/training_set.hpp"
 #include "streak/model/adam.hpp"
 #include "streak/model/dynamic_mask.hpp"
 #include "streak/model/gtm.hpp"
@@ -97,8 +98,8 @@ class StrategyRunner {
   Result<SessionOutcome> run_session(std::span<const std::vector<SessionSample>> sessions,
                                      const ProgressFn& progress = {});
   // The training half of run_session for a training set that comes from elsewhere (the DDS
-  // trainer gets it from the buffer service): D_k in stream order and `others` (joint:
-  // D_0..D_{k-1}, streak: M_{k-1}, both in key order; finetuned: unused). Trains LS_k and, for
+  // trainer gets it from the buffer service): a TrainingSet's D_k in stream order and `others`
+  // in key order (finetuned: unused). Trains LS_k and, for
   // streak, sets the Fisher and anchor; the memory store is not touched (no curation).
   Result<SessionOutcome> train_given(std::span<const SessionSample> fresh,
                                      std::span<const SessionSample> others,
