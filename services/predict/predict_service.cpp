@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "streak/dds/wire.hpp"
+#include "streak/learn/model_mask.hpp"
 #include "streak/model/kernel_isa.hpp"
 #include "streak/scene/dataset.hpp"
 
@@ -16,14 +17,6 @@ namespace {
 // Trained GTM parameters stay within a few units; a snapshot with any beyond this is not a model
 // the trainer made (the forgeries seen were +-1e30), and would overflow float activations.
 constexpr float kMaxAbsParameter = 1e3f;
-
-model::DynamicMask mask_of(const scene::Vocabulary& vocabulary) {
-  std::vector<bool> movable(static_cast<std::size_t>(vocabulary.size()), false);
-  for (const scene::NodeIndex i : vocabulary.evaluated_nodes()) {
-    movable[static_cast<std::size_t>(i)] = true;
-  }
-  return model::DynamicMask::from_movable(movable);
-}
 
 // "07:30" for minutes since midnight (hours past 24 stay as they are: the day's own clock).
 std::string clock_of(double time_min) {
@@ -76,7 +69,7 @@ PredictService::PredictService(dds::ServiceContext& ctx, const PredictConfig& co
     : ctx_(ctx),
       config_(config),
       vocabulary_(std::move(vocabulary)),
-      mask_(mask_of(vocabulary_)),
+      mask_(learn::model_mask(vocabulary_)),
       n_params_(model::ParamLayout(vocabulary_.size()).n_params()) {}
 
 PredictCounts PredictService::counts() const {

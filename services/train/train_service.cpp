@@ -25,9 +25,8 @@ Result<std::unique_ptr<TrainService>> TrainService::create(dds::ServiceContext& 
   if (!source) return source.error();
   std::unique_ptr<TrainService> self(new TrainService(ctx, config));
   self->n_nodes_ = source->vocabulary().size();
-  self->mask_ = learn::model_mask(source->vocabulary());
-  self->runner_ =
-      std::make_unique<learn::StrategyRunner>(self->mask_, config.strategy, self->unused_store_);
+  self->runner_ = std::make_unique<learn::StrategyRunner>(learn::model_mask(source->vocabulary()),
+                                                          config.strategy, self->unused_store_);
   std::error_code error;
   fs::create_directories(config.checkpoint_dir, error);
   if (error) {
@@ -60,7 +59,7 @@ Result<std::unique_ptr<TrainService>> TrainService::create(dds::ServiceContext& 
 }
 
 TrainService::TrainService(dds::ServiceContext& ctx, const TrainServiceConfig& config)
-    : ctx_(ctx), config_(config), mask_(model::DynamicMask::from_movable({true})) {}
+    : ctx_(ctx), config_(config) {}
 
 Status TrainService::resume_from_checkpoint() {
   // The newest session_K.json (K = last completed session) holds everything to continue.

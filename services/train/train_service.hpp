@@ -67,7 +67,6 @@ class TrainService {
 
   dds::ServiceContext& ctx_;
   TrainServiceConfig config_;
-  model::DynamicMask mask_;
   learn::InMemoryStore unused_store_;  // the memory lives in the buffer service
   std::unique_ptr<learn::StrategyRunner> runner_;
   std::unique_ptr<dds::Writer<msg::ModelSnapshotPubSubType>> snapshots_;

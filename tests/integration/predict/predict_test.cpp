@@ -14,6 +14,7 @@
 #include "dds_test_support.hpp"
 #include "predict_service.hpp"
 #include "streak/dds/wire.hpp"
+#include "streak/learn/model_mask.hpp"
 #include "streak/model/edges.hpp"
 #include "streak/scene/dataset.hpp"
 #include "synthetic_fixture.hpp"
@@ -71,9 +72,7 @@ class PredictServiceTest : public ::testing::Test {
       times_.push_back(sample.time_min - kDt);  // the tick time of the input state
     }
     ASSERT_GE(states_.size(), 20u);
-    std::vector<bool> movable(static_cast<std::size_t>(vocabulary_.size()), false);
-    for (const auto i : vocabulary_.evaluated_nodes()) movable[static_cast<std::size_t>(i)] = true;
-    mask_ = std::make_unique<model::DynamicMask>(model::DynamicMask::from_movable(movable));
+    mask_ = std::make_unique<model::DynamicMask>(learn::model_mask(vocabulary_));
   }
 
   // Service and probe participants on `domain`, the probe's writers and collectors matched.

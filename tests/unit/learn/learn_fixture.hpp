@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
+#include "streak/learn/model_mask.hpp"
 #include "streak/learn/session_sample.hpp"
 #include "streak/model/dynamic_mask.hpp"
 #include "streak/scene/dataset.hpp"
@@ -58,11 +59,7 @@ inline const scene::Dataset& tiny_dataset() {
   return dataset;
 }
 
-inline model::DynamicMask tiny_mask() {
-  std::vector<bool> movable;
-  for (const scene::Node& node : tiny_dataset().vocabulary.nodes()) movable.push_back(node.movable);
-  return model::DynamicMask::from_movable(movable);
-}
+inline model::DynamicMask tiny_mask() { return model_mask(tiny_dataset().vocabulary); }
 
 // D_j of the tiny dataset's households in order.
 inline std::vector<std::vector<SessionSample>> tiny_sessions() {

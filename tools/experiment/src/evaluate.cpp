@@ -9,6 +9,7 @@
 #include "streak/eval/json.hpp"
 #include "streak/experiment/experiment.hpp"
 #include "streak/learn/gtm_predictor.hpp"
+#include "streak/learn/model_mask.hpp"
 #include "streak/learn/strategy_checkpoint.hpp"
 #include "streak/model/gtm.hpp"
 #include "streak/scene/dataset.hpp"
@@ -48,9 +49,7 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
                       options.data_dir.string(), dataset->vocabulary.size(), base.string(),
                       checkpoint->model.n_nodes);
   }
-  std::vector<bool> movable;
-  for (const scene::Node& node : dataset->vocabulary.nodes()) movable.push_back(node.movable);
-  const model::DynamicMask mask = model::DynamicMask::from_movable(movable);
+  const model::DynamicMask mask = learn::model_mask(dataset->vocabulary);
   if (Status status =
           model::check_checkpoint_layout(checkpoint->model, model::ParamLayout(mask.n_nodes()));
       !status) {

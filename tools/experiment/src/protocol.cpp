@@ -23,6 +23,7 @@
 #include "streak/experiment/experiment.hpp"
 #include "streak/experiment/validation_split.hpp"
 #include "streak/learn/gtm_predictor.hpp"
+#include "streak/learn/model_mask.hpp"
 #include "streak/learn/strategy.hpp"
 #include "streak/model/kernel_isa.hpp"
 #include "streak/scene/dataset.hpp"
@@ -56,12 +57,6 @@ Result<fs::path> ensure_synthetic_data(const fs::path& out_dir,
   return data;
 }
 
-std::vector<bool> movable_nodes(const scene::Vocabulary& vocabulary) {
-  std::vector<bool> movable;
-  for (const scene::Node& node : vocabulary.nodes()) movable.push_back(node.movable);
-  return movable;
-}
-
 std::int64_t count_samples(const std::vector<scene::Day>& days) {
   std::int64_t n = 0;
   for (const scene::Day& day : days) n += static_cast<std::int64_t>(day.samples.size());
@@ -76,11 +71,16 @@ json evaluation_json(const eval::EvaluationResult& result, const std::string& ho
 
 // Everything one process needs about the run's data.
 struct RunData {
+  explicit RunData(scene::Dataset loaded)
+      : dataset(std::move(loaded)),
+        eval_mask(dataset.vocabulary.dynamic_mask()),
+        model_mask(learn::model_mask(dataset.vocabulary)) {}
+
   scene::Dataset dataset;
+  Eigen::MatrixXf eval_mask;  // N x N
+  model::DynamicMask model_mask;
   std::vector<std::int32_t> session_households;             // dataset indices, session order
   std::vector<std::vector<learn::SessionSample>> sessions;  // D_k
-  Eigen::MatrixXf eval_mask;                                // N x N
-  model::DynamicMask model_mask = model::DynamicMask::from_movable({true});
 
   const scene::Household& household(std::int32_t session) const {
     return dataset.households[static_cast<std::size_t>(
@@ -428,8 +428,7 @@ Status run_experiment(const RunOptions& options) {
     return make_error(ErrorCode::kConfig, "{}: {}", data_dir.string(), status.error().message);
   }
 
-  RunData data;
-  data.dataset = std::move(*dataset);
+  RunData data(std::move(*dataset));
   const auto n_households = static_cast<std::int32_t>(data.dataset.households.size());
   if (options.households.empty()) {
     for (std::int32_t h = 0; h < n_households; ++h) data.session_households.push_back(h);
@@ -456,8 +455,6 @@ Status run_experiment(const RunOptions& options) {
     spdlog::info("LS{} = {}: {} train samples, {} {} samples", k, household.name,
                  count_samples(household.train), count_samples(household.test), evaluation_days);
   }
-  data.eval_mask = data.dataset.vocabulary.dynamic_mask();
-  data.model_mask = model::DynamicMask::from_movable(movable_nodes(data.dataset.vocabulary));
   spdlog::info(
       "{}: N = {}, {} evaluated nodes, loaded in {}", data_dir.string(),
       data.dataset.vocabulary.size(), data.model_mask.n_evaluated(),
