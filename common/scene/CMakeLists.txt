@@ -22,5 +22,6 @@ streak_add_library(NAME scene
     src/synthetic_generator.cpp
     src/synthetic_scene.cpp
     src/synthetic_writer.cpp
+    src/time_grid.cpp
     src/vocabulary.cpp
   DEPS streak_core Eigen3::Eigen nlohmann_json::nlohmann_json ZLIB::ZLIB)

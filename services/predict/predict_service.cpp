@@ -253,8 +253,8 @@ Status PredictService::on_request(const msg::PredictionRequest& request) {
   if (request.request_id() == 0) {
     reason = "request_id 0 is reserved for graph-state predictions";
   } else if (request.n_steps() < 1 ||
-             request.n_steps() > static_cast<std::uint32_t>(kMaxRolloutSteps)) {
-    reason = fmt::format("n_steps {} outside 1..{}", request.n_steps(), kMaxRolloutSteps);
+             request.n_steps() > static_cast<std::uint32_t>(scene::kMaxLookahead)) {
+    reason = fmt::format("n_steps {} outside 1..{}", request.n_steps(), scene::kMaxLookahead);
   } else {
     reason = check_state(request.parent(), parent);
   }

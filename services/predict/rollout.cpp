@@ -8,9 +8,9 @@
 namespace streak::services {
 
 Status validate_rollout_options(const RolloutOptions& options) {
-  if (options.n_steps < 1 || options.n_steps > kMaxRolloutSteps) {
+  if (options.n_steps < 1 || options.n_steps > scene::kMaxLookahead) {
     return make_error(ErrorCode::kConfig, "n_steps {} outside 1..{}", options.n_steps,
-                      kMaxRolloutSteps);
+                      scene::kMaxLookahead);
   }
   if (!(options.dt_min > 0.0)) return make_error(ErrorCode::kConfig, "dt must be > 0");
   if (!(options.threshold >= 0.0 && options.threshold < 1.0)) {

@@ -14,20 +14,18 @@
 
 #include "streak/core/result.hpp"
 #include "streak/model/gtm.hpp"
+#include "streak/scene/time_grid.hpp"
 #include "streak/scene/types.hpp"
 
 namespace streak::services {
 
-// L: the longest horizon (12 x 10 min = 120 min), as in the evaluation.
-inline constexpr std::int32_t kMaxRolloutSteps = 12;
-
 struct RolloutOptions {
-  std::int32_t n_steps = kMaxRolloutSteps;  // rollout steps of dt, 1 .. kMaxRolloutSteps
-  double dt_min = 10.0;                     // grid step in minutes
-  double threshold = 0.0;                   // a move counts only if its probability exceeds it
+  std::int32_t n_steps = scene::kMaxLookahead;  // rollout steps of dt, 1 .. L, as evaluated
+  double dt_min = scene::kDefaultDtMin;         // grid step in minutes
+  double threshold = 0.0;                       // a move counts only if its probability exceeds it
 };
 
-// kConfig unless 1 <= n_steps <= kMaxRolloutSteps, dt_min > 0 and 0 <= threshold < 1.
+// kConfig unless 1 <= n_steps <= scene::kMaxLookahead, dt_min > 0 and 0 <= threshold < 1.
 Status validate_rollout_options(const RolloutOptions& options);
 
 // One predicted relocation: node moves from `from` (its parent in G) to `to` first at `step`.

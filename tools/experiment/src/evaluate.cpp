@@ -34,10 +34,8 @@ fs::path checkpoint_base(const fs::path& given) {
 }  // namespace
 
 Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
-  if (options.horizon_min < 10 || options.horizon_min > 120 || options.horizon_min % 10 != 0) {
-    return make_error(ErrorCode::kConfig, "--horizon-min must be 10, 20, ..., 120, got {}",
-                      options.horizon_min);
-  }
+  const auto horizon = scene::Horizon::from_minutes(options.horizon_min);
+  if (!horizon) return horizon.error();
   const fs::path base = checkpoint_base(options.checkpoint);
   auto checkpoint = learn::load_strategy_checkpoint(base);
   if (!checkpoint) return checkpoint.error();
@@ -66,7 +64,7 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
   if (households.empty()) {
     for (std::int32_t h = 0; h < n_households; ++h) households.push_back(h);
   }
-  const auto l = static_cast<std::size_t>(options.horizon_min / 10 - 1);
+  const std::size_t l = horizon->index();
   json results = json::array();
   std::string table = fmt::format(
       "## {} after LS{} ({}) on {} — horizon {} min\n\n"

@@ -315,7 +315,7 @@ class StrategyRun {
       const scene::Household& seen = data_.household(j);
       const eval::EvaluationResult result =
           eval::evaluate_household(predictor, seen, j, data_.eval_mask, eval_options);
-      const std::size_t l = static_cast<std::size_t>(options_.horizon_min / 10 - 1);
+      const std::size_t l = scene::Horizon::from_minutes(options_.horizon_min)->index();
       spdlog::info("{} LS{} on {}: moved correct {:.2f}% ({} of {}) at {} min", name_, k, seen.name,
                    result.by_lookahead[l].moved_correct_percent(),
                    result.by_lookahead[l].n_moved_correct, result.by_lookahead[l].n_moved(),
@@ -385,9 +385,8 @@ class StrategyRun {
 
 Status validate_run_options(const RunOptions& options) {
   if (options.strategies.empty()) return make_error(ErrorCode::kConfig, "no strategy to run");
-  if (options.horizon_min < 10 || options.horizon_min > 120 || options.horizon_min % 10 != 0) {
-    return make_error(ErrorCode::kConfig, "--horizon-min must be 10, 20, ..., 120, got {}",
-                      options.horizon_min);
+  if (auto horizon = scene::Horizon::from_minutes(options.horizon_min); !horizon) {
+    return horizon.error();
   }
   if (!(options.threshold >= 0.0 && options.threshold < 1.0)) {
     return make_error(ErrorCode::kConfig, "--threshold must be in [0, 1), got {}",

@@ -590,14 +590,16 @@ std::string horizon_table(const ReportData& data) {
   std::string text =
       "## Moved Correct % by horizon after the last session (ours, mean over households)\n\n";
   std::vector<std::string> columns = {"Method"};
-  for (int l = 0; l < 12; ++l) columns.push_back(fmt::format("{} min", 10 * (l + 1)));
+  for (int l = 0; l < scene::kMaxLookahead; ++l) {
+    columns.push_back(fmt::format("{} min", scene::Horizon::kStepMin * (l + 1)));
+  }
   text += header_row(columns);
   for (const std::string& name : ordered_strategies(data, {"finetuned", "joint", "streak"})) {
     const std::vector<SeedResults>& runs = data.strategies.at(name);
     const auto last = furthest_session(runs);
     if (!last) continue;
     std::vector<std::string> cells = {display_name(name)};
-    for (std::size_t l = 0; l < 12; ++l) {
+    for (std::size_t l = 0; l < scene::kMaxLookahead; ++l) {
       cells.push_back(ours(data, seeds_outcome(runs, *last, l).mean_percent[0]));
     }
     text += row(cells);
@@ -605,7 +607,7 @@ std::string horizon_table(const ReportData& data) {
   for (const auto& [key, label] : kBaselineNames) {
     std::vector<std::string> cells = {label};
     bool any = false;
-    for (std::size_t l = 0; l < 12; ++l) {
+    for (std::size_t l = 0; l < scene::kMaxLookahead; ++l) {
       std::vector<Percentages> per_household;
       for (const std::string& household : data.households) {
         if (const json* e = baseline_evaluation(data, household, key)) {
@@ -690,11 +692,9 @@ Status write_report(const ReportOptions& options) {
       horizon = experiment->value("horizon_min", 10);
     }
   }
-  if (horizon < 10 || horizon > 120 || horizon % 10 != 0) {
-    return make_error(ErrorCode::kConfig, "--horizon-min must be 10, 20, ..., 120, got {}",
-                      horizon);
-  }
-  auto data = load_report_data(options.out_dir, horizon);
+  const auto valid = scene::Horizon::from_minutes(horizon);
+  if (!valid) return valid.error();
+  auto data = load_report_data(options.out_dir, *valid);
   if (!data) return data.error();
   for (const std::string& seed : data->seeds) {
     if (Status status = write_report_files(options.out_dir / seed, seed_view(*data, seed),

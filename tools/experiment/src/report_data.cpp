@@ -46,10 +46,10 @@ Status load_strategies(const fs::path& dir, const std::string& seed, ReportData&
 
 }  // namespace
 
-Result<ReportData> load_report_data(const fs::path& out_dir, std::int32_t horizon_min) {
+Result<ReportData> load_report_data(const fs::path& out_dir, scene::Horizon horizon) {
   ReportData data;
-  data.horizon_min = horizon_min;
-  data.lookahead = static_cast<std::size_t>(horizon_min / 10 - 1);
+  data.horizon_min = horizon.minutes();
+  data.lookahead = horizon.index();
   data.seeds = seed_dir_names(out_dir);
   if (data.seeds.empty()) {
     if (Status status = load_strategies(out_dir, "", data); !status) return status.error();

@@ -17,6 +17,7 @@
 
 #include "streak/core/result.hpp"
 #include "streak/eval/evaluation.hpp"
+#include "streak/scene/time_grid.hpp"
 
 namespace streak::experiment {
 
@@ -34,7 +35,7 @@ struct SeedResults {
 
 struct ReportData {
   std::int32_t horizon_min = 10;
-  std::size_t lookahead = 0;       // horizon_min / 10 - 1
+  std::size_t lookahead = 0;       // scene::Horizon::index()
   std::vector<std::string> seeds;  // "seed_1", ... in seed order; empty: the single-seed layout
   std::map<std::string, std::vector<SeedResults>> strategies;  // by directory name, each non-empty
   nlohmann::json baselines;                                    // null if none
@@ -45,7 +46,7 @@ struct ReportData {
 };
 
 // Reads OUT. kIo if it holds neither strategy nor baseline results.
-Result<ReportData> load_report_data(const std::filesystem::path& out_dir, std::int32_t horizon_min);
+Result<ReportData> load_report_data(const std::filesystem::path& out_dir, scene::Horizon horizon);
 // One seed of a multi-seed run as a single-seed run (its strategies, the shared baselines).
 ReportData seed_view(const ReportData& data, const std::string& seed);
 

@@ -91,7 +91,7 @@ nlohmann::json strategy_settings(const std::string& preset, const learn::Strateg
                      {"learning_rate", config.adam.learning_rate},
                      {"batch_size", 1},
                      {"threshold", options.threshold},
-                     {"n_lookahead", 12},
+                     {"n_lookahead", scene::kMaxLookahead},
                      {"n_nodes", dataset.vocabulary.size()},
                      {"vocabulary", vocabulary_fingerprint(dataset.vocabulary)},
                      {"sessions", sessions}};
@@ -151,7 +151,7 @@ std::string settings_mismatch(const nlohmann::json& stored, const nlohmann::json
 
 nlohmann::json baseline_settings(const RunOptions& options, const scene::Dataset& dataset) {
   return nlohmann::json{{"threshold", options.threshold},
-                        {"n_lookahead", 12},
+                        {"n_lookahead", scene::kMaxLookahead},
                         {"n_nodes", dataset.vocabulary.size()},
                         {"vocabulary", vocabulary_fingerprint(dataset.vocabulary)}};
 }

@@ -231,16 +231,14 @@ std::string rows_markdown(const std::vector<Row>& rows, std::int32_t horizon_min
 }  // namespace
 
 Status summarize_runs(const SummarizeOptions& options, std::ostream& out) {
-  if (options.horizon_min < 10 || options.horizon_min > 120 || options.horizon_min % 10 != 0) {
-    return make_error(ErrorCode::kConfig, "--horizon-min must be 10, 20, ..., 120, got {}",
-                      options.horizon_min);
-  }
+  const auto horizon = scene::Horizon::from_minutes(options.horizon_min);
+  if (!horizon) return horizon.error();
   if (options.out_dirs.empty()) {
     return make_error(ErrorCode::kConfig, "summarize: name at least one run directory");
   }
   std::vector<Row> rows;
   for (const fs::path& dir : options.out_dirs) {
-    auto data = load_report_data(dir, options.horizon_min);
+    auto data = load_report_data(dir, *horizon);
     if (!data) return data.error();
     const std::size_t n_seeds = data->multi_seed() ? data->seeds.size() : 1;
     for (const auto& [strategy, runs] : data->strategies) {

@@ -20,6 +20,7 @@
 
 #include "streak/eval/detail/torch_float.hpp"
 #include "streak/eval/predictor.hpp"
+#include "streak/scene/time_grid.hpp"
 #include "streak/scene/types.hpp"
 
 namespace streak::eval {
@@ -142,7 +143,7 @@ class Fremen final : public Baseline {
 class FremenStateConditioned final : public Baseline {
  public:
   FremenStateConditioned(Eigen::MatrixXf dynamic_mask, std::vector<SpectralComponent> components,
-                         double dt_min = 10.0, double time_decay_min = 25.0,
+                         double dt_min = scene::kDefaultDtMin, double time_decay_min = 25.0,
                          std::int32_t lanes = detail::kTorchLanesAvx512);
   std::string name() const override { return "FremenStateConditioned"; }
 
@@ -159,6 +160,6 @@ class FremenStateConditioned final : public Baseline {
 // dynamic_mask: N x N, the size of every state in train_days.
 std::vector<std::unique_ptr<Baseline>> make_baselines(
     std::span<const scene::Day> train_days, const Eigen::MatrixXf& dynamic_mask,
-    double dt_min = 10.0, std::int32_t lanes = detail::kTorchLanesAvx512);
+    double dt_min = scene::kDefaultDtMin, std::int32_t lanes = detail::kTorchLanesAvx512);
 
 }  // namespace streak::eval

@@ -19,12 +19,13 @@
 
 #include "streak/eval/predictor.hpp"
 #include "streak/scene/dataset.hpp"
+#include "streak/scene/time_grid.hpp"
 #include "streak/scene/types.hpp"
 
 namespace streak::eval {
 
 struct EvaluationOptions {
-  std::int32_t n_lookahead = 12;      // L: rollout steps (12 x 10 min = 120 min)
+  std::int32_t n_lookahead = scene::kMaxLookahead;  // L: rollout steps
   double confidence_threshold = 0.0;  // a predicted move counts if its probability exceeds it
 };
 

@@ -17,12 +17,11 @@
 
 #include "streak/core/result.hpp"
 #include "streak/scene/observation.hpp"
+#include "streak/scene/time_grid.hpp"
 #include "streak/scene/types.hpp"
 #include "streak/scene/vocabulary.hpp"
 
 namespace streak::scene {
-
-inline constexpr double kDefaultDtMin = 10.0;
 
 // One final grid point: its time and the state in force (size N). Every kept grid point gives a
 // tick, the first one included; this is what the graph service publishes per dt.

@@ -37,7 +37,7 @@ struct RunOptions {
   std::vector<std::string> strategies = {"finetuned", "joint", "streak", "streak-paper"};
   std::int32_t n_epochs = 50;
   learn::StrategyOverrides overrides;  // applied to every preset it concerns
-  std::int32_t horizon_min = 10;       // tables only: lookahead index horizon / 10 - 1
+  std::int32_t horizon_min = 10;       // tables only: a scene::Horizon
   double threshold = 0.0;              // evaluation confidence threshold
   std::uint64_t seed = 1;
   bool baselines = true;
