@@ -3,7 +3,7 @@
 # (algorithm.md section 5).
 streak_add_library(NAME eval
   SOURCES src/predictor.cpp src/torch_float.cpp src/priors.cpp src/baselines.cpp
-          src/evaluation.cpp src/json.cpp
+          src/evaluation.cpp src/first_move.cpp src/json.cpp
   DEPS streak_core streak_scene Eigen3::Eigen nlohmann_json::nlohmann_json)
 # The baselines must reproduce torch's float32 results bit for bit: never fuse a * b + c.
 target_compile_options(streak_eval PRIVATE -ffp-contract=off)

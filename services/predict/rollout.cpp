@@ -2,7 +2,10 @@
 // The predictor's rollout (see rollout.hpp).
 #include "rollout.hpp"
 
+#include <algorithm>
+
 #include "streak/core/check.hpp"
+#include "streak/eval/first_move.hpp"
 #include "streak/model/edges.hpp"
 
 namespace streak::services {
@@ -13,10 +16,7 @@ Status validate_rollout_options(const RolloutOptions& options) {
                       scene::kMaxLookahead);
   }
   if (!(options.dt_min > 0.0)) return make_error(ErrorCode::kConfig, "dt must be > 0");
-  if (!(options.threshold >= 0.0 && options.threshold < 1.0)) {
-    return make_error(ErrorCode::kConfig, "threshold {} outside [0, 1)", options.threshold);
-  }
-  return ok_status();
+  return eval::validate_threshold(options.threshold);
 }
 
 std::vector<PredictedMove> rollout_moves(model::Gtm<float>& model, const scene::ParentVector& state,
@@ -24,27 +24,25 @@ std::vector<PredictedMove> rollout_moves(model::Gtm<float>& model, const scene::
   STREAK_CHECK(static_cast<std::int32_t>(state.size()) == model.n_nodes(),
                "state must have N entries");
   STREAK_CHECK(validate_rollout_options(options).ok(), "rollout options must be valid");
-  const std::vector<std::int32_t>& rows = model.mask().evaluated_rows();
-  std::vector<std::uint8_t> moved(state.size(), 0);
-  std::size_t n_open = rows.size();
-  std::vector<PredictedMove> moves;
+  eval::FirstMoveScorer first_moves(model.mask().evaluated_rows(), options.threshold);
+  first_moves.start(state);
 
   Eigen::MatrixXf edges = model::one_hot_edges<float>(state);  // N x N
-  for (std::int32_t step = 0; step < options.n_steps && n_open > 0; ++step) {
+  for (std::int32_t step = 0; step < options.n_steps && first_moves.n_open() > 0; ++step) {
     const double step_time = time_min + (step + 1) * options.dt_min;
-    const model::GtmOutput<float>& out = model.forward(edges, step_time);
-    for (const std::int32_t i : rows) {
-      if (moved[static_cast<std::size_t>(i)] != 0) continue;
-      Eigen::Index best = 0;
-      const float p = out.probabilities.row(i).maxCoeff(&best);  // first maximum, as the eval
-      const scene::NodeIndex current = state[static_cast<std::size_t>(i)];
-      if (best == current || !(p > options.threshold)) continue;
-      moves.push_back({i, current, static_cast<scene::NodeIndex>(best), p, step});
-      moved[static_cast<std::size_t>(i)] = 1;
-      --n_open;
-    }
-    if (step + 1 < options.n_steps) edges = out.probabilities;  // soft edges for the next step
+    edges = model.forward(edges, step_time).probabilities;  // the next step's soft edges
+    first_moves.score(edges, step);
   }
+  std::vector<PredictedMove> moves;
+  for (std::size_t e = 0; e < first_moves.rows().size(); ++e) {
+    if (const auto& move = first_moves.move(e)) {
+      const scene::NodeIndex node = first_moves.rows()[e];
+      moves.push_back({node, state[static_cast<std::size_t>(node)], move->location,
+                       move->probability, move->step});
+    }
+  }
+  std::stable_sort(moves.begin(), moves.end(),
+                   [](const PredictedMove& a, const PredictedMove& b) { return a.step < b.step; });
   return moves;
 }
 

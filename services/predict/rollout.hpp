@@ -5,8 +5,8 @@
 // tau + (i + 1) dt, so that is the time it is given (the state at tau is the input of the sample
 // whose target time is tau + dt). For each evaluated node the first step whose argmax parent
 // differs from the node's parent in G, with a probability above the threshold, is its predicted
-// move, exactly as the evaluation scores a rollout. The rollout stops early once every evaluated
-// node has moved, which cannot change the result.
+// move: eval::FirstMoveScorer, the rule the evaluation scores. The rollout stops early once every
+// evaluated node has moved, which cannot change the result.
 #pragma once
 
 #include <cstdint>

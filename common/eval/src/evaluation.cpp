@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // The rollout evaluation (see evaluation.hpp). Per test step s it keeps, for each evaluated
-// node, the first rollout step at which the prediction and the truth leave the node's location
-// at s and where they go; the counts per lookahead follow from those four numbers. This is the
-// published confidence path results[threshold]: a predicted change needs argmax != location at s
-// AND the argmax probability > threshold, and once recorded it is never revised (a node that
-// moves away at step 1 and back at step 2 keeps its step-1 destination).
+// node, the first rollout step at which the prediction (first_move.hpp, the rule the predict
+// service publishes) and the truth leave the node's location at s and where they go; the counts
+// per lookahead follow from those four numbers.
 #include "streak/eval/evaluation.hpp"
 
 #include <algorithm>
 
 #include "streak/core/check.hpp"
+#include "streak/eval/first_move.hpp"
 #include "streak/scene/delta.hpp"
 
 namespace streak::eval {
@@ -88,7 +87,8 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
   STREAK_CHECK(!with_breakdown || static_cast<Eigen::Index>(home_locations.size()) == n,
                "evaluate: home_locations must be empty or of size N");
 
-  const std::vector<scene::NodeIndex> rows = evaluated_rows(dynamic_mask);
+  FirstMoveScorer predicted(evaluated_rows(dynamic_mask), options.confidence_threshold);
+  const std::span<const scene::NodeIndex> rows = predicted.rows();
   const std::int32_t n_lookahead = options.n_lookahead;
 
   EvaluationResult result;
@@ -98,7 +98,6 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
   result.by_lookahead.assign(static_cast<std::size_t>(n_lookahead), OutcomeCounts{});
   if (with_breakdown) result.by_change_type.assign(static_cast<std::size_t>(n_lookahead), {});
 
-  std::vector<scene::NodeIndex> start_location(rows.size());
   std::vector<FirstChanges> changes(rows.size());
   std::vector<std::vector<scene::ChangeType>> day_change_types;  // per sample of the day, size N
   const scene::ParentVector home(home_locations.begin(), home_locations.end());
@@ -116,9 +115,9 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
     for (std::int32_t s = 0; s < n_samples; ++s) {
       const scene::Sample& first = day.samples[static_cast<std::size_t>(s)];
       check_state(first.before, n);
-      for (std::size_t e = 0; e < rows.size(); ++e) {
-        start_location[e] = location_of(first.before[static_cast<std::size_t>(rows[e])]);
-        changes[e] = FirstChanges{n_lookahead, -1, n_lookahead, -1, scene::ChangeType::kNone};
+      predicted.start(first.before);
+      for (FirstChanges& c : changes) {
+        c = FirstChanges{n_lookahead, -1, n_lookahead, -1, scene::ChangeType::kNone};
       }
       // The window never crosses the end of the day.
       const std::int32_t n_steps = std::min(n_lookahead, n_samples - s);
@@ -129,20 +128,13 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
         Eigen::MatrixXf output = predictor.step(edges, sample.time_min);
         STREAK_CHECK(output.rows() == n && output.cols() == n,
                      "evaluate: the predictor must return N x N");
+        predicted.score(output, i);
         for (std::size_t e = 0; e < rows.size(); ++e) {
           const scene::NodeIndex row = rows[e];
           FirstChanges& c = changes[e];
-          if (c.predicted_step == n_lookahead) {
-            const scene::NodeIndex location = row_argmax(output, row);
-            if (location != start_location[e] &&
-                static_cast<double>(output(row, location)) > options.confidence_threshold) {
-              c.predicted_step = i;
-              c.predicted_location = location;
-            }
-          }
           if (c.true_step == n_lookahead) {
             const scene::NodeIndex after = sample.after[static_cast<std::size_t>(row)];
-            if (location_of(after) != start_location[e]) {
+            if (location_of(after) != predicted.start_location(e)) {
               c.true_step = i;
               c.true_location = location_of(after);
               if (with_breakdown) {
@@ -153,6 +145,12 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
           }
         }
         edges = std::move(output);  // the rollout feeds the float32 distribution back
+      }
+      for (std::size_t e = 0; e < rows.size(); ++e) {
+        if (const std::optional<FirstMove>& move = predicted.move(e)) {
+          changes[e].predicted_step = move->step;
+          changes[e].predicted_location = move->location;
+        }
       }
       add_outcomes(changes, with_breakdown, result);
       ++result.n_samples;

@@ -6,6 +6,7 @@
 
 #include "report_data.hpp"
 #include "streak/eval/evaluation.hpp"
+#include "streak/eval/first_move.hpp"
 #include "streak/eval/json.hpp"
 #include "streak/experiment/experiment.hpp"
 #include "streak/learn/gtm_predictor.hpp"
@@ -36,6 +37,7 @@ fs::path checkpoint_base(const fs::path& given) {
 Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
   const auto horizon = scene::Horizon::from_minutes(options.horizon_min);
   if (!horizon) return horizon.error();
+  if (Status status = eval::validate_threshold(options.threshold); !status) return status;
   const fs::path base = checkpoint_base(options.checkpoint);
   auto checkpoint = learn::load_strategy_checkpoint(base);
   if (!checkpoint) return checkpoint.error();

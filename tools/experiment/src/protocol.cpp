@@ -19,6 +19,7 @@
 #include "settings.hpp"
 #include "streak/eval/baselines.hpp"
 #include "streak/eval/evaluation.hpp"
+#include "streak/eval/first_move.hpp"
 #include "streak/eval/json.hpp"
 #include "streak/experiment/experiment.hpp"
 #include "streak/experiment/validation_split.hpp"
@@ -388,10 +389,7 @@ Status validate_run_options(const RunOptions& options) {
   if (auto horizon = scene::Horizon::from_minutes(options.horizon_min); !horizon) {
     return horizon.error();
   }
-  if (!(options.threshold >= 0.0 && options.threshold < 1.0)) {
-    return make_error(ErrorCode::kConfig, "--threshold must be in [0, 1), got {}",
-                      options.threshold);
-  }
+  if (Status status = eval::validate_threshold(options.threshold); !status) return status;
   if (options.out_dir.empty()) return make_error(ErrorCode::kConfig, "--out must not be empty");
   if (options.validation_days < 0) {
     return make_error(ErrorCode::kConfig, "--validation-days must be >= 0, got {}",
