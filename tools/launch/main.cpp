@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "child_process.hpp"
+#include "service_args.hpp"
 #include "streak/dds/service_main.hpp"
 #include "streak/learn/strategy_options.hpp"
 #include "streak/scene/dataset.hpp"
@@ -28,13 +29,8 @@ namespace launch = streak::launch;
 struct LaunchOptions {
   fs::path bin_dir;              // build tree holding the executables
   fs::path out_dir = "out/run";  // logs, database, checkpoints, generated data
-  std::string data_dir;          // empty: generate the embedded synthetic households
-  std::vector<std::string> households;
-  std::string strategy = "streak";
-  int epochs = 50;
-  std::uint64_t seed = 1;
-  streak::learn::StrategyOverrides learning;  // handed on to buffer and train as given
-  double realtime = 0.0;
+  // data_dir empty: generate the embedded synthetic households; households empty: all of them.
+  launch::PipelineSettings pipeline;
   int predictions_per_model = 5;
   bool insecure = false;  // no DDS Security: any participant on the domain may read and publish
   sdds::CommonOptions common;
@@ -135,19 +131,19 @@ Status launch_pipeline(LaunchOptions& options) {
   fs::remove(options.out_dir / "buffer.db-shm");
   fs::create_directories(options.out_dir / "logs");
   if (auto secured = prepare_security(options); !secured) return secured;
-  if (options.data_dir.empty()) {
+  launch::PipelineSettings& settings = options.pipeline;
+  if (settings.data_dir.empty()) {
     const fs::path generated = options.out_dir / "data";
     spdlog::info("generating the embedded synthetic households into {}", generated.string());
     if (auto written = streak::scene::write_synthetic_dataset(generated, {}); !written) {
       return written;
     }
-    options.data_dir = generated.string();
+    settings.data_dir = generated.string();
   }
-  auto source = streak::scene::DatasetSource::open(options.data_dir);
+  auto source = streak::scene::DatasetSource::open(settings.data_dir);
   if (!source) return source.error();
-  std::vector<std::string> households = options.households;
-  if (households.empty()) households = source->household_names();
-  const auto n_sessions = static_cast<std::uint32_t>(households.size());
+  if (settings.households.empty()) settings.households = source->household_names();
+  const auto n_sessions = static_cast<std::uint32_t>(settings.households.size());
 
   auto ctx = sdds::ServiceContext::create(options.common.dds);
   if (!ctx) return ctx.error();
@@ -156,40 +152,11 @@ Status launch_pipeline(LaunchOptions& options) {
 
   const auto started = std::chrono::steady_clock::now();
   const std::string db = (options.out_dir / "buffer.db").string();
-  const std::string checkpoints = (options.out_dir / "checkpoints").string();
+  settings.db_path = db;
+  settings.checkpoint_dir = (options.out_dir / "checkpoints").string();
   Pipeline pipeline(options);
-  std::vector<std::string> buffer_args{
-      "--data",     options.data_dir, "--db",   db,
-      "--strategy", options.strategy, "--seed", std::to_string(options.seed)};
-  std::vector<std::string> train_args{"--data",        options.data_dir,
-                                      "--checkpoints", checkpoints,
-                                      "--strategy",    options.strategy,
-                                      "--epochs",      std::to_string(options.epochs),
-                                      "--seed",        std::to_string(options.seed)};
-  for (const std::string& arg : streak::learn::strategy_option_args(options.learning)) {
-    buffer_args.push_back(arg);
-    train_args.push_back(arg);
-  }
-  std::vector<std::pair<std::string, std::vector<std::string>>> services = {
-      {"buffer", buffer_args},
-      {"train", train_args},
-      {"predict", {"--data", options.data_dir, "--await-model", "--wait-prediction-readers", "1"}},
-  };
-  // Graph states and predictions are volatile: a reader gets only what was written after the
-  // writer matched it. So the graph service holds its stream until the predictor and our watcher
-  // matched, and the predictor until our watcher did: every tick is answered and counted.
-  services.push_back({"graph",
-                      {"--data", options.data_dir, "--exit-after-sessions",
-                       std::to_string(n_sessions), "--wait-state-readers", "2"}});
-  std::vector<std::string> ingest{"--data", options.data_dir, "--await-model", "--realtime",
-                                  std::to_string(options.realtime)};
-  for (const auto& h : households) {
-    ingest.push_back("--households");
-    ingest.push_back(h);
-  }
-  services.emplace_back("ingest", ingest);
-  for (auto& [name, args] : services) {
-    if (auto s = pipeline.start(name, args); !s) return s;
+  for (const launch::ServiceCommand& service : launch::service_commands(settings)) {
+    if (auto s = pipeline.start(service.name, service.args); !s) return s;
   }
 
   // Done when the stream is through and the model of the last session is out.
@@ -234,7 +201,7 @@ Status launch_pipeline(LaunchOptions& options) {
         "--checkpoint",
         (options.out_dir / "checkpoints" / fmt::format("session_{}", k)).string(),
         "--data",
-        options.data_dir};
+        settings.data_dir};
     for (std::uint32_t j = 0; j <= k; ++j) {
       argv.push_back("--households");
       argv.push_back(std::to_string(j));
@@ -256,15 +223,17 @@ int main(int argc, char** argv) {
   sdds::add_common_options(app, options.common, "launch", "echo");
   app.add_option("--bin", options.bin_dir, "build directory with the executables")->required();
   app.add_option("--out", options.out_dir, "logs, database, checkpoints")->capture_default_str();
-  app.add_option("--data", options.data_dir,
+  launch::PipelineSettings& pipeline = options.pipeline;
+  app.add_option("--data", pipeline.data_dir,
                  "dataset directory (default: generate the embedded synthetic households)");
-  app.add_option("--households", options.households, "households in session order")->delimiter(',');
-  app.add_option("--strategy", options.strategy, "streak, streak-paper, finetuned or joint")
+  app.add_option("--households", pipeline.households, "households in session order")
+      ->delimiter(',');
+  app.add_option("--strategy", pipeline.strategy, "streak, streak-paper, finetuned or joint")
       ->capture_default_str();
-  app.add_option("--epochs", options.epochs, "epochs per session")->capture_default_str();
-  app.add_option("--seed", options.seed, "the trainer's seed")->capture_default_str();
-  streak::learn::add_strategy_options(app, options.learning);
-  app.add_option("--realtime", options.realtime, "ingest pace: 0 full speed, F x real time")
+  app.add_option("--epochs", pipeline.epochs, "epochs per session")->capture_default_str();
+  app.add_option("--seed", pipeline.seed, "the trainer's seed")->capture_default_str();
+  streak::learn::add_strategy_options(app, pipeline.learning);
+  app.add_option("--realtime", pipeline.realtime, "ingest pace: 0 full speed, F x real time")
       ->capture_default_str();
   app.add_option("--show-predictions", options.predictions_per_model,
                  "predictions printed per model version")

@@ -80,25 +80,26 @@ void add_strategy_options(CLI::App& app, StrategyOverrides& o) {
                   "joint: reshuffle every epoch or once");
 }
 
+std::string exact_flag_value(double value) { return fmt::format("{}", value); }
+
 std::vector<std::string> strategy_option_args(const StrategyOverrides& o) {
   std::vector<std::string> args;
   const auto add = [&args](const char* flag, const std::string& value) {
     args.emplace_back(flag);
     args.push_back(value);
   };
-  const auto number = [](double value) { return fmt::format("{}", value); };  // round trip
-  if (o.learning_rate) add("--lr", number(*o.learning_rate));
+  if (o.learning_rate) add("--lr", exact_flag_value(*o.learning_rate));
   if (o.reset_adam) add("--reset-adam", *o.reset_adam ? "true" : "false");
-  if (o.lambda) add("--lambda", number(*o.lambda));
+  if (o.lambda) add("--lambda", exact_flag_value(*o.lambda));
   if (o.fisher_mode) add("--fisher", fisher_mode_name(*o.fisher_mode));
-  if (o.gamma) add("--gamma", number(*o.gamma));
+  if (o.gamma) add("--gamma", exact_flag_value(*o.gamma));
   if (o.fisher_data) add("--fisher-data", fisher_data_name(*o.fisher_data));
-  if (o.beta) add("--beta", number(*o.beta));
+  if (o.beta) add("--beta", exact_flag_value(*o.beta));
   if (o.buffer_rule) add("--buffer-rule", buffer_rule_name(*o.buffer_rule));
   if (o.selection) add("--selection", selection_rule_name(*o.selection));
   if (o.replay_placement) add("--replay-placement", replay_placement_name(*o.replay_placement));
   if (o.replay_weighting) add("--replay-weighting", replay_weighting_name(*o.replay_weighting));
-  if (o.replay_distill) add("--replay-distill", number(*o.replay_distill));
+  if (o.replay_distill) add("--replay-distill", exact_flag_value(*o.replay_distill));
   if (o.joint_shuffle) add("--joint-shuffle", joint_shuffle_name(*o.joint_shuffle));
   return args;
 }

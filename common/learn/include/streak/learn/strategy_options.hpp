@@ -50,5 +50,7 @@ Result<StrategyConfig> configure_strategy(const std::string& preset,
 void add_strategy_options(CLI::App& app, StrategyOverrides& overrides);
 // The flags that reproduce overrides (only the set ones), for a child process.
 std::vector<std::string> strategy_option_args(const StrategyOverrides& overrides);
+// A number as a child's flag value, exactly: its shortest round-trip form (1e-07, 200, 0.001).
+std::string exact_flag_value(double value);
 
 }  // namespace streak::learn

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: Apache-2.0
+// The command lines streak-launch starts its five services with, built in one place so that what
+// a service is told can be tested without starting it. Numbers go over in their shortest exact
+// form (learn::exact_flag_value): lambda = 1e-7 or --realtime 1e-7 must arrive as given, which
+// std::to_string ("0.000000") does not do.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "streak/learn/strategy_options.hpp"
+
+namespace streak::launch {
+
+// What the launcher hands on to its services.
+struct PipelineSettings {
+  std::string data_dir;
+  std::string db_path;
+  std::string checkpoint_dir;
+  std::vector<std::string> households;  // session order
+  std::string strategy = "streak";
+  int epochs = 50;
+  std::uint64_t seed = 1;
+  learn::StrategyOverrides learning;  // handed on to buffer and train as given
+  double realtime = 0.0;              // ingest pace: 0 full speed, F x real time
+};
+
+struct ServiceCommand {
+  std::string name;               // "buffer", ..., the executable streak-<name>
+  std::vector<std::string> args;  // without the DDS flags every service takes
+};
+
+// The five services in start order: buffer, train, predict, graph, ingest (the stream last).
+std::vector<ServiceCommand> service_commands(const PipelineSettings& settings);
+
+}  // namespace streak::launch
