@@ -41,14 +41,8 @@ EchoTopic entry(const dds::TopicDef<TypeSupportT>& def) {
 }  // namespace
 
 const std::vector<EchoTopic>& echo_topics() {
-  namespace t = dds::topics;
-  static const std::vector<EchoTopic> table = {
-      entry(t::kRawObservations), entry(t::kObservations),     entry(t::kSessionEvents),
-      entry(t::kGraphDeltas),     entry(t::kGraphStates),      entry(t::kSamples),
-      entry(t::kSampleEvents),    entry(t::kTrainingSets),     entry(t::kModelSnapshots),
-      entry(t::kSampleFeatures),  entry(t::kTrainingProgress), entry(t::kPredictionRequests),
-      entry(t::kPredictions),     entry(t::kStatus),           entry(t::kRejects),
-  };
+  static const std::vector<EchoTopic> table = dds::from_all_topics(
+      [](const auto&... def) { return std::vector<EchoTopic>{entry(def)...}; });
   return table;
 }
 
@@ -57,18 +51,6 @@ const EchoTopic* find_echo_topic(std::string_view name) {
     if (name == topic.name) return &topic;
   }
   return nullptr;
-}
-
-const char* profile_name(dds::QosProfile profile) {
-  switch (profile) {
-    case dds::QosProfile::kStream: return "stream";
-    case dds::QosProfile::kDurableStream: return "durable-stream";
-    case dds::QosProfile::kControl: return "control";
-    case dds::QosProfile::kLatest: return "latest";
-    case dds::QosProfile::kReplayable: return "replayable";
-    case dds::QosProfile::kStatus: return "status";
-  }
-  return "?";
 }
 
 }  // namespace streak::echo

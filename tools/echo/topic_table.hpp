@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-echo's topic table: every topic of streak/dds/topics.hpp with its type name, QoS profile
 // and a way to subscribe to it that hands each sample over as JSON (message_json.hpp). Built from
-// the topic definitions themselves, so a topic added there needs one line here, and the reader
-// gets the topic's own QoS (a late echo of a TRANSIENT_LOCAL topic sees its history).
+// the topic definitions themselves (dds::kAllTopics), so a topic added there is here too, and the
+// reader gets the topic's own QoS (a late echo of a TRANSIENT_LOCAL topic sees its history).
 #pragma once
 
 #include <functional>
@@ -40,7 +40,5 @@ struct EchoTopic {
 const std::vector<EchoTopic>& echo_topics();
 // The entry named `name`, or nullptr.
 const EchoTopic* find_echo_topic(std::string_view name);
-// "stream", "durable-stream", "control", "latest", "replayable", "status".
-const char* profile_name(dds::QosProfile profile);
 
 }  // namespace streak::echo

@@ -85,4 +85,16 @@ const char* describe(QosProfile profile) {
   return "?";
 }
 
+const char* profile_name(QosProfile profile) {
+  switch (profile) {
+    case QosProfile::kStream: return "stream";
+    case QosProfile::kDurableStream: return "durable-stream";
+    case QosProfile::kControl: return "control";
+    case QosProfile::kLatest: return "latest";
+    case QosProfile::kReplayable: return "replayable";
+    case QosProfile::kStatus: return "status";
+  }
+  return "?";
+}
+
 }  // namespace streak::dds

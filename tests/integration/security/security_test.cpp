@@ -165,6 +165,7 @@ TEST_F(SecurityTest, IdentityIsRefusedAWriterItsPermissionsDoNotGrant) {
   EXPECT_TRUE(
       dds::Reader<msg::ModelSnapshotPubSubType>::create(*echo, dds::topics::kModelSnapshots, ignore)
           .ok());
+  // Denied: create_datareader fails, and the half-built Reader is destroyed without a DataReader.
   EXPECT_FALSE(dds::Reader<msg::ModelSnapshotPubSubType>::create(
                    *robot, dds::topics::kModelSnapshots, ignore)
                    .ok());

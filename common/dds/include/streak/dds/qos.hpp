@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The five QoS profiles of the pipeline. Every topic names one in topics.hpp; readers and writers
+// The six QoS profiles of the pipeline. Every topic names one in topics.hpp; readers and writers
 // always get their QoS from here (Fast DDS defaults differ between readers and writers).
 #pragma once
 
@@ -40,5 +40,8 @@ eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile);
 
 // One line per profile, for --help, the README and streak-echo --list.
 const char* describe(QosProfile profile);
+// The profile's name in the README and streak-echo --list: "stream", "durable-stream",
+// "control", "latest", "replayable", "status".
+const char* profile_name(QosProfile profile);
 
 }  // namespace streak::dds

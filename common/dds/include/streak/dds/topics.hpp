@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // The topic table: every topic's name, type, QoS profile and the roles that write and read it,
-// written down once. Services create readers and writers only from these definitions, the DDS
-// Security permissions are generated from the writers and readers (streak-security), and the
-// README's topic table mirrors this file.
+// written down once. Services create readers and writers only from these definitions; kAllTopics
+// lists them for what must cover every topic: the DDS Security permissions (streak-security),
+// streak-echo's table and the test that holds the README's topic and QoS tables to this file.
 #pragma once
 
 #include <array>
+#include <tuple>
 
 #include <streak/msg/graphPubSubTypes.h>
 #include <streak/msg/modelPubSubTypes.h>
@@ -141,15 +142,23 @@ constexpr TopicAccess access_of(const TopicDef<TypeSupportT>& def) {
   return {def.name, def.writers, def.readers};
 }
 
-inline constexpr std::array<TopicAccess, 15> kTopicAccess = {
-    access_of(topics::kRawObservations),  access_of(topics::kObservations),
-    access_of(topics::kSessionEvents),    access_of(topics::kGraphDeltas),
-    access_of(topics::kGraphStates),      access_of(topics::kSamples),
-    access_of(topics::kSampleEvents),     access_of(topics::kTrainingSets),
-    access_of(topics::kModelSnapshots),   access_of(topics::kSampleFeatures),
-    access_of(topics::kTrainingProgress), access_of(topics::kPredictionRequests),
-    access_of(topics::kPredictions),      access_of(topics::kStatus),
-    access_of(topics::kRejects),
+// Every topic, in the order above.
+inline constexpr std::tuple kAllTopics{
+    topics::kRawObservations, topics::kObservations,     topics::kSessionEvents,
+    topics::kGraphDeltas,     topics::kGraphStates,      topics::kSamples,
+    topics::kSampleEvents,    topics::kTrainingSets,     topics::kModelSnapshots,
+    topics::kSampleFeatures,  topics::kTrainingProgress, topics::kPredictionRequests,
+    topics::kPredictions,     topics::kStatus,           topics::kRejects,
 };
+
+// make(def...) over every topic of kAllTopics: each call site builds its own table from the one
+// list, so a topic added above reaches all of them.
+template <class Make>
+constexpr auto from_all_topics(Make make) {
+  return std::apply([&make](const auto&... def) { return make(def...); }, kAllTopics);
+}
+
+inline constexpr auto kTopicAccess = from_all_topics(
+    [](const auto&... def) { return std::array<TopicAccess, sizeof...(def)>{access_of(def)...}; });
 
 }  // namespace streak::dds
