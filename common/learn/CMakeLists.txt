@@ -9,6 +9,7 @@ streak_add_library(NAME learn
     src/consolidation.cpp
     src/curation.cpp
     src/gtm_predictor.cpp
+    src/learner.cpp
     src/memory_store.cpp
     src/replay.cpp
     src/selection.cpp

@@ -24,7 +24,7 @@ std::vector<learn::SessionSample> keyed(const std::vector<store::StoredSample>& 
 
 Result<std::unique_ptr<BufferService>> BufferService::create(dds::ServiceContext& ctx,
                                                              const BufferServiceConfig& config) {
-  if (auto valid = learn::validate_strategy_config(config.strategy); !valid) return valid.error();
+  if (auto valid = learn::validate_buffer_config(config.buffer); !valid) return valid.error();
   if (config.chunk_size == 0) return make_error(ErrorCode::kConfig, "--chunk-size must be > 0");
   std::unique_ptr<BufferService> self(new BufferService(ctx, config));
   auto source = scene::DatasetSource::open(config.data_dir);
@@ -65,9 +65,8 @@ BufferService::BufferService(dds::ServiceContext& ctx, const BufferServiceConfig
 Status BufferService::run(const std::atomic<bool>& stop) {
   status_->heartbeat(msg::STATE_RUNNING, "starting", true);
   spdlog::info("buffer: {} ({} strategy, {} rule, beta {}, {} selection)", config_.db_path,
-               learn::strategy_name(config_.strategy.strategy),
-               learn::buffer_rule_name(config_.strategy.buffer.rule), config_.strategy.buffer.beta,
-               learn::selection_rule_name(config_.strategy.buffer.selection));
+               learn::strategy_name(config_.strategy), learn::buffer_rule_name(config_.buffer.rule),
+               config_.buffer.beta, learn::selection_rule_name(config_.buffer.selection));
   // A restart continues from the database. A training set published before the restart may not
   // have reached the trainer (the writer's history died with the old process): send it again;
   // the trainer ignores a set it already trained on.
@@ -172,7 +171,7 @@ Status BufferService::store_item(const Item& item) {
 Status BufferService::advance() {
   auto sessions = store_->sessions();
   if (!sessions) return sessions.error();
-  const bool streak = config_.strategy.strategy == learn::Strategy::kStreak;
+  const bool streak = config_.strategy == learn::Strategy::kStreak;
   bool previous_done = true;
   for (store::SessionRecord& session : *sessions) {
     if (!previous_done) break;
@@ -211,7 +210,7 @@ Status BufferService::advance() {
 
 Status BufferService::publish_training_set(const store::SessionRecord& session) {
   const std::int32_t k = session.session;
-  const learn::Strategy strategy = config_.strategy.strategy;
+  const learn::Strategy strategy = config_.strategy;
   auto fresh = store_->load_samples(k, scene::Split::kTrain);
   if (!fresh) return fresh.error();
   std::vector<learn::MemorySample> memory;
@@ -285,7 +284,7 @@ Status BufferService::curate(std::int32_t session) {
   auto transaction = store::Transaction::begin(store_->database());
   if (!transaction) return transaction.error();
   store_->set_rebuild_session(session);
-  learn::BufferCurator curator(*store_, config_.strategy.buffer, config_.strategy.seed);
+  learn::BufferCurator curator(*store_, config_.buffer, config_.seed);
   auto report = curator.rebuild(from_trainer, session, new_samples);
   if (!report) return report.error();
   if (auto set = store_->set_state(session, store::SessionState::kCurated); !set) return set;

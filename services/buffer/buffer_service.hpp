@@ -25,9 +25,11 @@ namespace streak::services {
 struct BufferServiceConfig {
   std::string data_dir;                      // dataset: the vocabulary size N
   std::string db_path = "streak-buffer.db";  // SQLite file (created if missing)
-  // The trainer's settings (the same flags): the buffer uses the learner, its buffer config
-  // (quota rule, beta, selection) and the seed (random selection).
-  learn::StrategyConfig strategy;
+  // The trainer's strategy (what its training sets hold), and for STREAK the memory's quota rule,
+  // beta and selection, with the trainer's seed (random selection).
+  learn::Strategy strategy = learn::Strategy::kStreak;
+  learn::BufferConfig buffer;
+  std::uint64_t seed = 1;
   std::uint32_t chunk_size = 64;  // samples per TrainingSet message
 };
 

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--strategy", strategy,
                  "the trainer's preset: streak, streak-paper, finetuned or joint")
       ->capture_default_str();
-  app.add_option("--seed", config.strategy.seed, "the trainer's seed (random selection)")
+  app.add_option("--seed", config.seed, "the trainer's seed (random selection)")
       ->capture_default_str();
   streak::learn::add_strategy_options(app, overrides);  // the trainer's flags; buffer ones used
   app.add_option("--chunk-size", config.chunk_size, "samples per training-set message")
@@ -58,11 +58,10 @@ int main(int argc, char** argv) {
     if (config.data_dir.empty()) {
       return streak::make_error(streak::ErrorCode::kConfig, "--data is required");
     }
-    const std::uint64_t seed = config.strategy.seed;
     auto configured = streak::learn::configure_strategy(strategy, overrides);
     if (!configured) return configured.error();
-    config.strategy = *configured;
-    config.strategy.seed = seed;
+    config.strategy = configured->strategy;
+    config.buffer = configured->buffer;
     return streak::dds::run_service<streak::services::BufferService>(common, config);
   });
 }

@@ -17,18 +17,18 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--strategy", strategy, "preset: streak, streak-paper, finetuned or joint")
       ->capture_default_str();
-  app.add_option("--epochs", config.strategy.n_epochs, "epochs per session")->capture_default_str();
-  app.add_option("--seed", config.strategy.seed, "initialisation / shuffle / selection seed")
+  app.add_option("--epochs", config.training.n_epochs, "epochs per session")->capture_default_str();
+  app.add_option("--seed", config.training.seed, "initialisation / shuffle / selection seed")
       ->capture_default_str();
   streak::learn::add_strategy_options(app, overrides);  // unset: the preset's value
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
-    const std::int32_t epochs = config.strategy.n_epochs;
-    const std::uint64_t seed = config.strategy.seed;
+    const std::int32_t epochs = config.training.n_epochs;
+    const std::uint64_t seed = config.training.seed;
     auto configured = streak::learn::configure_strategy(strategy, overrides);
     if (!configured) return configured.error();
-    config.strategy = *configured;
-    config.strategy.n_epochs = epochs;
-    config.strategy.seed = seed;
+    config.training = *configured;  // the learner's part: the buffer service curates
+    config.training.n_epochs = epochs;
+    config.training.seed = seed;
     return streak::dds::run_service<streak::services::TrainService>(common, config);
   });
 }

@@ -20,13 +20,13 @@ namespace fs = std::filesystem;
 
 Result<std::unique_ptr<TrainService>> TrainService::create(dds::ServiceContext& ctx,
                                                            const TrainServiceConfig& config) {
-  if (auto valid = learn::validate_strategy_config(config.strategy); !valid) return valid.error();
+  if (auto valid = learn::validate_training_config(config.training); !valid) return valid.error();
   auto source = scene::DatasetSource::open(config.data_dir);
   if (!source) return source.error();
   std::unique_ptr<TrainService> self(new TrainService(ctx, config));
   self->n_nodes_ = source->vocabulary().size();
-  self->runner_ = std::make_unique<learn::StrategyRunner>(learn::model_mask(source->vocabulary()),
-                                                          config.strategy, self->unused_store_);
+  self->learner_ =
+      std::make_unique<learn::Learner>(learn::model_mask(source->vocabulary()), config.training);
   std::error_code error;
   fs::create_directories(config.checkpoint_dir, error);
   if (error) {
@@ -74,9 +74,7 @@ Status TrainService::resume_from_checkpoint() {
   const fs::path base = config_.checkpoint_dir / fmt::format("session_{}", newest);
   auto checkpoint = learn::load_strategy_checkpoint(base);
   if (!checkpoint) return checkpoint.error();
-  if (auto restored =
-          runner_->restore(*checkpoint, [](const learn::SampleKey&) { return nullptr; });
-      !restored) {
+  if (auto restored = learner_->restore(*checkpoint); !restored) {
     return make_error(restored.error().code, "{}: {}", base.string(), restored.error().message);
   }
   spdlog::info("train: resumed from {} (session {} done)", base.string(), newest);
@@ -86,9 +84,9 @@ Status TrainService::resume_from_checkpoint() {
 Status TrainService::run(const std::atomic<bool>& stop) {
   status_->heartbeat(msg::STATE_RUNNING, "waiting for training sets", true);
   spdlog::info("train: {} strategy, {} epochs, lambda {}, seed {}; next session {}; GTM kernels {}",
-               learn::strategy_name(config_.strategy.strategy), config_.strategy.n_epochs,
-               config_.strategy.consolidation.lambda, config_.strategy.seed,
-               runner_->n_completed_sessions(), model::kernel_isa());
+               learn::strategy_name(config_.training.strategy), config_.training.n_epochs,
+               config_.training.consolidation.lambda, config_.training.seed,
+               learner_->n_completed_sessions(), model::kernel_isa());
   while (!stop) {
     auto chunk = inbox_.pop(std::chrono::milliseconds(100));
     if (!chunk) {
@@ -98,7 +96,7 @@ Status TrainService::run(const std::atomic<bool>& stop) {
     receive(std::move(*chunk));
     if (auto resent = resend_features(); !resent) return resent;
     while (!stop) {
-      const std::int32_t next = runner_->n_completed_sessions();
+      const std::int32_t next = learner_->n_completed_sessions();
       auto ready = pending_.find(next);
       if (ready == pending_.end() || !ready->second.complete()) break;
       auto set = assemble(next, ready->second);
@@ -113,7 +111,7 @@ Status TrainService::run(const std::atomic<bool>& stop) {
   }
   snapshots_->wait_for_acknowledgments(std::chrono::seconds(30));
   features_->wait_for_acknowledgments(std::chrono::seconds(30));
-  spdlog::info("train: {} sessions trained", runner_->n_completed_sessions());
+  spdlog::info("train: {} sessions trained", learner_->n_completed_sessions());
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
   return ok_status();
 }
@@ -128,7 +126,7 @@ void TrainService::receive(msg::TrainingSet&& chunk) {
   }
   // A set for a session trained before is a redelivery (after a restart of either side): only the
   // newest one matters, to send its features again in case the buffer did not get them.
-  if (session < runner_->n_completed_sessions() - 1) return;
+  if (session < learner_->n_completed_sessions() - 1) return;
   PendingSet& pending = pending_[session];
   if (pending.n_chunks != chunk.n_chunks()) {
     // A republished set replaces a partial one.
@@ -139,17 +137,17 @@ void TrainService::receive(msg::TrainingSet&& chunk) {
   pending.chunks[index] = std::move(chunk);
   if (pending.complete()) {
     spdlog::info("train: training set of session {} received ({} chunks){}", session,
-                 pending.n_chunks, session > runner_->n_completed_sessions() ? ", queued" : "");
+                 pending.n_chunks, session > learner_->n_completed_sessions() ? ", queued" : "");
   }
 }
 
 Status TrainService::resend_features() {
-  const std::int32_t last = runner_->n_completed_sessions() - 1;
+  const std::int32_t last = learner_->n_completed_sessions() - 1;
   auto done = pending_.find(last);
   if (last < 0 || done == pending_.end() || !done->second.complete()) return ok_status();
   auto set = assemble(last, done->second);
   pending_.erase(done);
-  if (!set || config_.strategy.strategy != learn::Strategy::kStreak) return ok_status();
+  if (!set || config_.training.strategy != learn::Strategy::kStreak) return ok_status();
   spdlog::info("train: features of session {} sent again", last);
   return publish_features(last, *set);
 }
@@ -192,7 +190,7 @@ Result<TrainService::SessionSet> TrainService::assemble(std::int32_t session,
 
 Status TrainService::train(std::int32_t session, const SessionSet& set) {
   spdlog::info("train: session {}: {} new + {} other samples, {} epochs", session,
-               set.split.fresh.size(), set.split.others.size(), config_.strategy.n_epochs);
+               set.split.fresh.size(), set.split.others.size(), config_.training.n_epochs);
   status_->heartbeat(msg::STATE_BUSY, fmt::format("training session {}", session), true);
   const auto report = [this, session](const learn::EpochProgress& p) {
     spdlog::info("train: session {} epoch {}/{} loss {:.4f} ({:.0f} samples/s, ETA {:.0f} s)",
@@ -208,25 +206,24 @@ Status TrainService::train(std::int32_t session, const SessionSet& set) {
     progress.state("training");
     (void)progress_->write(progress, std::chrono::seconds(1));
   };
-  auto outcome = runner_->train_given(set.split.fresh, set.split.others, report);
-  if (!outcome) return outcome.error();
-  auto checkpoint = runner_->checkpoint();
+  const learn::SessionOutcome outcome = learner_->train(set.split.fresh, set.split.others, report);
+  auto checkpoint = learner_->checkpoint();
   if (!checkpoint) return checkpoint.error();
-  checkpoint->metadata["train_seconds"] = outcome->training.seconds;
+  checkpoint->metadata["train_seconds"] = outcome.training.seconds;
   checkpoint->metadata["household"] = set.household;
   const fs::path base = config_.checkpoint_dir / fmt::format("session_{}", session);
   if (auto saved = learn::save_strategy_checkpoint(base, *checkpoint); !saved) return saved;
   spdlog::info("train: session {} done in {:.1f} s, checkpoint {}", session,
-               outcome->training.seconds, base.string());
-  if (config_.strategy.strategy == learn::Strategy::kStreak) {
+               outcome.training.seconds, base.string());
+  if (config_.training.strategy == learn::Strategy::kStreak) {
     if (auto published = publish_features(session, set); !published) return published;
   }
-  return publish_snapshot(outcome->training.seconds);
+  return publish_snapshot(outcome.training.seconds);
 }
 
 Status TrainService::publish_features(std::int32_t session, const SessionSet& set) {
   const std::vector<learn::SessionSample> all = set.split.all();
-  const Eigen::MatrixXf features = learn::sample_features(runner_->model(), all);
+  const Eigen::MatrixXf features = learn::sample_features(learner_->model(), all);
   const auto n = static_cast<std::uint32_t>(all.size());
   const std::uint32_t n_chunks = (n + config_.feature_chunk_size - 1) / config_.feature_chunk_size;
   for (std::uint32_t chunk = 0; chunk < n_chunks; ++chunk) {
@@ -253,12 +250,12 @@ Status TrainService::publish_features(std::int32_t session, const SessionSet& se
 
 Status TrainService::publish_snapshot(double train_seconds) {
   msg::ModelSnapshot snapshot;
-  snapshot.version(static_cast<std::uint32_t>(runner_->n_completed_sessions()));
-  snapshot.session(runner_->n_completed_sessions() - 1);
-  snapshot.strategy(learn::strategy_name(config_.strategy.strategy));
+  snapshot.version(static_cast<std::uint32_t>(learner_->n_completed_sessions()));
+  snapshot.session(learner_->n_completed_sessions() - 1);
+  snapshot.strategy(learn::strategy_name(config_.training.strategy));
   snapshot.n_nodes(static_cast<std::uint32_t>(n_nodes_));
   snapshot.hidden(static_cast<std::uint32_t>(model::kHidden));
-  const auto& params = runner_->model().params();
+  const auto& params = learner_->model().params();
   snapshot.parameters(std::vector<float>(params.data(), params.data() + params.size()));
   snapshot.train_seconds(train_seconds);
   if (auto written = snapshots_->write(snapshot); !written) return written;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // TrainService: trains one learning session at a time, when the buffer service has sent the
-// session's whole training set, with the learning core's StrategyRunner::train_given (the same
-// code streak-experiment runs offline, so equal inputs give equal weights). After each session it
+// session's whole training set, with the learning core's Learner (the code streak-experiment's
+// StrategyRunner trains with offline, so equal inputs give equal weights). After each session it
 // checkpoints (weights, Adam state, Fisher, anchor, session), publishes a versioned model snapshot
 // (durable: a late predictor gets the newest), the curation features of the set under the new
 // model, and per-epoch progress. Sets that arrive while it trains queue up; a restart resumes after
@@ -17,8 +17,7 @@
 #include "streak/dds/reader.hpp"
 #include "streak/dds/status_reporter.hpp"
 #include "streak/dds/writer.hpp"
-#include "streak/learn/memory_store.hpp"
-#include "streak/learn/strategy.hpp"
+#include "streak/learn/learner.hpp"
 #include "streak/learn/training_set.hpp"
 
 namespace streak::services {
@@ -26,7 +25,7 @@ namespace streak::services {
 struct TrainServiceConfig {
   std::string data_dir;  // dataset: vocabulary and dynamic mask
   std::filesystem::path checkpoint_dir = "checkpoints";
-  learn::StrategyConfig strategy;          // strategy, epochs, seed, lambda, ...
+  learn::TrainingConfig training;          // strategy, epochs, seed, lambda, ...
   std::uint32_t feature_chunk_size = 256;  // features per SampleFeatures message
 };
 
@@ -36,8 +35,7 @@ class TrainService {
                                                       const TrainServiceConfig& config);
   Status run(const std::atomic<bool>& stop);
 
-  std::int32_t n_completed_sessions() const { return runner_->n_completed_sessions(); }
-  const learn::StrategyRunner& runner() const { return *runner_; }
+  std::int32_t n_completed_sessions() const { return learner_->n_completed_sessions(); }
 
  private:
   // A training set being received, chunk by chunk.
@@ -67,8 +65,7 @@ class TrainService {
 
   dds::ServiceContext& ctx_;
   TrainServiceConfig config_;
-  learn::InMemoryStore unused_store_;  // the memory lives in the buffer service
-  std::unique_ptr<learn::StrategyRunner> runner_;
+  std::unique_ptr<learn::Learner> learner_;
   std::unique_ptr<dds::Writer<msg::ModelSnapshotPubSubType>> snapshots_;
   std::unique_ptr<dds::Writer<msg::SampleFeaturesPubSubType>> features_;
   std::unique_ptr<dds::Writer<msg::TrainingProgressPubSubType>> progress_;

@@ -99,13 +99,15 @@ TEST_P(PipelineStrategyTest, FiveServicesMatchTheOfflineLearningCore) {
   services::BufferServiceConfig buffer_config;
   buffer_config.data_dir = data();
   buffer_config.db_path = (dir_.path() / "buffer.db").string();
-  buffer_config.strategy = config;
+  buffer_config.strategy = config.strategy;
+  buffer_config.buffer = config.buffer;
+  buffer_config.seed = config.seed;
   auto buffer = services::BufferService::create(context("buffer"), buffer_config);
   ASSERT_TRUE(buffer.ok()) << buffer.error().message;
   services::TrainServiceConfig train_config;
   train_config.data_dir = data();
   train_config.checkpoint_dir = dir_.path() / "checkpoints";
-  train_config.strategy = config;
+  train_config.training = config;
   auto train = services::TrainService::create(context("train"), train_config);
   ASSERT_TRUE(train.ok()) << train.error().message;
   services::PredictConfig predict_config;
@@ -187,7 +189,7 @@ TEST_P(PipelineStrategyTest, FiveServicesMatchTheOfflineLearningCore) {
   ASSERT_TRUE(log.ok());
   ASSERT_EQ(log->size(), 6u);  // after 0: {0}; after 1: {0, 1}; after 2: {0, 1, 2}
   for (const auto& row : *log) {
-    EXPECT_EQ(row.n_kept, learn::buffer_quota(buffer_config.strategy.buffer,
+    EXPECT_EQ(row.n_kept, learn::buffer_quota(buffer_config.buffer,
                                               session_sizes[static_cast<std::size_t>(row.session)],
                                               row.after_session - row.session + 1))
         << "after session " << row.after_session << ", session " << row.session;
