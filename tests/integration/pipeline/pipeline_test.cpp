@@ -11,10 +11,10 @@
 #include "dds_test_support.hpp"
 #include "graph_service.hpp"
 #include "ingest_service.hpp"
+#include "offline_learning.hpp"
 #include "predict_service.hpp"
 #include "security_fixture.hpp"
 #include "streak/dds/wire.hpp"
-#include "streak/learn/model_mask.hpp"
 #include "streak/scene/dataset.hpp"
 #include "synthetic_fixture.hpp"
 #include "train_service.hpp"
@@ -208,28 +208,16 @@ TEST_P(PipelineStrategyTest, FiveServicesMatchTheOfflineLearningCore) {
   EXPECT_EQ(n_tick_predictions, n_ticks);
 
   // The offline learning core on the same data, seed and settings.
-  learn::InMemoryStore memory;
-  learn::StrategyRunner offline(learn::model_mask(dataset_.vocabulary), config, memory);
-  std::vector<std::vector<learn::SessionSample>> sessions;
-  for (std::size_t k = 0; k < dataset_.households.size(); ++k) {
-    sessions.push_back(
-        learn::session_samples(dataset_.households[k], static_cast<std::int32_t>(k)));
-    ASSERT_TRUE(offline.run_session(sessions).ok());
-  }
-  const Eigen::VectorXf& expected = offline.model().params();
+  testing::OfflineLearning offline;
+  testing::learn_offline(dataset_, config, offline);
+  if (HasFatalFailure()) return;
+  const Eigen::VectorXf& expected = offline.runner->model().params();
   const auto& pipeline = models.back().parameters();
   ASSERT_EQ(static_cast<Eigen::Index>(pipeline.size()), expected.size());
   for (Eigen::Index i = 0; i < expected.size(); ++i) {
     ASSERT_EQ(pipeline[static_cast<std::size_t>(i)], expected[i]) << "parameter " << i;
   }
-  auto offline_memory = learn::load_all(memory);
-  auto pipeline_memory = learn::load_all((*buffer)->store());
-  ASSERT_TRUE(offline_memory.ok() && pipeline_memory.ok());
-  ASSERT_EQ(offline_memory->size(), pipeline_memory->size());
-  for (std::size_t i = 0; i < offline_memory->size(); ++i) {
-    EXPECT_EQ((*offline_memory)[i].key, (*pipeline_memory)[i].key);
-    EXPECT_EQ((*offline_memory)[i].rank, (*pipeline_memory)[i].rank);
-  }
+  testing::expect_same_memory(offline.memory, (*buffer)->store());
 }
 
 INSTANTIATE_TEST_SUITE_P(

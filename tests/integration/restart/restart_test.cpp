@@ -8,7 +8,7 @@
 
 #include "child_process.hpp"
 #include "dds_test_support.hpp"
-#include "streak/learn/model_mask.hpp"
+#include "offline_learning.hpp"
 #include "streak/learn/strategy.hpp"
 #include "streak/learn/strategy_checkpoint.hpp"
 #include "streak/scene/dataset.hpp"
@@ -119,32 +119,21 @@ TEST_F(RestartTest, KilledBufferAndTrainerResumeToTheUninterruptedResult) {
   learn::StrategyConfig config = *learn::strategy_preset("streak");
   config.n_epochs = kEpochs;
   config.seed = kSeed;
-  learn::InMemoryStore memory;
-  learn::StrategyRunner offline(learn::model_mask(dataset_.vocabulary), config, memory);
-  std::vector<std::vector<learn::SessionSample>> sessions;
-  for (std::size_t k = 0; k < dataset_.households.size(); ++k) {
-    sessions.push_back(
-        learn::session_samples(dataset_.households[k], static_cast<std::int32_t>(k)));
-    ASSERT_TRUE(offline.run_session(sessions).ok());
-  }
+  testing::OfflineLearning offline;
+  testing::learn_offline(dataset_, config, offline);
+  if (HasFatalFailure()) return;
+  const Eigen::VectorXf& expected = offline.runner->model().params();
   auto final_checkpoint =
       learn::load_strategy_checkpoint(dir_.path() / "checkpoints" / "session_2");
   ASSERT_TRUE(final_checkpoint.ok()) << final_checkpoint.error().message;
   const Eigen::VectorXf& weights = final_checkpoint->model.params;
-  ASSERT_EQ(weights.size(), offline.model().params().size());
-  EXPECT_TRUE((weights.array() == offline.model().params().array()).all())
-      << "max |difference| " << (weights - offline.model().params()).cwiseAbs().maxCoeff();
+  ASSERT_EQ(weights.size(), expected.size());
+  EXPECT_TRUE((weights.array() == expected.array()).all())
+      << "max |difference| " << (weights - expected).cwiseAbs().maxCoeff();
 
   auto store = store::BufferStore::open(db(), dataset_.vocabulary.size());
   ASSERT_TRUE(store.ok());
-  auto kept = learn::load_all(**store);
-  auto expected = learn::load_all(memory);
-  ASSERT_TRUE(kept.ok() && expected.ok());
-  ASSERT_EQ(kept->size(), expected->size());
-  for (std::size_t i = 0; i < kept->size(); ++i) {
-    EXPECT_EQ((*kept)[i].key, (*expected)[i].key);
-    EXPECT_EQ((*kept)[i].rank, (*expected)[i].rank);
-  }
+  testing::expect_same_memory(offline.memory, **store);
 }
 
 }  // namespace
