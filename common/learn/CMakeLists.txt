@@ -9,6 +9,7 @@ streak_add_library(NAME learn
     src/consolidation.cpp
     src/curation.cpp
     src/gtm_predictor.cpp
+    src/learner.cpp
     src/memory_store.cpp
     src/replay.cpp
     src/selection.cpp
@@ -18,5 +19,6 @@ streak_add_library(NAME learn
     src/strategy_options.cpp
     src/strategy_checkpoint.cpp
     src/training_order.cpp
+    src/training_set.cpp
   DEPS streak_model streak_eval streak_scene streak_core Eigen3::Eigen nlohmann_json::nlohmann_json
        fmt::fmt CLI11::CLI11)

@@ -6,24 +6,25 @@
 
 #include "streak/dds/wire.hpp"
 #include "streak/learn/curation.hpp"
+#include "streak/learn/training_set.hpp"
 #include "streak/model/gtm.hpp"
 #include "streak/scene/dataset.hpp"
 
 namespace streak::services {
 namespace {
 
-// A training-set entry: the sample with its key and weight.
-struct SetEntry {
-  learn::SampleKey key;
-  double weight = 1.0;
-  const scene::Sample* sample = nullptr;
-};
+std::vector<learn::SessionSample> keyed(const std::vector<store::StoredSample>& stored) {
+  std::vector<learn::SessionSample> out;
+  out.reserve(stored.size());
+  for (const auto& each : stored) out.push_back({each.key, &each.sample});
+  return out;
+}
 
 }  // namespace
 
 Result<std::unique_ptr<BufferService>> BufferService::create(dds::ServiceContext& ctx,
                                                              const BufferServiceConfig& config) {
-  if (auto valid = learn::validate_strategy_config(config.strategy); !valid) return valid.error();
+  if (auto valid = learn::validate_buffer_config(config.buffer); !valid) return valid.error();
   if (config.chunk_size == 0) return make_error(ErrorCode::kConfig, "--chunk-size must be > 0");
   std::unique_ptr<BufferService> self(new BufferService(ctx, config));
   auto source = scene::DatasetSource::open(config.data_dir);
@@ -64,9 +65,8 @@ BufferService::BufferService(dds::ServiceContext& ctx, const BufferServiceConfig
 Status BufferService::run(const std::atomic<bool>& stop) {
   status_->heartbeat(msg::STATE_RUNNING, "starting", true);
   spdlog::info("buffer: {} ({} strategy, {} rule, beta {}, {} selection)", config_.db_path,
-               learn::strategy_name(config_.strategy.strategy),
-               learn::buffer_rule_name(config_.strategy.buffer.rule), config_.strategy.buffer.beta,
-               learn::selection_rule_name(config_.strategy.buffer.selection));
+               learn::strategy_name(config_.strategy), learn::buffer_rule_name(config_.buffer.rule),
+               config_.buffer.beta, learn::selection_rule_name(config_.buffer.selection));
   // A restart continues from the database. A training set published before the restart may not
   // have reached the trainer (the writer's history died with the old process): send it again;
   // the trainer ignores a set it already trained on.
@@ -193,7 +193,7 @@ Status BufferService::check_household(std::int32_t session, const std::string& h
 Status BufferService::advance() {
   auto sessions = store_->sessions();
   if (!sessions) return sessions.error();
-  const bool streak = config_.strategy.strategy == learn::Strategy::kStreak;
+  const bool streak = config_.strategy == learn::Strategy::kStreak;
   bool previous_done = true;
   for (store::SessionRecord& session : *sessions) {
     if (!previous_done) break;
@@ -232,26 +232,27 @@ Status BufferService::advance() {
 
 Status BufferService::publish_training_set(const store::SessionRecord& session) {
   const std::int32_t k = session.session;
+  const learn::Strategy strategy = config_.strategy;
   auto fresh = store_->load_samples(k, scene::Split::kTrain);
   if (!fresh) return fresh.error();
-  std::vector<SetEntry> entries;
-  for (const auto& stored : *fresh) entries.push_back({stored.key, 1.0, &stored.sample});
   std::vector<learn::MemorySample> memory;
-  std::vector<std::vector<store::StoredSample>> history;
-  if (config_.strategy.strategy == learn::Strategy::kStreak) {
+  if (learn::TrainingSet::draws_on_memory(strategy)) {
     auto loaded = learn::load_all(*store_);
     if (!loaded) return loaded.error();
     memory = std::move(*loaded);
-    for (const auto& kept : memory) entries.push_back({kept.key, kept.weight, &kept.sample});
-  } else if (config_.strategy.strategy == learn::Strategy::kJoint) {
+  }
+  std::vector<std::vector<store::StoredSample>> past_stored;
+  std::vector<std::vector<learn::SessionSample>> past_sessions;
+  if (learn::TrainingSet::draws_on_past_sessions(strategy)) {
     for (std::int32_t j = 0; j < k; ++j) {
       auto old = store_->load_samples(j, scene::Split::kTrain);
       if (!old) return old.error();
-      history.push_back(std::move(*old));
-      for (const auto& stored : history.back())
-        entries.push_back({stored.key, 1.0, &stored.sample});
+      past_stored.push_back(std::move(*old));
+      past_sessions.push_back(keyed(past_stored.back()));
     }
   }
+  const std::vector<learn::SessionSample> entries =
+      learn::TrainingSet::compose(strategy, keyed(*fresh), past_sessions, memory).all();
   const auto n_replay = static_cast<std::uint32_t>(entries.size() - fresh->size());
   const auto n_chunks =
       static_cast<std::uint32_t>((entries.size() + config_.chunk_size - 1) / config_.chunk_size);
@@ -269,7 +270,7 @@ Status BufferService::publish_training_set(const store::SessionRecord& session) 
       sample.source_session(entries[i].key.session);
       sample.day(entries[i].key.day);
       sample.index_in_day(static_cast<std::uint32_t>(entries[i].key.index));
-      sample.weight(static_cast<float>(entries[i].weight));
+      sample.weight(entries[i].weight);
       sample.time_min(entries[i].sample->time_min);
       sample.before(dds::to_wire(entries[i].sample->before));
       sample.after(dds::to_wire(entries[i].sample->after));
@@ -295,8 +296,7 @@ Status BufferService::curate(std::int32_t session) {
   if (!n_features) return n_features.error();
   if (*n_features < expected) return ok_status();  // the trainer has not sent them all yet
 
-  std::vector<learn::SessionSample> new_samples;
-  for (const auto& stored : *fresh) new_samples.push_back({stored.key, &stored.sample});
+  const std::vector<learn::SessionSample> new_samples = keyed(*fresh);
   const learn::BufferCurator::FeatureSource from_trainer =
       [this, session](std::span<const learn::SampleKey> keys,
                       std::span<const scene::Sample* const>) {
@@ -306,7 +306,7 @@ Status BufferService::curate(std::int32_t session) {
   auto transaction = store::Transaction::begin(store_->database());
   if (!transaction) return transaction.error();
   store_->set_rebuild_session(session);
-  learn::BufferCurator curator(*store_, config_.strategy.buffer, config_.strategy.seed);
+  learn::BufferCurator curator(*store_, config_.buffer, config_.seed);
   auto report = curator.rebuild(from_trainer, session, new_samples);
   if (!report) return report.error();
   if (auto set = store_->set_state(session, store::SessionState::kCurated); !set) return set;

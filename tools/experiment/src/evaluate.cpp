@@ -6,9 +6,11 @@
 
 #include "report_data.hpp"
 #include "streak/eval/evaluation.hpp"
+#include "streak/eval/first_move.hpp"
 #include "streak/eval/json.hpp"
 #include "streak/experiment/experiment.hpp"
 #include "streak/learn/gtm_predictor.hpp"
+#include "streak/learn/model_mask.hpp"
 #include "streak/learn/strategy_checkpoint.hpp"
 #include "streak/model/gtm.hpp"
 #include "streak/scene/dataset.hpp"
@@ -33,10 +35,9 @@ fs::path checkpoint_base(const fs::path& given) {
 }  // namespace
 
 Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
-  if (options.horizon_min < 10 || options.horizon_min > 120 || options.horizon_min % 10 != 0) {
-    return make_error(ErrorCode::kConfig, "--horizon-min must be 10, 20, ..., 120, got {}",
-                      options.horizon_min);
-  }
+  const auto horizon = scene::Horizon::from_minutes(options.horizon_min);
+  if (!horizon) return horizon.error();
+  if (Status status = eval::validate_threshold(options.threshold); !status) return status;
   const fs::path base = checkpoint_base(options.checkpoint);
   auto checkpoint = learn::load_strategy_checkpoint(base);
   if (!checkpoint) return checkpoint.error();
@@ -48,9 +49,7 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
                       options.data_dir.string(), dataset->vocabulary.size(), base.string(),
                       checkpoint->model.n_nodes);
   }
-  std::vector<bool> movable;
-  for (const scene::Node& node : dataset->vocabulary.nodes()) movable.push_back(node.movable);
-  const model::DynamicMask mask = model::DynamicMask::from_movable(movable);
+  const model::DynamicMask mask = learn::model_mask(dataset->vocabulary);
   if (Status status =
           model::check_checkpoint_layout(checkpoint->model, model::ParamLayout(mask.n_nodes()));
       !status) {
@@ -67,7 +66,7 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
   if (households.empty()) {
     for (std::int32_t h = 0; h < n_households; ++h) households.push_back(h);
   }
-  const auto l = static_cast<std::size_t>(options.horizon_min / 10 - 1);
+  const std::size_t l = horizon->index();
   json results = json::array();
   std::string table = fmt::format(
       "## {} after LS{} ({}) on {} — horizon {} min\n\n"

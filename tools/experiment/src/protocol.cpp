@@ -19,10 +19,12 @@
 #include "settings.hpp"
 #include "streak/eval/baselines.hpp"
 #include "streak/eval/evaluation.hpp"
+#include "streak/eval/first_move.hpp"
 #include "streak/eval/json.hpp"
 #include "streak/experiment/experiment.hpp"
 #include "streak/experiment/validation_split.hpp"
 #include "streak/learn/gtm_predictor.hpp"
+#include "streak/learn/model_mask.hpp"
 #include "streak/learn/strategy.hpp"
 #include "streak/model/kernel_isa.hpp"
 #include "streak/scene/dataset.hpp"
@@ -56,12 +58,6 @@ Result<fs::path> ensure_synthetic_data(const fs::path& out_dir,
   return data;
 }
 
-std::vector<bool> movable_nodes(const scene::Vocabulary& vocabulary) {
-  std::vector<bool> movable;
-  for (const scene::Node& node : vocabulary.nodes()) movable.push_back(node.movable);
-  return movable;
-}
-
 std::int64_t count_samples(const std::vector<scene::Day>& days) {
   std::int64_t n = 0;
   for (const scene::Day& day : days) n += static_cast<std::int64_t>(day.samples.size());
@@ -76,11 +72,16 @@ json evaluation_json(const eval::EvaluationResult& result, const std::string& ho
 
 // Everything one process needs about the run's data.
 struct RunData {
+  explicit RunData(scene::Dataset loaded)
+      : dataset(std::move(loaded)),
+        eval_mask(dataset.vocabulary.dynamic_mask()),
+        model_mask(learn::model_mask(dataset.vocabulary)) {}
+
   scene::Dataset dataset;
+  Eigen::MatrixXf eval_mask;  // N x N
+  model::DynamicMask model_mask;
   std::vector<std::int32_t> session_households;             // dataset indices, session order
   std::vector<std::vector<learn::SessionSample>> sessions;  // D_k
-  Eigen::MatrixXf eval_mask;                                // N x N
-  model::DynamicMask model_mask = model::DynamicMask::from_movable({true});
 
   const scene::Household& household(std::int32_t session) const {
     return dataset.households[static_cast<std::size_t>(
@@ -315,7 +316,7 @@ class StrategyRun {
       const scene::Household& seen = data_.household(j);
       const eval::EvaluationResult result =
           eval::evaluate_household(predictor, seen, j, data_.eval_mask, eval_options);
-      const std::size_t l = static_cast<std::size_t>(options_.horizon_min / 10 - 1);
+      const std::size_t l = scene::Horizon::from_minutes(options_.horizon_min)->index();
       spdlog::info("{} LS{} on {}: moved correct {:.2f}% ({} of {}) at {} min", name_, k, seen.name,
                    result.by_lookahead[l].moved_correct_percent(),
                    result.by_lookahead[l].n_moved_correct, result.by_lookahead[l].n_moved(),
@@ -385,14 +386,10 @@ class StrategyRun {
 
 Status validate_run_options(const RunOptions& options) {
   if (options.strategies.empty()) return make_error(ErrorCode::kConfig, "no strategy to run");
-  if (options.horizon_min < 10 || options.horizon_min > 120 || options.horizon_min % 10 != 0) {
-    return make_error(ErrorCode::kConfig, "--horizon-min must be 10, 20, ..., 120, got {}",
-                      options.horizon_min);
+  if (auto horizon = scene::Horizon::from_minutes(options.horizon_min); !horizon) {
+    return horizon.error();
   }
-  if (!(options.threshold >= 0.0 && options.threshold < 1.0)) {
-    return make_error(ErrorCode::kConfig, "--threshold must be in [0, 1), got {}",
-                      options.threshold);
-  }
+  if (Status status = eval::validate_threshold(options.threshold); !status) return status;
   if (options.out_dir.empty()) return make_error(ErrorCode::kConfig, "--out must not be empty");
   if (options.validation_days < 0) {
     return make_error(ErrorCode::kConfig, "--validation-days must be >= 0, got {}",
@@ -428,8 +425,7 @@ Status run_experiment(const RunOptions& options) {
     return make_error(ErrorCode::kConfig, "{}: {}", data_dir.string(), status.error().message);
   }
 
-  RunData data;
-  data.dataset = std::move(*dataset);
+  RunData data(std::move(*dataset));
   const auto n_households = static_cast<std::int32_t>(data.dataset.households.size());
   if (options.households.empty()) {
     for (std::int32_t h = 0; h < n_households; ++h) data.session_households.push_back(h);
@@ -456,8 +452,6 @@ Status run_experiment(const RunOptions& options) {
     spdlog::info("LS{} = {}: {} train samples, {} {} samples", k, household.name,
                  count_samples(household.train), count_samples(household.test), evaluation_days);
   }
-  data.eval_mask = data.dataset.vocabulary.dynamic_mask();
-  data.model_mask = model::DynamicMask::from_movable(movable_nodes(data.dataset.vocabulary));
   spdlog::info(
       "{}: N = {}, {} evaluated nodes, loaded in {}", data_dir.string(),
       data.dataset.vocabulary.size(), data.model_mask.n_evaluated(),
