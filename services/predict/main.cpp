@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
                  "a move counts only if its probability exceeds this")
       ->capture_default_str();
   app.add_flag("--await-model", config.await_model,
-               "hold each session's test-day states until that session's model is in use");
+               "hold each session's test-day states until that session's model is in use "
+               "(fail after an hour without it)");
   streak::dds::add_reader_wait_options(app, config.prediction_readers, "prediction-readers",
                                        "take no graph state before this many prediction readers "
                                        "matched: none misses a prediction");

@@ -154,6 +154,7 @@ void PredictService::hold(msg::GraphState&& state) {
   if (held_.empty()) {
     spdlog::info("predict: holding {} session {}'s test days until model v{} (in use: v{})",
                  state.household(), state.session(), state.session() + 1, model_version_.load());
+    front_held_since_ = std::chrono::steady_clock::now();
   }
   held_.push_back(std::move(state));
   std::lock_guard lock(counts_mutex_);
@@ -161,11 +162,24 @@ void PredictService::hold(msg::GraphState&& state) {
 }
 
 Status PredictService::release_held_states() {
+  bool released = false;
   while (!held_.empty() && !needs_newer_model(held_.front())) {
     if (auto handled = on_state(held_.front()); !handled) return handled;
     held_.pop_front();
+    released = true;
     std::lock_guard lock(counts_mutex_);
     counts_.n_held = held_.size();
+  }
+  if (held_.empty()) return ok_status();
+  const auto now = std::chrono::steady_clock::now();
+  if (released) front_held_since_ = now;  // the new front waits for a newer model from here
+  if (std::chrono::duration<double>(now - front_held_since_).count() > config_.await_timeout_s) {
+    const msg::GraphState& front = held_.front();
+    return make_error(ErrorCode::kState,
+                      "no model v{} after {} s for {} session {}'s test days ({} states held, "
+                      "model v{} in use; is streak-train up?)",
+                      front.session() + 1, config_.await_timeout_s, front.household(),
+                      front.session(), held_.size(), model_version_.load());
   }
   return ok_status();
 }

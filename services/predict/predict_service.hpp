@@ -17,6 +17,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -47,6 +48,9 @@ struct PredictConfig {
   // that session's model, version session + 1, is in use. Ingest's --await-model waits for the
   // model too, but on another host the snapshot can reach predict after the test-day states.
   bool await_model = false;
+  // How long a held state may wait for its model before the service fails (is the trainer up?),
+  // as ingest's wait for the model: never answered by another model, never held forever.
+  double await_timeout_s = 3600.0;
 };
 
 // What the service did, for the exit summary and tests.
@@ -88,7 +92,8 @@ class PredictService {
   // With await_model: a test-day state of session k before model v(k+1) is in use.
   bool needs_newer_model(const msg::GraphState& state) const;
   void hold(msg::GraphState&& state);
-  // Answers the held states, in order, up to the first that still needs a newer model.
+  // Answers the held states, in order, up to the first that still needs a newer model; an error
+  // once that one waited longer than await_timeout_s.
   Status release_held_states();
   Status on_state(const msg::GraphState& state);
   Status on_request(const msg::PredictionRequest& request);
@@ -112,8 +117,9 @@ class PredictService {
   std::mutex pending_mutex_;
   std::optional<msg::ModelSnapshot> pending_model_;  // newest snapshot not yet adopted
 
-  std::unique_ptr<model::Gtm<float>> model_;  // service thread only
-  std::deque<msg::GraphState> held_;          // service thread only (await_model)
+  std::unique_ptr<model::Gtm<float>> model_;                // service thread only
+  std::deque<msg::GraphState> held_;                        // service thread only (await_model)
+  std::chrono::steady_clock::time_point front_held_since_;  // when held_.front() began to wait
   std::atomic<std::uint32_t> model_version_{0};
   std::atomic<std::uint64_t> n_predictions_{0};
   mutable std::mutex counts_mutex_;

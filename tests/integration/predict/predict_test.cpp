@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// streak-predict in a test process over loopback, each test on its own domain (150-155, 159-161),
-// fed synthetic graph states: one prediction per state tick (model version 0 and no relocations
-// before any model), the newest snapshot used as soon as it arrived, the relocations equal to a
-// rollout written here from algorithm.md with the model library (and to a hand-built model whose
-// one move is certain), requests answered with their id and n_steps, and bad states, requests
-// and snapshots rejected and counted while the service keeps answering, and forged snapshots
-// (an older or equal version, weights beyond the bound) never adopted.
+// streak-predict in a test process over loopback, each test on its own domain (150-155, 159-161,
+// 181), fed synthetic graph states: one prediction per state tick (model version 0 and no
+// relocations before any model), the newest snapshot used as soon as it arrived, the relocations
+// equal to a rollout written here from algorithm.md with the model library (and to a hand-built
+// model whose one move is certain), requests answered with their id and n_steps, and bad states,
+// requests and snapshots rejected and counted while the service keeps answering, and forged
+// snapshots (an older or equal version, weights beyond the bound) never adopted.
 #include <algorithm>
 #include <set>
 
@@ -377,6 +377,21 @@ TEST_F(PredictServiceTest, AwaitModelHoldsTestDayStatesUntilTheirSessionsModelIs
                 predictions[k].relocations());
   }
   EXPECT_EQ(sut_->counts().n_held, 0u);
+}
+
+// The hold is bounded: without its model the held state is never answered by another one, and
+// the service fails, naming the model it waited for.
+TEST_F(PredictServiceTest, AwaitModelFailsWhenTheSessionsModelNeverComes) {
+  services::PredictConfig config;
+  config.await_model = true;
+  config.await_timeout_s = 0.2;
+  start(181, config);
+  publish_state_of(0, 1, scene::Split::kTest);  // needs v2; no model at all is out
+  ASSERT_TRUE(wait_until([&] { return background_->finished(); }, kWait));
+  EXPECT_FALSE(background_->ok());
+  EXPECT_EQ(sut_->counts().n_states, 0u);
+  EXPECT_EQ(predictions_->size(), 0u);
+  background_.reset();  // it failed as it should: TearDown expects a clean run otherwise
 }
 
 // Without await_model (live use) a state is answered at once by the model in use.

@@ -91,17 +91,22 @@ template <class Service>
 class Background {
  public:
   explicit Background(Service& service)
-      : thread_([this, &service] { status_ok_ = service.run(stop_).ok(); }) {}
+      : thread_([this, &service] {
+          status_ok_ = service.run(stop_).ok();
+          finished_ = true;
+        }) {}
   ~Background() { stop(); }
   void stop() {
     stop_ = true;
     if (thread_.joinable()) thread_.join();
   }
   bool ok() const { return status_ok_; }
+  bool finished() const { return finished_; }  // run() returned, by stop() or by itself
 
  private:
   std::atomic<bool> stop_{false};
   std::atomic<bool> status_ok_{false};
+  std::atomic<bool> finished_{false};
   std::thread thread_;
 };
 
