@@ -91,6 +91,10 @@ class Pipeline {
     }
     // Each service takes the identity of its own name (not an inherited STREAK_IDENTITY).
     argv.insert(argv.end(), {"--security", options_.common.dds.security.dir, "--identity", name});
+    if (!options_.common.peers.empty()) argv.insert(argv.end(), {"--peers", options_.common.peers});
+    if (const std::string& server = options_.common.dds.discovery_server; !server.empty()) {
+      argv.insert(argv.end(), {"--discovery-server", server});
+    }
     const fs::path log = options_.out_dir / "logs" / (name + ".log");
     auto child = launch::ChildProcess::spawn(name, argv, log);
     if (!child) return child.error();

@@ -2,7 +2,12 @@
 // Participant creation with the chosen transport, and the topic cache.
 #include "streak/dds/context.hpp"
 
+#include <charconv>
+#include <cstdlib>
+#include <sstream>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -14,14 +19,26 @@ namespace streak::dds {
 namespace fdds = eprosima::fastdds::dds;
 namespace {
 
+namespace rtps = eprosima::fastrtps::rtps;
+
 // Participants per host that unicast discovery probes on loopback (Fast DDS default: 4). Tests
 // and the all-in-one runner put several participants on one host.
 constexpr std::uint32_t kLoopbackPeerRange = 32;
+// Participants per peer host probed when a peer is given without a port (the launcher's five
+// services and a watcher or two fit on one host).
+constexpr std::uint32_t kHostPeerRange = 8;
+constexpr std::uint16_t kDiscoveryServerPort = eprosima::fastdds::rtps::DEFAULT_ROS2_SERVER_PORT;
 
 std::shared_ptr<eprosima::fastdds::rtps::UDPv4TransportDescriptor> loopback_udp() {
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList.emplace_back("127.0.0.1");
   udp->maxInitialPeersRange = kLoopbackPeerRange;
+  return udp;
+}
+
+std::shared_ptr<eprosima::fastdds::rtps::UDPv4TransportDescriptor> any_interface_udp() {
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->maxInitialPeersRange = kHostPeerRange;
   return udp;
 }
 
@@ -46,7 +63,56 @@ void apply_transport(Transport transport, fdds::DomainParticipantQos& qos) {
       qos.transport().user_transports.push_back(loopback_udp());
       use_loopback_discovery(qos);
       return;
+    case Transport::kUdp:
+      qos.transport().use_builtin_transports = false;
+      qos.transport().user_transports.push_back(any_interface_udp());
+      return;
   }
+}
+
+Status add_peers(const std::vector<std::string>& peers, fdds::DomainParticipantQos& qos) {
+  for (const std::string& peer : peers) {
+    auto locator = udp_locator(peer);
+    if (!locator) {
+      return make_error(ErrorCode::kConfig, "peer '{}': {}", peer, locator.error().message);
+    }
+    qos.wire_protocol().builtin.initialPeersList.push_back(*locator);
+  }
+  return ok_status();
+}
+
+Status use_discovery_server(const std::string& server, fdds::DomainParticipantQos& qos) {
+  auto locator = udp_locator(server);
+  if (!locator) {
+    return make_error(ErrorCode::kConfig, "discovery server '{}': {}", server,
+                      locator.error().message);
+  }
+  if (locator->port == 0) locator->port = kDiscoveryServerPort;
+  eprosima::fastdds::rtps::RemoteServerAttributes remote;
+  // The GUID prefix of server id 0, which `fast-discovery-server -i 0` takes.
+  remote.ReadguidPrefix(eprosima::fastdds::rtps::DEFAULT_ROS2_SERVER_GUIDPREFIX);
+  remote.metatrafficUnicastLocatorList.push_back(*locator);
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+  discovery.m_DiscoveryServers.push_back(remote);
+  return ok_status();
+}
+
+// Fast DDS 2.9 has no DDS Security for the traffic with a Discovery Server (2.10 added it):
+// secured clients and an unsecured server never complete discovery, so refuse it up front.
+Status check_security_with_discovery_server(const DdsConfig& config) {
+  if (config.security.dir.empty()) return ok_status();
+  const char* ros_discovery_server = std::getenv("ROS_DISCOVERY_SERVER");
+  const bool from_environment = ros_discovery_server != nullptr && *ros_discovery_server != '\0';
+  if (config.discovery_server.empty() && !from_environment) return ok_status();
+  return make_error(ErrorCode::kConfig,
+                    "DDS Security (--security {}) cannot be combined with a Discovery Server "
+                    "({}): Fast DDS 2.9 does not secure Discovery Server traffic (added in "
+                    "2.10); use --peers for secured discovery across hosts, or run unsecured",
+                    config.security.dir,
+                    config.discovery_server.empty()
+                        ? fmt::format("ROS_DISCOVERY_SERVER={}", ros_discovery_server)
+                        : "--discovery-server " + config.discovery_server);
 }
 
 }  // namespace
@@ -55,7 +121,57 @@ Result<Transport> parse_transport(const std::string& text) {
   if (text == "default") return Transport::kDefault;
   if (text == "loopback") return Transport::kLoopback;
   if (text == "shm") return Transport::kShm;
-  return make_error(ErrorCode::kConfig, "unknown transport '{}' (default, loopback or shm)", text);
+  if (text == "udp") return Transport::kUdp;
+  return make_error(ErrorCode::kConfig, "unknown transport '{}' (default, loopback, shm or udp)",
+                    text);
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::istringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    const std::size_t first = item.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;  // an empty entry, as in "a,,b" or a trailing ","
+    const std::size_t last = item.find_last_not_of(" \t");
+    items.push_back(item.substr(first, last - first + 1));
+  }
+  return items;
+}
+
+Result<rtps::Locator_t> udp_locator(const std::string& host_port) {
+  std::string host = host_port;
+  std::uint16_t port = 0;
+  if (const std::size_t colon = host_port.rfind(':'); colon != std::string::npos) {
+    host = host_port.substr(0, colon);
+    const std::string digits = host_port.substr(colon + 1);
+    unsigned value = 0;
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (digits.empty() || error != std::errc() || end != digits.data() + digits.size() ||
+        value < 1 || value > 65535) {
+      return make_error(ErrorCode::kConfig, "port '{}' is not a number in 1..65535", digits);
+    }
+    port = static_cast<std::uint16_t>(value);
+  }
+  if (host.empty()) return make_error(ErrorCode::kConfig, "no host before the port");
+  rtps::Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  if (!rtps::IPLocator::isIPv4(host)) {
+    // A name: the first IPv4 address it resolves to now (no /etc/hosts entry needed for an IP).
+    const auto addresses = rtps::IPLocator::resolveNameDNS(host).first;
+    if (addresses.empty()) {
+      return make_error(ErrorCode::kConfig,
+                        "'{}' is neither an IPv4 address nor a name that "
+                        "resolves to one",
+                        host);
+    }
+    host = *addresses.begin();
+  }
+  if (!rtps::IPLocator::setIPv4(locator, host)) {
+    return make_error(ErrorCode::kConfig, "'{}' is not an IPv4 address", host);
+  }
+  locator.port = port;
+  return locator;
 }
 
 Result<std::unique_ptr<ServiceContext>> ServiceContext::create(const DdsConfig& config) {
@@ -85,6 +201,15 @@ Result<std::unique_ptr<ServiceContext>> ServiceContext::create(const DdsConfig& 
         eprosima::fastrtps::Duration_t(1, 0);
     apply_transport(config.transport, qos);
   }
+  if (auto peers = add_peers(config.peers, qos); !peers) return peers.error();
+  if (auto refused = check_security_with_discovery_server(config); !refused) {
+    return refused.error();
+  }
+  if (!config.discovery_server.empty()) {
+    if (auto client = use_discovery_server(config.discovery_server, qos); !client) {
+      return client.error();
+    }
+  }
   if (auto secured = apply_security(config.security, qos); !secured) return secured.error();
   std::unique_ptr<ServiceContext> ctx(new ServiceContext(config));
   // The listener takes participant discovery only (mask none), so readers keep their own
@@ -108,6 +233,14 @@ Result<std::unique_ptr<ServiceContext>> ServiceContext::create(const DdsConfig& 
                       config.domain_id);
   }
   spdlog::debug("participant '{}' on domain {}", config.participant_name, config.domain_id);
+  if (!config.peers.empty()) {
+    spdlog::info("participant '{}': initial peers {}", config.participant_name,
+                 fmt::join(config.peers, ", "));
+  }
+  if (!config.discovery_server.empty()) {
+    spdlog::info("participant '{}': client of the Discovery Server at {}", config.participant_name,
+                 config.discovery_server);
+  }
   return ctx;
 }
 

@@ -37,6 +37,8 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
       env_or("STREAK_IDENTITY", identity.empty() ? service_name : identity);
   options.dds.domain_id = std::atoi(env_or("STREAK_DOMAIN_ID", "0").c_str());
   options.transport = env_or("STREAK_TRANSPORT", options.transport);
+  options.peers = env_or("STREAK_PEERS", "");
+  options.dds.discovery_server = env_or("STREAK_DISCOVERY_SERVER", "");
   auto* group = app.add_option_group("DDS", "Fast DDS settings");
   group->add_option("--domain", options.dds.domain_id, "DDS domain id (env STREAK_DOMAIN_ID)")
       ->capture_default_str()
@@ -44,8 +46,18 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
   group
       ->add_option("--transport", options.transport,
                    "default (builtin or XML profile), loopback (127.0.0.1 only), shm "
-                   "(shared memory + loopback) (env STREAK_TRANSPORT)")
+                   "(shared memory + loopback), udp (UDPv4 on every interface, no shared "
+                   "memory: other hosts) (env STREAK_TRANSPORT)")
       ->capture_default_str();
+  group->add_option("--peers", options.peers,
+                    "comma-separated host[:port] to discover by unicast, added to the initial "
+                    "peers; no port: the first participants' ports on that host (env "
+                    "STREAK_PEERS)");
+  group->add_option("--discovery-server", options.dds.discovery_server,
+                    "host[:port] (port 11811) of a Fast DDS Discovery Server started with "
+                    "`fast-discovery-server -i 0`: discover through it as its client; not with "
+                    "--security (env STREAK_DISCOVERY_SERVER; Fast DDS itself also reads "
+                    "ROS_DISCOVERY_SERVER)");
   group->add_option("--profile", options.dds.profile_file,
                     "Fast DDS XML profiles file (also FASTRTPS_DEFAULT_PROFILES_FILE)");
   group->add_option("--participant-profile", options.dds.participant_profile,
@@ -65,6 +77,7 @@ Status apply_common_options(CommonOptions& options) {
   auto transport = parse_transport(options.transport);
   if (!transport) return transport.error();
   options.dds.transport = *transport;
+  options.dds.peers = split_list(options.peers);
   const auto level = spdlog::level::from_str(options.log_level);
   if (level == spdlog::level::off && options.log_level != "off") {
     return make_error(ErrorCode::kConfig, "unknown log level '{}'", options.log_level);

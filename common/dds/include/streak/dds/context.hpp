@@ -8,12 +8,14 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/common/Locator.h>
 
 #include "streak/core/result.hpp"
 #include "streak/dds/security.hpp"
@@ -28,6 +30,8 @@ enum class Transport {
   kDefault,   // Fast DDS builtin transports (UDPv4 on every interface + SHM), or the XML profile
   kLoopback,  // UDPv4 on 127.0.0.1 only, unicast discovery to localhost: hermetic tests
   kShm,       // shared memory plus UDP loopback for discovery: processes on one host
+  kUdp,       // UDPv4 on every interface, no shared memory: hosts, or network namespaces of one
+              // host (which shared memory would cross, bypassing the network)
 };
 
 struct DdsConfig {
@@ -37,9 +41,21 @@ struct DdsConfig {
   std::string participant_profile;  // profile name inside profile_file; empty: defaults
   std::string participant_name = "streak";
   SecurityConfig security;  // DDS Security identity; off by default
+  // Unicast discovery to these "host[:port]" (an IPv4 address or a name resolved now; no port:
+  // the well-known ports of the first participants on that host), added to the initial peers.
+  std::vector<std::string> peers;
+  // "host[:port]" (port 11811 by default) of a Fast DDS Discovery Server with server id 0, as
+  // started by `fast-discovery-server -i 0`: set, the participant is its client.
+  std::string discovery_server;
 };
 
 Result<Transport> parse_transport(const std::string& text);
+
+// "a, b:7412" -> {"a", "b:7412"}: the comma-separated lists of --peers and STREAK_PEERS.
+std::vector<std::string> split_list(const std::string& text);
+
+// An UDPv4 locator of "host[:port]" (port 0 when not given), or why it is not one.
+Result<eprosima::fastrtps::rtps::Locator_t> udp_locator(const std::string& host_port);
 
 class ServiceContext {
  public:

@@ -17,13 +17,15 @@ namespace streak::dds {
 
 struct CommonOptions {
   DdsConfig dds;
-  std::string transport = "default";  // default | loopback | shm
+  std::string transport = "default";  // default | loopback | shm | udp
+  std::string peers;                  // comma-separated host[:port], into dds.peers
   std::string log_level = "info";     // trace, debug, info, warn, error
 };
 
-// Adds --domain, --transport, --profile, --participant-profile, --security, --identity,
-// --log-level. Defaults come from STREAK_DOMAIN_ID, STREAK_TRANSPORT, STREAK_SECURITY and
-// STREAK_IDENTITY when set (docker-compose passes them). The identity defaults to `identity`, or
+// Adds --domain, --transport, --peers, --discovery-server, --profile, --participant-profile,
+// --security, --identity, --log-level. Defaults come from STREAK_DOMAIN_ID, STREAK_TRANSPORT,
+// STREAK_PEERS, STREAK_DISCOVERY_SERVER, STREAK_SECURITY and STREAK_IDENTITY when set
+// (docker-compose passes them). The identity defaults to `identity`, or
 // to the service name when that is empty.
 void add_common_options(CLI::App& app, CommonOptions& options, const std::string& service_name,
                         const std::string& identity = "");
