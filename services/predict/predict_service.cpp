@@ -84,17 +84,21 @@ PredictCounts PredictService::counts() const {
   return counts_;
 }
 
-// Listener thread: keep only the newest snapshot and wake the service thread.
+// Listener thread: queue the snapshot and wake the service thread. Without await_model only the
+// newest waits; with it every version does, for the states of its session still to come.
 void PredictService::on_snapshot(msg::ModelSnapshot&& snapshot) {
   {
     std::lock_guard lock(pending_mutex_);
     // An older snapshot arriving before the newer pending one was adopted must not displace it.
-    if (pending_model_ && snapshot.version() <= pending_model_->version()) {
+    if (!config_.await_model && !pending_models_.empty() &&
+        snapshot.version() <= pending_models_.rbegin()->first) {
       spdlog::warn("predict: model v{} dropped: v{} is already waiting to be adopted",
-                   snapshot.version(), pending_model_->version());
+                   snapshot.version(), pending_models_.rbegin()->first);
       return;
     }
-    pending_model_ = std::move(snapshot);
+    if (!config_.await_model) pending_models_.clear();
+    const std::uint32_t version = snapshot.version();
+    pending_models_.insert_or_assign(version, std::move(snapshot));
   }
   inbox_.push(ModelArrived{});
 }
@@ -108,7 +112,9 @@ Status PredictService::run(const std::atomic<bool>& stop) {
   status_->heartbeat(msg::STATE_RUNNING, "waiting for graph states", true);
   while (!stop) {
     auto item = inbox_.pop(std::chrono::milliseconds(100));
-    adopt_pending_model();  // the newest model serves every prediction from here on
+    // Without await_model the newest model serves every prediction from here on; with it the
+    // states choose (release_held_states).
+    if (!config_.await_model) adopt_pending_model(kNewestModel);
     if (auto released = release_held_states(); !released) return released;
     if (!item) {
       status_->heartbeat(msg::STATE_IDLE, fmt::format("model v{}", model_version_.load()));
@@ -117,8 +123,9 @@ Status PredictService::run(const std::atomic<bool>& stop) {
     Status handled = ok_status();
     if (auto* state = std::get_if<msg::GraphState>(&*item)) {
       status_->count_received();
-      if (!held_.empty() || needs_newer_model(*state)) {
+      if (config_.await_model) {
         hold(std::move(*state));
+        handled = release_held_states();
       } else {
         handled = on_state(*state);
       }
@@ -144,36 +151,49 @@ Status PredictService::run(const std::atomic<bool>& stop) {
   return ok_status();
 }
 
+bool PredictService::is_test_day(const msg::GraphState& state) {
+  return state.split() == dds::split_octet(scene::Split::kTest);
+}
+
+std::uint32_t PredictService::newest_model_for(const msg::GraphState& state) {
+  const std::int64_t version = std::int64_t{state.session()} + (is_test_day(state) ? 1 : 0);
+  return static_cast<std::uint32_t>(std::max<std::int64_t>(version, 0));
+}
+
 bool PredictService::needs_newer_model(const msg::GraphState& state) const {
-  return config_.await_model && state.split() == dds::split_octet(scene::Split::kTest) &&
-         static_cast<std::int64_t>(model_version_.load()) <
-             static_cast<std::int64_t>(state.session()) + 1;
+  return is_test_day(state) && model_version_.load() < newest_model_for(state);
 }
 
 void PredictService::hold(msg::GraphState&& state) {
-  if (held_.empty()) {
-    spdlog::info("predict: holding {} session {}'s test days until model v{} (in use: v{})",
-                 state.household(), state.session(), state.session() + 1, model_version_.load());
-    front_held_since_ = std::chrono::steady_clock::now();
-  }
   held_.push_back(std::move(state));
   std::lock_guard lock(counts_mutex_);
   counts_.n_held = held_.size();
 }
 
 Status PredictService::release_held_states() {
-  bool released = false;
-  while (!held_.empty() && !needs_newer_model(held_.front())) {
-    if (auto handled = on_state(held_.front()); !handled) return handled;
+  while (!held_.empty()) {
+    const msg::GraphState& front = held_.front();
+    // A snapshot can arrive before states of an earlier session (across hosts, or while states
+    // queue up here): it is adopted only when the states reach its session.
+    adopt_pending_model(newest_model_for(front));
+    if (needs_newer_model(front)) break;
+    if (auto handled = on_state(front); !handled) return handled;
     held_.pop_front();
-    released = true;
+    front_blocked_since_.reset();
     std::lock_guard lock(counts_mutex_);
     counts_.n_held = held_.size();
   }
   if (held_.empty()) return ok_status();
   const auto now = std::chrono::steady_clock::now();
-  if (released) front_held_since_ = now;  // the new front waits for a newer model from here
-  if (std::chrono::duration<double>(now - front_held_since_).count() > config_.await_timeout_s) {
+  if (!front_blocked_since_) {
+    const msg::GraphState& front = held_.front();
+    spdlog::info("predict: holding {} session {}'s test days until model v{} (in use: v{})",
+                 front.household(), front.session(), newest_model_for(front),
+                 model_version_.load());
+    front_blocked_since_ = now;
+  }
+  if (std::chrono::duration<double>(now - *front_blocked_since_).count() >
+      config_.await_timeout_s) {
     const msg::GraphState& front = held_.front();
     return make_error(ErrorCode::kState,
                       "no model v{} after {} s for {} session {}'s test days ({} states held, "
@@ -184,13 +204,15 @@ Status PredictService::release_held_states() {
   return ok_status();
 }
 
-void PredictService::adopt_pending_model() {
+void PredictService::adopt_pending_model(std::uint32_t max_version) {
   std::optional<msg::ModelSnapshot> snapshot;
   {
     std::lock_guard lock(pending_mutex_);
-    snapshot.swap(pending_model_);
+    const auto end = pending_models_.upper_bound(max_version);
+    if (end == pending_models_.begin()) return;
+    snapshot = std::move(std::prev(end)->second);
+    pending_models_.erase(pending_models_.begin(), end);  // the older ones are superseded
   }
-  if (!snapshot) return;
   status_->count_received();
   const std::string source = fmt::format("model v{} (session {}, {})", snapshot->version(),
                                          snapshot->session(), snapshot->strategy());

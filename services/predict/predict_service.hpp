@@ -19,6 +19,8 @@
 #include <atomic>
 #include <chrono>
 #include <deque>
+#include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -44,9 +46,11 @@ struct PredictConfig {
   // Take no state before this many readers of streak/predict/relocations matched (the robot, a
   // watcher): predictions are volatile, one written before they match is lost to them.
   dds::ReaderWait prediction_readers;
-  // Hold each session's test-day states (and every state after them, to keep the order) until
-  // that session's model, version session + 1, is in use. Ingest's --await-model waits for the
-  // model too, but on another host the snapshot can reach predict after the test-day states.
+  // Answer each session's test-day states with that session's model, version session + 1:
+  // hold them (and every state after them, to keep the order) until it is in use, and adopt a
+  // newer snapshot only when the states reach its session. Ingest's --await-model waits for the
+  // model too, but on another host the snapshot can reach predict after the test-day states,
+  // and the next one before them. Requests get the model in use.
   bool await_model = false;
   // How long a held state may wait for its model before the service fails (is the trainer up?),
   // as ingest's wait for the model: never answered by another model, never held forever.
@@ -80,20 +84,27 @@ class PredictService {
   int n_prediction_readers() const { return predictions_->matched(); }
 
  private:
-  // A new snapshot is not queued: it replaces pending_model_, and the wake-up item makes run()
-  // adopt it before anything else.
+  // A new snapshot goes into pending_models_; the wake-up item makes run() look at it.
   struct ModelArrived {};
   using Item = std::variant<msg::GraphState, msg::PredictionRequest, ModelArrived>;
 
   PredictService(dds::ServiceContext& ctx, const PredictConfig& config,
                  scene::Vocabulary vocabulary);
   void on_snapshot(msg::ModelSnapshot&& snapshot);
-  void adopt_pending_model();
-  // With await_model: a test-day state of session k before model v(k+1) is in use.
+  static constexpr std::uint32_t kNewestModel = std::numeric_limits<std::uint32_t>::max();
+  // Adopts the newest waiting snapshot of a version up to max_version, if valid (else rejected
+  // and reported); the older waiting ones are dropped.
+  void adopt_pending_model(std::uint32_t max_version);
+  static bool is_test_day(const msg::GraphState& state);
+  // With await_model, the newest model that may answer a state of session k: v(k+1), trained
+  // on it, for its test days; v(k), trained before it, for its training days.
+  static std::uint32_t newest_model_for(const msg::GraphState& state);
+  // A test-day state of session k before model v(k+1) is in use.
   bool needs_newer_model(const msg::GraphState& state) const;
   void hold(msg::GraphState&& state);
-  // Answers the held states, in order, up to the first that still needs a newer model; an error
-  // once that one waited longer than await_timeout_s.
+  // With await_model every state passes here: answers the held states, in order, each after
+  // adopting the newest model it may use, up to the first that still needs a newer model; an
+  // error once that one waited longer than await_timeout_s.
   Status release_held_states();
   Status on_state(const msg::GraphState& state);
   Status on_request(const msg::PredictionRequest& request);
@@ -115,11 +126,13 @@ class PredictService {
   dds::Inbox<Item> inbox_;
 
   std::mutex pending_mutex_;
-  std::optional<msg::ModelSnapshot> pending_model_;  // newest snapshot not yet adopted
+  // Snapshots not yet adopted by version: the newest only, or with await_model all of them.
+  std::map<std::uint32_t, msg::ModelSnapshot> pending_models_;
 
-  std::unique_ptr<model::Gtm<float>> model_;                // service thread only
-  std::deque<msg::GraphState> held_;                        // service thread only (await_model)
-  std::chrono::steady_clock::time_point front_held_since_;  // when held_.front() began to wait
+  std::unique_ptr<model::Gtm<float>> model_;  // service thread only
+  std::deque<msg::GraphState> held_;          // service thread only (await_model)
+  // Since when held_.front() waits for its model.
+  std::optional<std::chrono::steady_clock::time_point> front_blocked_since_;
   std::atomic<std::uint32_t> model_version_{0};
   std::atomic<std::uint64_t> n_predictions_{0};
   mutable std::mutex counts_mutex_;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-predict in a test process over loopback, each test on its own domain (150-155, 159-161,
-// 181), fed synthetic graph states: one prediction per state tick (model version 0 and no
+// 181, 182), fed synthetic graph states: one prediction per state tick (model version 0 and no
 // relocations before any model), the newest snapshot used as soon as it arrived, the relocations
 // equal to a rollout written here from algorithm.md with the model library (and to a hand-built
 // model whose one move is certain), requests answered with their id and n_steps, and bad states,
@@ -354,7 +354,6 @@ TEST_F(PredictServiceTest, AwaitModelHoldsTestDayStatesUntilTheirSessionsModelIs
   model::Gtm<float> v1 = sticky_model(21);
   model::Gtm<float> v2 = sticky_model(22);
   publish_model(1, v1.params());
-  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 1; }, kWait));
   publish_state_of(0, 0, scene::Split::kTest);   // session 0's test day: v1 serves it
   publish_state_of(1, 1, scene::Split::kTrain);  // session 1's training days: no model needed
   ASSERT_TRUE(wait_predictions(2));
@@ -377,6 +376,38 @@ TEST_F(PredictServiceTest, AwaitModelHoldsTestDayStatesUntilTheirSessionsModelIs
                 predictions[k].relocations());
   }
   EXPECT_EQ(sut_->counts().n_held, 0u);
+}
+
+// The stale model across hosts seen with packet loss: the next session's snapshot (v2) reaches
+// predict before the test-day states of session 0, even before v1. Each test day is still
+// answered by its own session's model, and the training days of session 1 by v1.
+TEST_F(PredictServiceTest, AwaitModelAnswersEachSessionsTestDaysWithItsModelWhenANewerCameFirst) {
+  services::PredictConfig config;
+  config.await_model = true;
+  start(182, config);
+  model::Gtm<float> v1 = sticky_model(23);
+  model::Gtm<float> v2 = sticky_model(24);
+  publish_model(2, v2.params());
+  // KEEP_LAST 1: v1 would replace v2 in the writer's history before it was delivered.
+  ASSERT_TRUE(snapshots_->wait_for_acknowledgments(kWait));
+  publish_model(1, v1.params());
+  ASSERT_TRUE(snapshots_->wait_for_acknowledgments(kWait));
+  publish_state_of(0, 0, scene::Split::kTest);
+  publish_state_of(1, 0, scene::Split::kTest);
+  publish_state_of(2, 1, scene::Split::kTrain);
+  publish_state_of(3, 1, scene::Split::kTest);
+  ASSERT_TRUE(wait_predictions(4));
+  const auto predictions = predictions_->items();
+  ASSERT_EQ(predictions.size(), 4u);
+  const std::uint32_t expected_version[] = {1, 1, 1, 2};
+  for (std::size_t k = 0; k < 4; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(predictions[k].tick(), k);
+    EXPECT_EQ(predictions[k].model_version(), expected_version[k]);
+    expect_same(reference_rollout(k < 3 ? v1 : v2, vocabulary_, states_[k], times_[k], 12, 0.0),
+                predictions[k].relocations());
+  }
+  EXPECT_EQ(sut_->counts().n_models, 2u);
 }
 
 // The hold is bounded: without its model the held state is never answered by another one, and
