@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox docker-compose clang-format openssl libssl-dev
+  iproute2 nftables python3
 )
 
 missing=()

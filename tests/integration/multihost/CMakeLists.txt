@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: Apache-2.0
+# The services over three network namespaces (deploy/netns-hosts.sh): UDP with --peers, then
+# through a Discovery Server, 5 % packet loss on the trainer's and the predictor's hosts. Needs
+# root (CAP_NET_ADMIN) and `ip netns`; skipped (exit 77) without them.
+add_test(NAME multihost_netns
+  COMMAND bash ${PROJECT_SOURCE_DIR}/deploy/netns-hosts.sh --bin ${CMAKE_BINARY_DIR}
+          --loss 5 --epochs 2 --domain 190)
+set_tests_properties(multihost_netns PROPERTIES
+  LABELS "integration;multihost" SKIP_RETURN_CODE 77 TIMEOUT 900)
