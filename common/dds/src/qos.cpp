@@ -6,6 +6,11 @@ namespace streak::dds {
 namespace fdds = eprosima::fastdds::dds;
 namespace {
 
+// Model snapshots (kLatest): a late joiner gets the newest at once (after the few before it), and
+// a predictor behind a lossy link still gets every session's model; with KEEP_LAST 1 the next
+// version replaced one not yet delivered, and the predictor never got it.
+constexpr int kModelDepth = 8;
+
 struct Policies {
   fdds::ReliabilityQosPolicyKind reliability;
   fdds::DurabilityQosPolicyKind durability;
@@ -26,7 +31,7 @@ Policies policies_of(QosProfile profile) {
               fdds::KEEP_ALL_HISTORY_QOS, kControlDepth};
     case QosProfile::kLatest:
       return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
-              fdds::KEEP_LAST_HISTORY_QOS, 1};
+              fdds::KEEP_LAST_HISTORY_QOS, kModelDepth};
     case QosProfile::kReplayable:
       return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
               fdds::KEEP_LAST_HISTORY_QOS, kReplayDepth};
@@ -78,7 +83,7 @@ const char* describe(QosProfile profile) {
     case QosProfile::kDurableStream:
       return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 65536, heartbeat 100 ms";
     case QosProfile::kControl: return "RELIABLE, TRANSIENT_LOCAL, KEEP_ALL (max 10000 samples)";
-    case QosProfile::kLatest: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1";
+    case QosProfile::kLatest: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 8";
     case QosProfile::kReplayable: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 512";
     case QosProfile::kStatus: return "BEST_EFFORT, VOLATILE, KEEP_LAST 16";
   }

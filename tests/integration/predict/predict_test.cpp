@@ -388,7 +388,7 @@ TEST_F(PredictServiceTest, AwaitModelAnswersEachSessionsTestDaysWithItsModelWhen
   model::Gtm<float> v1 = sticky_model(23);
   model::Gtm<float> v2 = sticky_model(24);
   publish_model(2, v2.params());
-  // KEEP_LAST 1: v1 would replace v2 in the writer's history before it was delivered.
+  // Each delivered before the next: the arrival order is the test's.
   ASSERT_TRUE(snapshots_->wait_for_acknowledgments(kWait));
   publish_model(1, v1.params());
   ASSERT_TRUE(snapshots_->wait_for_acknowledgments(kWait));

@@ -112,7 +112,7 @@ TEST(EchoTest, ListNamesEveryTopicWithTypeAndQos) {
   const std::string text = out.str();
   EXPECT_NE(text.find("streak/predict/relocations"), std::string::npos);
   EXPECT_NE(text.find("streak::msg::RelocationPrediction"), std::string::npos);
-  EXPECT_NE(text.find("TRANSIENT_LOCAL, KEEP_LAST 1"), std::string::npos);
+  EXPECT_NE(text.find("TRANSIENT_LOCAL, KEEP_LAST 8"), std::string::npos);
   EXPECT_EQ(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')),
             echo_topics().size());
 }

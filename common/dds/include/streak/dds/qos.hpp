@@ -19,8 +19,8 @@ enum class QosProfile {
   // Session control and rejects: RELIABLE, TRANSIENT_LOCAL, KEEP_ALL bounded to kControlDepth, so
   // a late joiner (an operator's echo) sees what happened.
   kControl,
-  // Newest value only (model snapshots): RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1; a late joiner
-  // gets the newest at once.
+  // Model snapshots: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 8 (kModelDepth in qos.cpp); a late
+  // joiner gets the newest at once, a predictor behind a lossy link every session's model.
   kLatest,
   // Chunked sets a restarted consumer must be able to fetch again (training sets):
   // RELIABLE, TRANSIENT_LOCAL, KEEP_LAST kReplayDepth.
