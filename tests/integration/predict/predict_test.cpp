@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// streak-predict in a test process over loopback, each test on its own domain (150-155, 159-161),
-// fed synthetic graph states: one prediction per state tick (model version 0 and no relocations
-// before any model), the newest snapshot used as soon as it arrived, the relocations equal to a
-// rollout written here from algorithm.md with the model library (and to a hand-built model whose
-// one move is certain), requests answered with their id and n_steps, and bad states, requests
-// and snapshots rejected and counted while the service keeps answering, and forged snapshots
-// (an older or equal version, weights beyond the bound) never adopted.
+// streak-predict in a test process over loopback, each test on its own domain (150-155, 159-161,
+// 181, 182), fed synthetic graph states: one prediction per state tick (model version 0 and no
+// relocations before any model), the newest snapshot used as soon as it arrived, the relocations
+// equal to a rollout written here from algorithm.md with the model library (and to a hand-built
+// model whose one move is certain), requests answered with their id and n_steps, and bad states,
+// requests and snapshots rejected and counted while the service keeps answering, and forged
+// snapshots (an older or equal version, weights beyond the bound) never adopted.
 #include <algorithm>
 #include <set>
 
@@ -353,7 +353,6 @@ TEST_F(PredictServiceTest, AwaitModelHoldsTestDayStatesUntilTheirSessionsModelIs
   model::Gtm<float> v1 = sticky_model(21);
   model::Gtm<float> v2 = sticky_model(22);
   publish_model(1, v1.params());
-  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 1; }, kWait));
   publish_state_of(0, 0, scene::Split::kTest);   // session 0's test day: v1 serves it
   publish_state_of(1, 1, scene::Split::kTrain);  // session 1's training days: no model needed
   ASSERT_TRUE(wait_predictions(2));
@@ -376,6 +375,53 @@ TEST_F(PredictServiceTest, AwaitModelHoldsTestDayStatesUntilTheirSessionsModelIs
                 predictions[k].relocations());
   }
   EXPECT_EQ(sut_->counts().n_held, 0u);
+}
+
+// The stale model across hosts seen with packet loss: the next session's snapshot (v2) reaches
+// predict before the test-day states of session 0, even before v1. Each test day is still
+// answered by its own session's model, and the training days of session 1 by v1.
+TEST_F(PredictServiceTest, AwaitModelAnswersEachSessionsTestDaysWithItsModelWhenANewerCameFirst) {
+  services::PredictConfig config;
+  config.await_model = true;
+  start(182, config);
+  model::Gtm<float> v1 = sticky_model(23);
+  model::Gtm<float> v2 = sticky_model(24);
+  publish_model(2, v2.params());
+  // Each delivered before the next: the arrival order is the test's.
+  ASSERT_TRUE(snapshots_->wait_for_acknowledgments(kWait));
+  publish_model(1, v1.params());
+  ASSERT_TRUE(snapshots_->wait_for_acknowledgments(kWait));
+  publish_state_of(0, 0, scene::Split::kTest);
+  publish_state_of(1, 0, scene::Split::kTest);
+  publish_state_of(2, 1, scene::Split::kTrain);
+  publish_state_of(3, 1, scene::Split::kTest);
+  ASSERT_TRUE(wait_predictions(4));
+  const auto predictions = predictions_->items();
+  ASSERT_EQ(predictions.size(), 4u);
+  const std::uint32_t expected_version[] = {1, 1, 1, 2};
+  for (std::size_t k = 0; k < 4; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(predictions[k].tick(), k);
+    EXPECT_EQ(predictions[k].model_version(), expected_version[k]);
+    expect_same(reference_rollout(k < 3 ? v1 : v2, vocabulary_, states_[k], times_[k], 12, 0.0),
+                predictions[k].relocations());
+  }
+  EXPECT_EQ(sut_->counts().n_models, 2u);
+}
+
+// The hold is bounded: without its model the held state is never answered by another one, and
+// the service fails, naming the model it waited for.
+TEST_F(PredictServiceTest, AwaitModelFailsWhenTheSessionsModelNeverComes) {
+  services::PredictConfig config;
+  config.await_model = true;
+  config.await_timeout_s = 0.2;
+  start(181, config);
+  publish_state_of(0, 1, scene::Split::kTest);  // needs v2; no model at all is out
+  ASSERT_TRUE(wait_until([&] { return background_->finished(); }, kWait));
+  EXPECT_FALSE(background_->ok());
+  EXPECT_EQ(sut_->counts().n_states, 0u);
+  EXPECT_EQ(predictions_->size(), 0u);
+  background_.reset();  // it failed as it should: TearDown expects a clean run otherwise
 }
 
 // Without await_model (live use) a state is answered at once by the model in use.
