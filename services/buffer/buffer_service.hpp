@@ -17,6 +17,7 @@
 #include "streak/dds/status_reporter.hpp"
 #include "streak/dds/writer.hpp"
 #include "streak/learn/buffer_quota.hpp"
+#include "streak/learn/seed.hpp"
 #include "streak/learn/strategy.hpp"
 #include "streak/store/buffer_store.hpp"
 
@@ -30,7 +31,7 @@ struct BufferServiceConfig {
   // beta and selection, with the trainer's seed (random selection).
   learn::Strategy strategy = learn::Strategy::kStreak;
   learn::BufferConfig buffer;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = learn::kDefaultSeed;
   std::uint32_t chunk_size = 64;  // samples per TrainingSet message
 };
 

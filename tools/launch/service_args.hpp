@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "streak/learn/seed.hpp"
 #include "streak/learn/strategy_options.hpp"
 
 namespace streak::launch {
@@ -21,7 +22,7 @@ struct PipelineSettings {
   std::vector<std::string> households;  // session order
   std::string strategy = "streak";
   int epochs = 50;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = learn::kDefaultSeed;
   learn::StrategyOverrides learning;  // handed on to buffer and train as given
   double realtime = 0.0;              // ingest pace: 0 full speed, F x real time
 };

@@ -11,12 +11,13 @@
 
 #include "streak/core/result.hpp"
 #include "streak/experiment/experiment.hpp"
+#include "streak/learn/seed.hpp"
 
 namespace streak::experiment {
 
 // One single-seed experiment of a run: its seed and the directory holding its strategies.
 struct SeedRun {
-  std::uint64_t seed = 1;
+  std::uint64_t seed = learn::kDefaultSeed;
   std::filesystem::path dir;
 };
 

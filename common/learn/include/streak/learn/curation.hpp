@@ -30,6 +30,7 @@
 #include "streak/core/result.hpp"
 #include "streak/learn/buffer_quota.hpp"
 #include "streak/learn/memory_store.hpp"
+#include "streak/learn/seed.hpp"
 #include "streak/learn/selection.hpp"
 #include "streak/learn/session_sample.hpp"
 #include "streak/model/gtm.hpp"
@@ -58,7 +59,7 @@ class BufferCurator {
  public:
   // store must outlive the curator. config must be valid (validate_buffer_config). seed: the
   // run's seed (SelectionRule::kRandom draws from it).
-  BufferCurator(MemoryStore& store, BufferConfig config, std::uint64_t seed = 1);
+  BufferCurator(MemoryStore& store, BufferConfig config, std::uint64_t seed = kDefaultSeed);
 
   const BufferConfig& config() const { return config_; }
 

@@ -26,6 +26,7 @@
 #include "streak/learn/consolidation.hpp"
 #include "streak/learn/curation.hpp"
 #include "streak/learn/replay.hpp"
+#include "streak/learn/seed.hpp"
 #include "streak/learn/session_sample.hpp"
 #include "streak/learn/session_training.hpp"
 #include "streak/learn/strategy_checkpoint.hpp"
@@ -41,7 +42,7 @@ namespace streak::learn {
 struct TrainingConfig {
   Strategy strategy = Strategy::kStreak;
   std::int32_t n_epochs = 50;                             // per session (paper)
-  std::uint64_t seed = 1;                                 // model initialisation, joint shuffle
+  std::uint64_t seed = kDefaultSeed;                      // model initialisation, joint shuffle
   model::AdamConfig adam;                                 // lr 1e-3
   bool reset_adam = false;                                // finetuned, streak
   ConsolidationConfig consolidation;                      // streak only

@@ -27,6 +27,7 @@
 
 #include "streak/core/result.hpp"
 #include "streak/learn/replay.hpp"
+#include "streak/learn/seed.hpp"
 #include "streak/learn/session_sample.hpp"
 
 namespace streak::learn {
@@ -95,7 +96,7 @@ struct TrainingOrderInput {
   std::span<const SessionSample> new_samples = {};  // D_k, stream order
   std::span<const SessionSample> replay = {};       // streak: M_{k-1} (any order, buffer weights)
   std::span<const SessionSample> history = {};  // joint: D_0 .. D_{k-1} (any order); else unused
-  std::uint64_t seed = 1;                       // joint, streak with kShuffled
+  std::uint64_t seed = kDefaultSeed;            // joint, streak with kShuffled
   JointShuffle joint_shuffle = JointShuffle::kEachEpoch;
   ReplayConfig replay_config = {};  // streak only
 };

@@ -25,6 +25,7 @@
 
 #include "streak/core/result.hpp"
 #include "streak/learn/buffer_quota.hpp"
+#include "streak/learn/seed.hpp"
 #include "streak/learn/strategy_options.hpp"
 #include "streak/scene/synthetic.hpp"
 
@@ -39,7 +40,7 @@ struct RunOptions {
   learn::StrategyOverrides overrides;  // applied to every preset it concerns
   std::int32_t horizon_min = 10;       // tables only: a scene::Horizon
   double threshold = 0.0;              // evaluation confidence threshold
-  std::uint64_t seed = 1;
+  std::uint64_t seed = learn::kDefaultSeed;
   bool baselines = true;
   std::vector<std::int32_t> households;  // dataset household indices in session order; empty = all
   scene::SyntheticConfig synthetic;      // used when data_dir is empty
