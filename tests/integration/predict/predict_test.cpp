@@ -192,6 +192,22 @@ class PredictServiceTest : public ::testing::Test {
     return wait_until([&] { return predictions_->size() >= n; }, kWait);
   }
 
+  // The predictions so far: tick k answered by model version versions[k], with the rollout of
+  // models[versions[k] - 1].
+  void expect_answered_by(const std::vector<std::uint32_t>& versions,
+                          const std::vector<model::Gtm<float>*>& models) {
+    const auto predictions = predictions_->items();
+    ASSERT_EQ(predictions.size(), versions.size());
+    for (std::size_t k = 0; k < versions.size(); ++k) {
+      SCOPED_TRACE(k);
+      EXPECT_EQ(predictions[k].tick(), k);
+      EXPECT_EQ(predictions[k].model_version(), versions[k]);
+      expect_same(
+          reference_rollout(*models[versions[k] - 1], vocabulary_, states_[k], times_[k], 12, 0.0),
+          predictions[k].relocations());
+    }
+  }
+
   static void expect_same(const std::vector<msg::ObjectRelocation>& expected,
                           const std::vector<msg::ObjectRelocation>& actual) {
     ASSERT_EQ(expected.size(), actual.size());
@@ -364,16 +380,7 @@ TEST_F(PredictServiceTest, AwaitModelHoldsTestDayStatesUntilTheirSessionsModelIs
   EXPECT_EQ(sut_->counts().n_states, 2u);
   publish_model(2, v2.params());
   ASSERT_TRUE(wait_predictions(5));
-  const auto predictions = predictions_->items();
-  ASSERT_EQ(predictions.size(), 5u);
-  const std::uint32_t expected_version[] = {1, 1, 2, 2, 2};
-  for (std::size_t k = 0; k < 5; ++k) {
-    SCOPED_TRACE(k);
-    EXPECT_EQ(predictions[k].tick(), k);
-    EXPECT_EQ(predictions[k].model_version(), expected_version[k]);
-    expect_same(reference_rollout(k < 2 ? v1 : v2, vocabulary_, states_[k], times_[k], 12, 0.0),
-                predictions[k].relocations());
-  }
+  expect_answered_by({1, 1, 2, 2, 2}, {&v1, &v2});
   EXPECT_EQ(sut_->counts().n_held, 0u);
 }
 
@@ -396,16 +403,7 @@ TEST_F(PredictServiceTest, AwaitModelAnswersEachSessionsTestDaysWithItsModelWhen
   publish_state_of(2, 1, scene::Split::kTrain);
   publish_state_of(3, 1, scene::Split::kTest);
   ASSERT_TRUE(wait_predictions(4));
-  const auto predictions = predictions_->items();
-  ASSERT_EQ(predictions.size(), 4u);
-  const std::uint32_t expected_version[] = {1, 1, 1, 2};
-  for (std::size_t k = 0; k < 4; ++k) {
-    SCOPED_TRACE(k);
-    EXPECT_EQ(predictions[k].tick(), k);
-    EXPECT_EQ(predictions[k].model_version(), expected_version[k]);
-    expect_same(reference_rollout(k < 3 ? v1 : v2, vocabulary_, states_[k], times_[k], 12, 0.0),
-                predictions[k].relocations());
-  }
+  expect_answered_by({1, 1, 1, 2}, {&v1, &v2});
   EXPECT_EQ(sut_->counts().n_models, 2u);
 }
 
