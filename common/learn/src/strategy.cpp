@@ -22,10 +22,10 @@ Result<StrategyConfig> strategy_preset(std::string_view name) {
     return config;  // every default is the paper's reading
   }
   if (name == "streak") {
-    // Chosen on validation days (docs/results.md, sweep stages proxy and proxy-replay: households
-    // 0-2, 20 epochs, seed 1): replay that covers the day, twice the paper's memory (beta 5, the
-    // smallest of the paper's 5, 10, 15), no penalty. Provisional until the 3-seed and 50-epoch
-    // stages confirm it.
+    // Chosen on validation days (docs/results.md: proxy stages on households 0-2, then all five
+    // households at 50 epochs and 3 seeds, 28.05 +- 1.60 Moved Correct after LS4): replay that
+    // covers the day, twice the paper's memory (beta 5, the smallest of the paper's 5, 10, 15),
+    // no penalty.
     config.strategy = Strategy::kStreak;
     config.buffer.selection = SelectionRule::kStratified;
     config.buffer.beta = 5.0;
