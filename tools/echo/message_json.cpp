@@ -229,4 +229,12 @@ json to_json(const msg::Reject& m) {
           {"n_rejected", m.n_rejected()}};
 }
 
+json to_json(const msg::StreamPosition& m) {
+  return {{"consumer", m.consumer()},
+          {"run_id", m.run_id()},
+          {"next_seq", m.next_seq()},
+          {"session", m.session()},
+          {"household", m.household()}};
+}
+
 }  // namespace streak::echo

@@ -9,6 +9,7 @@
 #include <streak/msg/graph.h>
 #include <streak/msg/model.h>
 #include <streak/msg/observation.h>
+#include <streak/msg/position.h>
 #include <streak/msg/prediction.h>
 #include <streak/msg/sample.h>
 #include <streak/msg/session.h>
@@ -39,5 +40,6 @@ nlohmann::json to_json(const msg::ObjectRelocation& message);
 nlohmann::json to_json(const msg::RelocationPrediction& message);
 nlohmann::json to_json(const msg::ServiceStatus& message);
 nlohmann::json to_json(const msg::Reject& message);
+nlohmann::json to_json(const msg::StreamPosition& message);
 
 }  // namespace streak::echo

@@ -26,6 +26,9 @@ Policies policies_of(QosProfile profile) {
     case QosProfile::kDurableStream:
       return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
               fdds::KEEP_LAST_HISTORY_QOS, kDurableDepth};
+    case QosProfile::kRecentStream:
+      return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
+              fdds::KEEP_ALL_HISTORY_QOS, kRecentDepth};
     case QosProfile::kControl:
       return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
               fdds::KEEP_ALL_HISTORY_QOS, kControlDepth};
@@ -82,6 +85,8 @@ const char* describe(QosProfile profile) {
       return "RELIABLE, VOLATILE, KEEP_ALL (max 1000 samples), heartbeat 100 ms";
     case QosProfile::kDurableStream:
       return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 65536, heartbeat 100 ms";
+    case QosProfile::kRecentStream:
+      return "RELIABLE, TRANSIENT_LOCAL, KEEP_ALL (max 10000 samples), heartbeat 100 ms";
     case QosProfile::kControl: return "RELIABLE, TRANSIENT_LOCAL, KEEP_ALL (max 10000 samples)";
     case QosProfile::kLatest: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 8";
     case QosProfile::kReplayable: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 512";
@@ -94,6 +99,7 @@ const char* profile_name(QosProfile profile) {
   switch (profile) {
     case QosProfile::kStream: return "stream";
     case QosProfile::kDurableStream: return "durable-stream";
+    case QosProfile::kRecentStream: return "recent-stream";
     case QosProfile::kControl: return "control";
     case QosProfile::kLatest: return "latest";
     case QosProfile::kReplayable: return "replayable";

@@ -25,6 +25,8 @@ CREATE TABLE IF NOT EXISTS memory(
   session INTEGER NOT NULL, day INTEGER NOT NULL, idx INTEGER NOT NULL, weight REAL NOT NULL,
   rank INTEGER NOT NULL, after_session INTEGER NOT NULL, PRIMARY KEY(session, day, idx));
 CREATE TABLE IF NOT EXISTS memory_sessions(session INTEGER PRIMARY KEY, n_source INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS stream_position(
+  id INTEGER PRIMARY KEY CHECK (id = 0), next_seq INTEGER NOT NULL);
 CREATE TABLE IF NOT EXISTS memory_log(
   after_session INTEGER NOT NULL, session INTEGER NOT NULL, n_kept INTEGER NOT NULL,
   n_source INTEGER NOT NULL, PRIMARY KEY(after_session, session));
@@ -167,6 +169,23 @@ Result<std::optional<std::string>> BufferStore::household_of(std::int32_t sessio
   if (!row) return row.error();
   if (!*row) return std::optional<std::string>();
   return std::optional<std::string>(statement->column_text(0));
+}
+
+Result<std::uint64_t> BufferStore::stream_next_seq() const {
+  auto statement = db_->prepare("SELECT next_seq FROM stream_position WHERE id = 0");
+  if (!statement) return statement.error();
+  auto row = statement->step();
+  if (!row) return row.error();
+  if (!*row) return std::uint64_t{1};
+  return static_cast<std::uint64_t>(statement->column_int(0));
+}
+
+Status BufferStore::set_stream_next_seq(std::uint64_t next_seq) {
+  auto statement = db_->prepare(
+      "INSERT INTO stream_position(id, next_seq) VALUES (0, ?) "
+      "ON CONFLICT(id) DO UPDATE SET next_seq = excluded.next_seq");
+  if (!statement) return statement.error();
+  return statement->bind(1, static_cast<std::int64_t>(next_seq)).run();
 }
 
 Result<bool> BufferStore::insert_sample(const StoredSample& sample) {

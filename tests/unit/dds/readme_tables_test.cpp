@@ -90,9 +90,10 @@ std::string history_of(const fdds::DataWriterQos& qos) {
 
 TEST(ReadmeTablesTest, EveryProfileHasItsRowWithItsPolicies) {
   const std::map<std::string, Row> rows = readme_table("profile");
-  const QosProfile profiles[] = {QosProfile::kStream,     QosProfile::kDurableStream,
-                                 QosProfile::kControl,    QosProfile::kLatest,
-                                 QosProfile::kReplayable, QosProfile::kStatus};
+  const QosProfile profiles[] = {QosProfile::kStream,       QosProfile::kDurableStream,
+                                 QosProfile::kRecentStream, QosProfile::kControl,
+                                 QosProfile::kLatest,       QosProfile::kReplayable,
+                                 QosProfile::kStatus};
   for (const QosProfile profile : profiles) {
     const auto row = rows.find(readme_profile(profile));
     ASSERT_NE(row, rows.end()) << profile_name(profile) << " has no row in the README";

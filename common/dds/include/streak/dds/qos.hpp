@@ -14,8 +14,13 @@ enum class QosProfile {
   // heartbeat 100 ms (the 3 s default collapses throughput).
   kStream,
   // Streams a restarted consumer must get again (training samples): RELIABLE, TRANSIENT_LOCAL,
-  // KEEP_LAST kDurableDepth (a full HOMER run is ~33,000 samples), heartbeat 100 ms.
+  // KEEP_LAST kDurableDepth, heartbeat 100 ms. The writer stays within a window of the
+  // consumer's committed position (kBufferPosition), so whatever it has not committed is there.
   kDurableStream,
+  // Streams a restarted consumer catches up on (graph states): RELIABLE, TRANSIENT_LOCAL,
+  // KEEP_ALL bounded to kRecentDepth; a full writer blocks until the oldest is acknowledged,
+  // and the newest kRecentDepth acknowledged ones stay for a consumer that comes back.
+  kRecentStream,
   // Session control and rejects: RELIABLE, TRANSIENT_LOCAL, KEEP_ALL bounded to kControlDepth, so
   // a late joiner (an operator's echo) sees what happened.
   kControl,
@@ -31,6 +36,7 @@ enum class QosProfile {
 
 inline constexpr int kStreamDepth = 1000;
 inline constexpr int kDurableDepth = 65536;
+inline constexpr int kRecentDepth = 10000;
 inline constexpr int kControlDepth = 10000;
 inline constexpr int kReplayDepth = 512;
 inline constexpr int kStatusDepth = 16;

@@ -11,6 +11,7 @@
 #include <streak/msg/graphPubSubTypes.h>
 #include <streak/msg/modelPubSubTypes.h>
 #include <streak/msg/observationPubSubTypes.h>
+#include <streak/msg/positionPubSubTypes.h>
 #include <streak/msg/predictionPubSubTypes.h>
 #include <streak/msg/samplePubSubTypes.h>
 #include <streak/msg/sessionPubSubTypes.h>
@@ -62,7 +63,7 @@ inline constexpr TopicDef<msg::GraphDeltaPubSubType> kGraphDeltas{
     .readers = {R::kEcho}};
 inline constexpr TopicDef<msg::GraphStatePubSubType> kGraphStates{
     .name = "streak/graph/state",
-    .qos = QosProfile::kStream,
+    .qos = QosProfile::kRecentStream,
     .summary = "graph state per dt tick",
     .writers = {R::kGraph},
     .readers = {R::kPredict, R::kEcho}};
@@ -78,6 +79,22 @@ inline constexpr TopicDef<msg::SessionEventPubSubType> kSampleEvents{
     .summary = "session and day boundaries in sample seqs",
     .writers = {R::kGraph},
     .readers = {R::kBuffer, R::kEcho}};
+// Where the graph service stands in ingest's stream: ingest resends from there after the graph
+// restarted, and a restarted ingest resumes there.
+inline constexpr TopicDef<msg::StreamPositionPubSubType> kGraphPosition{
+    .name = "streak/graph/position",
+    .qos = QosProfile::kLatest,
+    .summary = "ingest seqs the graph service has processed and persisted",
+    .writers = {R::kGraph},
+    .readers = {R::kIngest, R::kEcho}};
+// What the buffer has committed of the graph's sample stream: the graph service runs at most a
+// window ahead of it, and after its own restart regenerates from there.
+inline constexpr TopicDef<msg::StreamPositionPubSubType> kBufferPosition{
+    .name = "streak/buffer/position",
+    .qos = QosProfile::kLatest,
+    .summary = "sample seqs the buffer has committed",
+    .writers = {R::kBuffer},
+    .readers = {R::kGraph, R::kEcho}};
 inline constexpr TopicDef<msg::TrainingSetPubSubType> kTrainingSets{
     .name = "streak/buffer/training_set",
     .qos = QosProfile::kReplayable,
@@ -144,11 +161,15 @@ constexpr TopicAccess access_of(const TopicDef<TypeSupportT>& def) {
 
 // Every topic, in the order above.
 inline constexpr std::tuple kAllTopics{
-    topics::kRawObservations, topics::kObservations,     topics::kSessionEvents,
-    topics::kGraphDeltas,     topics::kGraphStates,      topics::kSamples,
-    topics::kSampleEvents,    topics::kTrainingSets,     topics::kModelSnapshots,
-    topics::kSampleFeatures,  topics::kTrainingProgress, topics::kPredictionRequests,
-    topics::kPredictions,     topics::kStatus,           topics::kRejects,
+    topics::kRawObservations,  topics::kObservations,
+    topics::kSessionEvents,    topics::kGraphDeltas,
+    topics::kGraphStates,      topics::kSamples,
+    topics::kSampleEvents,     topics::kGraphPosition,
+    topics::kBufferPosition,   topics::kTrainingSets,
+    topics::kModelSnapshots,   topics::kSampleFeatures,
+    topics::kTrainingProgress, topics::kPredictionRequests,
+    topics::kPredictions,      topics::kStatus,
+    topics::kRejects,
 };
 
 // make(def...) over every topic of kAllTopics: each call site builds its own table from the one

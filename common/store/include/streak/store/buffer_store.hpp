@@ -73,6 +73,11 @@ class BufferStore final : public learn::MemoryStore {
   // The household a session was opened for; nullopt if the session is not stored.
   Result<std::optional<std::string>> household_of(std::int32_t session) const;
 
+  // The graph's sample stream (samples and their session events share one seq): every seq below
+  // it is committed. 1 for a new database.
+  Result<std::uint64_t> stream_next_seq() const;
+  Status set_stream_next_seq(std::uint64_t next_seq);
+
   // Samples: false if it was already stored (a redelivery).
   Result<bool> insert_sample(const StoredSample& sample);
   Result<std::int64_t> count_samples(std::int32_t session, scene::Split split) const;
