@@ -36,6 +36,13 @@ Result<std::unique_ptr<BufferService>> BufferService::create(dds::ServiceContext
   auto sets = dds::Writer<msg::TrainingSetPubSubType>::create(ctx, dds::topics::kTrainingSets);
   if (!sets) return sets.error();
   self->training_sets_ = std::move(*sets);
+  auto position =
+      dds::Writer<msg::StreamPositionPubSubType>::create(ctx, dds::topics::kBufferPosition);
+  if (!position) return position.error();
+  self->position_ = std::move(*position);
+  auto next_seq = self->store_->stream_next_seq();
+  if (!next_seq) return next_seq.error();
+  self->stream_next_seq_ = *next_seq;
   auto status = dds::StatusReporter::create(ctx, "buffer");
   if (!status) return status.error();
   self->status_ = std::move(*status);
@@ -70,6 +77,7 @@ Status BufferService::run(const std::atomic<bool>& stop) {
   // A restart continues from the database. A training set published before the restart may not
   // have reached the trainer (the writer's history died with the old process): send it again;
   // the trainer ignores a set it already trained on.
+  if (auto published = publish_position(); !published) return published;
   auto sessions = store_->sessions();
   if (!sessions) return sessions.error();
   for (const store::SessionRecord& session : *sessions) {
@@ -106,10 +114,45 @@ Status BufferService::run(const std::atomic<bool>& stop) {
 Status BufferService::store_batch(std::vector<Item>& batch) {
   auto transaction = store::Transaction::begin(store_->database());
   if (!transaction) return transaction.error();
+  bool advanced = false;
   for (const Item& item : batch) {
     if (auto stored = store_item(item); !stored) return stored;
+    // A rejected item is consumed too: the graph will not send it differently.
+    advanced = take_seq(stream_seq(item)) || advanced;
   }
-  return transaction->commit();
+  if (advanced) {
+    if (auto set = store_->set_stream_next_seq(stream_next_seq_); !set) return set;
+  }
+  if (auto committed = transaction->commit(); !committed) return committed;
+  return advanced ? publish_position() : ok_status();
+}
+
+std::uint64_t BufferService::stream_seq(const Item& item) {
+  if (const auto* sample = std::get_if<msg::TrainingSample>(&item)) return sample->seq();
+  if (const auto* event = std::get_if<msg::SessionEvent>(&item)) return event->seq();
+  return 0;
+}
+
+bool BufferService::take_seq(std::uint64_t seq) {
+  // A seq far beyond the prefix is not the graph's (the graph stays within its window).
+  constexpr std::uint64_t kMaxAhead = std::uint64_t{1} << 20;
+  if (seq < stream_next_seq_ || seq - stream_next_seq_ > kMaxAhead) return false;
+  committed_ahead_.insert(seq);
+  const std::uint64_t before = stream_next_seq_;
+  while (!committed_ahead_.empty() && *committed_ahead_.begin() == stream_next_seq_) {
+    committed_ahead_.erase(committed_ahead_.begin());
+    ++stream_next_seq_;
+  }
+  return stream_next_seq_ != before;
+}
+
+Status BufferService::publish_position() {
+  msg::StreamPosition position;
+  position.consumer("buffer");
+  position.run_id(0);
+  position.next_seq(stream_next_seq_);
+  position.session(-1);
+  return position_->write(position);
 }
 
 Status BufferService::store_item(const Item& item) {

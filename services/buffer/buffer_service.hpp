@@ -5,10 +5,14 @@
 // D_0..D_{k-1} for joint) on streak/buffer/training_set. When the trainer's features of that set
 // arrive it rebuilds the memory to M_k with the learning core's BufferCurator on the store, in one
 // transaction. Everything it owns is in the database, so a restart resumes where it stopped.
+// It publishes on streak/buffer/position how far the graph's sample stream is committed (every
+// seq below next_seq, stored in the same transaction as the items), which bounds how far the
+// graph service may run ahead and where a restarted graph service regenerates from.
 #pragma once
 
 #include <atomic>
 #include <memory>
+#include <set>
 #include <string>
 #include <variant>
 
@@ -49,6 +53,11 @@ class BufferService {
   BufferService(dds::ServiceContext& ctx, const BufferServiceConfig& config);
   Status store_batch(std::vector<Item>& batch);
   Status store_item(const Item& item);
+  // The sample stream's seq of an item (samples and their session events; 0 for features).
+  static std::uint64_t stream_seq(const Item& item);
+  // Takes a stored item's seq into the committed prefix; true if the prefix grew.
+  bool take_seq(std::uint64_t seq);
+  Status publish_position();
   // kValidation if the store holds `session` under another household (a forged or stray message).
   Status check_household(std::int32_t session, const std::string& household);
   // Moves sessions forward: complete -> training set published -> memory curated.
@@ -61,8 +70,11 @@ class BufferService {
   std::int32_t n_nodes_ = 0;
   std::unique_ptr<store::BufferStore> store_;
   std::unique_ptr<dds::Writer<msg::TrainingSetPubSubType>> training_sets_;
+  std::unique_ptr<dds::Writer<msg::StreamPositionPubSubType>> position_;
   std::unique_ptr<dds::StatusReporter> status_;
   dds::Inbox<Item> inbox_;
+  std::uint64_t stream_next_seq_ = 1;        // every sample-stream seq below it is committed
+  std::set<std::uint64_t> committed_ahead_;  // committed seqs above a gap (arrived early)
   std::uint64_t n_duplicates_ = 0;
   std::uint64_t n_stored_ = 0;
   // Last, so they are destroyed first: their callbacks use the members above.

@@ -2,6 +2,9 @@
 // Observations -> grid ticks and samples (see graph_service.hpp).
 #include "graph_service.hpp"
 
+#include <random>
+#include <thread>
+
 #include <spdlog/spdlog.h>
 
 #include "streak/dds/wire.hpp"
@@ -13,10 +16,13 @@ namespace streak::services {
 Result<std::unique_ptr<GraphService>> GraphService::create(dds::ServiceContext& ctx,
                                                            const GraphConfig& config) {
   if (config.dt_min <= 0.0) return make_error(ErrorCode::kConfig, "--dt must be > 0");
-  std::unique_ptr<GraphService> self(new GraphService(ctx, config));
+  auto checkpoints = CheckpointLog::load(config.state_path);
+  if (!checkpoints) return checkpoints.error();
+  std::unique_ptr<GraphService> self(new GraphService(ctx, config, std::move(*checkpoints)));
   auto source = scene::DatasetSource::open(config.data_dir, config.form);
   if (!source) return source.error();
   self->source_ = std::make_unique<scene::DatasetSource>(std::move(*source));
+  self->restore(self->checkpoints_.restart_point());
 
   auto states = dds::Writer<msg::GraphStatePubSubType>::create(ctx, dds::topics::kGraphStates);
   if (!states) return states.error();
@@ -30,6 +36,10 @@ Result<std::unique_ptr<GraphService>> GraphService::create(dds::ServiceContext& 
   auto events = dds::Writer<msg::SessionEventPubSubType>::create(ctx, dds::topics::kSampleEvents);
   if (!events) return events.error();
   self->sample_events_ = std::move(*events);
+  auto position =
+      dds::Writer<msg::StreamPositionPubSubType>::create(ctx, dds::topics::kGraphPosition);
+  if (!position) return position.error();
+  self->position_ = std::move(*position);
   auto status = dds::StatusReporter::create(ctx, "graph");
   if (!status) return status.error();
   self->status_ = std::move(*status);
@@ -45,11 +55,140 @@ Result<std::unique_ptr<GraphService>> GraphService::create(dds::ServiceContext& 
       [owner](msg::SessionEvent&& item) { owner->inbox_.push(std::move(item)); });
   if (!session_events) return session_events.error();
   self->events_ = std::move(*session_events);
+  auto buffer_position = dds::Reader<msg::StreamPositionPubSubType>::create(
+      ctx, dds::topics::kBufferPosition, [owner](msg::StreamPosition&& committed) {
+        std::uint64_t seen = owner->buffer_next_seq_;
+        while (committed.next_seq() > seen &&
+               !owner->buffer_next_seq_.compare_exchange_weak(seen, committed.next_seq())) {
+        }
+      });
+  if (!buffer_position) return buffer_position.error();
+  self->buffer_position_ = std::move(*buffer_position);
   return self;
 }
 
-GraphService::GraphService(dds::ServiceContext& ctx, const GraphConfig& config)
-    : ctx_(ctx), config_(config) {}
+GraphService::GraphService(dds::ServiceContext& ctx, const GraphConfig& config,
+                           CheckpointLog checkpoints)
+    : ctx_(ctx),
+      config_(config),
+      checkpoints_(std::move(checkpoints)),
+      run_id_(
+          std::random_device{}() ^
+          static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count())) {
+}
+
+void GraphService::restore(const GraphCheckpoint& c) {
+  sequencer_ = Sequencer(c.next_seq);
+  seq_ = c.sample_seq;
+  household_ = c.household;
+  session_ = c.session;
+  home_ = c.home;
+  split_ = c.split;
+  day_index_ = c.day;
+  n_sessions_ended_ = c.n_sessions_ended;
+  counts_ = c.counts;
+  day_.reset();
+  if (!household_.empty()) {
+    auto nodes = source_->household_nodes(household_);
+    if (nodes) nodes_ = std::move(*nodes);
+  }
+  if (c.next_seq > 1) {
+    spdlog::info("graph: resuming at ingest seq {} (session {} {}, sample seq {})", c.next_seq,
+                 session_, household_, seq_);
+  }
+}
+
+GraphCheckpoint GraphService::checkpoint() const {
+  GraphCheckpoint c;
+  c.next_seq = sequencer_.next_seq();
+  c.sample_seq = seq_;
+  c.household = household_;
+  c.session = session_;
+  c.home = home_;
+  c.split = split_;
+  c.day = day_index_;
+  c.n_sessions_ended = n_sessions_ended_;
+  c.counts = counts_;
+  return c;
+}
+
+std::uint64_t GraphService::committed_by_buffer() const {
+  // Without a window there is no buffer to wait for: only the newest checkpoint is kept.
+  return config_.sample_window == 0 ? std::numeric_limits<std::uint64_t>::max()
+                                    : buffer_next_seq_.load();
+}
+
+Status GraphService::persist() {
+  if (day_) return ok_status();
+  if (auto saved = checkpoints_.append(checkpoint(), committed_by_buffer()); !saved) return saved;
+  return publish_position();
+}
+
+Status GraphService::prune_checkpoints() {
+  auto pruned = checkpoints_.prune(committed_by_buffer());
+  if (!pruned) return pruned.error();
+  return *pruned ? publish_position() : ok_status();
+}
+
+Status GraphService::publish_position() {
+  msg::StreamPosition position;
+  position.consumer("graph");
+  position.run_id(run_id_);
+  position.next_seq(checkpoints_.restart_point().next_seq);
+  position.session(checkpoints_.restart_point().session);
+  position.household(checkpoints_.restart_point().household);
+  return position_->write(position);
+}
+
+Status GraphService::await_buffer(std::uint64_t seq) {
+  if (config_.sample_window == 0) return ok_status();
+  bool logged = false;
+  while (seq >= buffer_next_seq_ + config_.sample_window) {
+    if (stop_ != nullptr && *stop_) return ok_status();
+    const std::string waiting =
+        fmt::format("waiting for streak-buffer to commit sample seq {} (committed below {})",
+                    seq - config_.sample_window, buffer_next_seq_.load());
+    if (!logged) spdlog::info("graph: {}", waiting);
+    logged = true;
+    status_->heartbeat(msg::STATE_IDLE, waiting);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return ok_status();
+}
+
+void GraphService::await_buffer_commit_all(const std::atomic<bool>& stop) {
+  if (config_.sample_window == 0 || seq_ == 0) return;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!stop && buffer_next_seq_ <= seq_ && std::chrono::steady_clock::now() < deadline) {
+    status_->heartbeat(
+        msg::STATE_IDLE,
+        fmt::format("waiting for streak-buffer to commit up to sample seq {}", seq_));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (auto pruned = prune_checkpoints(); !pruned) {
+    spdlog::warn("graph: {}", pruned.error().message);
+  }
+  if (buffer_next_seq_ <= seq_) {
+    spdlog::warn(
+        "graph: the buffer committed sample seqs below {} of {}; a restart regenerates "
+        "from ingest seq {}",
+        buffer_next_seq_.load(), seq_, checkpoints_.restart_point().next_seq);
+  }
+}
+
+void GraphService::report_gap() {
+  if (sequencer_.n_waiting() == 0) {
+    last_progress_ = std::chrono::steady_clock::now();
+    gap_reported_ = false;
+    return;
+  }
+  if (std::chrono::steady_clock::now() - last_progress_ < std::chrono::seconds(5)) return;
+  const std::string waiting = fmt::format("waiting for ingest seq {} ({} later items held)",
+                                          sequencer_.next_seq(), sequencer_.n_waiting());
+  if (!gap_reported_) spdlog::warn("graph: {}", waiting);
+  gap_reported_ = true;
+  status_->heartbeat(msg::STATE_IDLE, waiting);
+}
 
 Status GraphService::run(const std::atomic<bool>& stop) {
   if (auto ready = dds::await_readers(*states_, config_.state_readers, stop, *status_,
@@ -57,24 +196,35 @@ Status GraphService::run(const std::atomic<bool>& stop) {
       !ready) {
     return ready;
   }
+  stop_ = &stop;
+  last_progress_ = std::chrono::steady_clock::now();
+  if (auto published = publish_position(); !published) return published;
   status_->heartbeat(msg::STATE_RUNNING, "waiting for observations", true);
+  std::uint64_t n_redelivered = 0;
   while (!stop) {
     if (config_.exit_after_sessions > 0 && n_sessions_ended_ >= config_.exit_after_sessions) break;
+    if (auto pruned = prune_checkpoints(); !pruned) return pruned;
     auto item = inbox_.pop(std::chrono::milliseconds(100));
     if (!item) {
-      status_->heartbeat(msg::STATE_IDLE, household_);
+      report_gap();
+      if (!gap_reported_) status_->heartbeat(msg::STATE_IDLE, household_);
       continue;
     }
     status_->count_received();
+    // After a restart ingest resends from the checkpoint: what it had sent before is known.
     if (!sequencer_.push(std::move(*item))) {
-      status_->reject(dds::topics::kObservations.name, "seq", "duplicate seq ignored");
+      ++n_redelivered;
       continue;
     }
     while (auto next = sequencer_.pop()) {
+      last_progress_ = std::chrono::steady_clock::now();
       if (auto handled = handle(*next); !handled) return handled;
+      if (auto persisted = persist(); !persisted) return persisted;
     }
+    report_gap();
     status_->heartbeat(msg::STATE_BUSY, household_);
   }
+  await_buffer_commit_all(stop);
   samples_->wait_for_acknowledgments(std::chrono::seconds(30));
   sample_events_->wait_for_acknowledgments(std::chrono::seconds(30));
   states_->wait_for_acknowledgments(std::chrono::seconds(30));
@@ -82,8 +232,9 @@ Status GraphService::run(const std::atomic<bool>& stop) {
   std::uint64_t n_samples = 0;
   for (const auto& [name, counts] : counts_)
     n_samples += counts.n_train_samples + counts.n_test_samples;
-  spdlog::info("graph: {} households, {} samples published, {} rejected", counts_.size(), n_samples,
-               status_->n_rejected());
+  spdlog::info(
+      "graph: {} households, {} samples published, {} rejected, {} redelivered items ignored",
+      counts_.size(), n_samples, status_->n_rejected(), n_redelivered);
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
   return ok_status();
 }
@@ -228,6 +379,7 @@ Status GraphService::publish(scene::AssembledSteps&& steps) {
     message.split(split);
     message.day(day_index_);
     message.index_in_day(day_samples_++);
+    if (auto room = await_buffer(seq_ + 1); !room) return room;
     message.seq(++seq_);
     message.time_min(sample.time_min);
     message.before(dds::to_wire(sample.before));
@@ -248,6 +400,7 @@ Status GraphService::publish_sample_event(msg::SessionEventKind kind) {
   event.split(dds::split_octet(split_));
   event.day(day_index_);
   event.last_seq(seq_);
+  if (auto room = await_buffer(seq_ + 1); !room) return room;
   event.seq(++seq_);
   event.n_items(kind == msg::DAY_END ? day_samples_
                                      : static_cast<std::uint32_t>(counts.n_train_samples));

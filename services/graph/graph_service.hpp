@@ -3,13 +3,20 @@
 // for every dt grid tick, the graph state and its delta, and every sample (G_t-dt, G_t, t) with
 // day and session boundaries (streak/samples/session). The samples come from the same
 // DayAssembler as the batch loader, so they equal the library's samples exactly.
+// Crash safety: after every session event that leaves no day open the service checkpoints
+// (graph_checkpoint.hpp) and publishes on streak/graph/position where a restart would continue;
+// ingest resends from there. The sample stream stays within sample_window seqs of what the
+// buffer committed (streak/buffer/position), so the durable sample history always holds every
+// sample the buffer may still need.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
 
+#include "graph_checkpoint.hpp"
 #include "sequencer.hpp"
 #include "streak/dds/await_readers.hpp"
 #include "streak/dds/inbox.hpp"
@@ -26,20 +33,15 @@ struct GraphConfig {
   scene::DatasetForm form = scene::DatasetForm::kAuto;
   double dt_min = scene::kDefaultDtMin;  // grid step
   int exit_after_sessions = 0;           // > 0: return after this many SESSION_ENDs
+  std::string state_path;                // checkpoint log (empty: none; a restart starts over)
+  // Publish no sample more than this many seqs ahead of the buffer's committed position (0: no
+  // limit, for runs without a buffer). Below the durable history's depth, so a restarted buffer
+  // gets every sample it had not committed.
+  std::uint64_t sample_window = 4096;
   // Take no observation before this many readers of streak/graph/state matched (the predictor,
   // a watcher): the state stream is volatile, so a tick published before they match is lost to
   // them.
   dds::ReaderWait state_readers;
-};
-
-// Per household: what the samples of its sessions added up to (logged at SESSION_END).
-struct HouseholdCounts {
-  std::int32_t session = -1;
-  std::uint32_t n_train_days = 0;
-  std::uint32_t n_test_days = 0;
-  std::uint64_t n_train_samples = 0;
-  std::uint64_t n_test_samples = 0;
-  std::uint64_t n_ticks = 0;
 };
 
 class GraphService {
@@ -56,12 +58,28 @@ class GraphService {
   int n_observation_writers() const { return observations_->matched(); }
 
  private:
-  GraphService(dds::ServiceContext& ctx, const GraphConfig& config);
+  GraphService(dds::ServiceContext& ctx, const GraphConfig& config, CheckpointLog checkpoints);
   Status handle(const StreamItem& item);
   Status on_event(const msg::SessionEvent& event);
   Status on_observation(const msg::Observation& observation);
   Status publish(scene::AssembledSteps&& steps);
   Status publish_sample_event(msg::SessionEventKind kind);
+  // Before sample-stream seq `seq` goes out: waits while it lies sample_window beyond the
+  // buffer's committed position.
+  Status await_buffer(std::uint64_t seq);
+  GraphCheckpoint checkpoint() const;
+  void restore(const GraphCheckpoint& checkpoint);
+  // After an item: checkpoint if no day is open.
+  Status persist();
+  // The buffer committed more: drop the checkpoints it made unnecessary.
+  Status prune_checkpoints();
+  // Where a restart would continue, for ingest.
+  Status publish_position();
+  // At the end: the buffer commits everything, so the position reaches the end of the stream.
+  void await_buffer_commit_all(const std::atomic<bool>& stop);
+  // No item popped for a while though later ones wait: say which seq is missing.
+  void report_gap();
+  std::uint64_t committed_by_buffer() const;
 
   dds::ServiceContext& ctx_;
   GraphConfig config_;
@@ -70,9 +88,16 @@ class GraphService {
   std::unique_ptr<dds::Writer<msg::GraphDeltaPubSubType>> deltas_;
   std::unique_ptr<dds::Writer<msg::TrainingSamplePubSubType>> samples_;
   std::unique_ptr<dds::Writer<msg::SessionEventPubSubType>> sample_events_;
+  std::unique_ptr<dds::Writer<msg::StreamPositionPubSubType>> position_;
   std::unique_ptr<dds::StatusReporter> status_;
   dds::Inbox<StreamItem> inbox_;
   Sequencer sequencer_;
+  CheckpointLog checkpoints_;
+  std::uint64_t run_id_ = 0;
+  std::atomic<std::uint64_t> buffer_next_seq_{1};  // from streak/buffer/position
+  const std::atomic<bool>* stop_ = nullptr;        // run()'s
+  std::chrono::steady_clock::time_point last_progress_;
+  bool gap_reported_ = false;
 
   std::map<std::string, HouseholdCounts> counts_;
   int n_sessions_ended_ = 0;
@@ -91,6 +116,7 @@ class GraphService {
   // Last, so they are destroyed first: their callbacks use the members above.
   std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> observations_;
   std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;
+  std::unique_ptr<dds::Reader<msg::StreamPositionPubSubType>> buffer_position_;
 };
 
 }  // namespace streak::services

@@ -16,6 +16,12 @@ int main(int argc, char** argv) {
   app.add_option("--exit-after-sessions", config.exit_after_sessions,
                  "exit after this many sessions ended (0: run until SIGINT/SIGTERM)")
       ->capture_default_str();
+  app.add_option("--state", config.state_path,
+                 "checkpoint file: a restart continues the stream there (none: starts over)");
+  app.add_option("--sample-window", config.sample_window,
+                 "publish no sample this many seqs beyond what streak-buffer committed (0: no "
+                 "limit, for a run without a buffer)")
+      ->capture_default_str();
   streak::dds::add_reader_wait_options(app, config.state_readers, "state-readers",
                                        "take no observation before this many graph-state readers "
                                        "matched (e.g. 1 for streak-predict): none misses a tick");

@@ -10,11 +10,6 @@ std::uint64_t seq_of(const StreamItem& item) {
 
 bool Sequencer::push(StreamItem item) {
   const std::uint64_t seq = seq_of(item);
-  if (seq == 1 && next_seq_ > 1) {
-    // A new producer run: what was still waiting belonged to the old one and can never complete.
-    next_seq_ = 1;
-    waiting_.clear();
-  }
   if (seq < next_seq_ || waiting_.count(seq) != 0) return false;
   waiting_.emplace(seq, std::move(item));
   return true;

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <thread>
+#include <variant>
 
 #include <spdlog/spdlog.h>
 
@@ -54,6 +55,15 @@ Result<std::unique_ptr<IngestService>> IngestService::create(dds::ServiceContext
     if (!snapshots) return snapshots.error();
     self->snapshots_ = std::move(*snapshots);
   }
+  IngestService* position_owner = self.get();
+  auto positions = dds::Reader<msg::StreamPositionPubSubType>::create(
+      ctx, dds::topics::kGraphPosition, [position_owner](msg::StreamPosition&& p) {
+        std::lock_guard lock(position_owner->position_mutex_);
+        position_owner->graph_position_ =
+            GraphPosition{p.run_id(), p.next_seq(), p.session(), p.household()};
+      });
+  if (!positions) return positions.error();
+  self->graph_positions_ = std::move(*positions);
   if (config.live) {
     IngestService* raw_owner = self.get();
     auto raw = dds::Reader<msg::ObservationPubSubType>::create(
@@ -74,8 +84,10 @@ Status IngestService::run(const std::atomic<bool>& stop) {
   // Everything written must reach the readers before the process may exit.
   observations_->wait_for_acknowledgments(std::chrono::seconds(30));
   events_->wait_for_acknowledgments(std::chrono::seconds(30));
-  spdlog::info("ingest: {} observations and events published, {} rejected", n_published(),
-               n_rejected());
+  spdlog::info(
+      "ingest: {} observations and events published, {} rejected, {} left out (the graph had "
+      "them), {} resent to a restarted graph",
+      n_published(), n_rejected(), n_skipped_, n_resent_);
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
   return result;
 }
@@ -89,20 +101,97 @@ Status IngestService::wait_for_readers(const std::atomic<bool>& stop) {
   return dds::await_readers(*events_, config_.readers, stop, *status_, "is streak-graph up?");
 }
 
+std::optional<IngestService::GraphPosition> IngestService::graph_position() const {
+  std::lock_guard lock(position_mutex_);
+  return graph_position_;
+}
+
+Result<IngestService::GraphPosition> IngestService::await_graph_position(
+    const std::atomic<bool>& stop) {
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::milliseconds(static_cast<std::int64_t>(config_.readers.timeout_s * 1000));
+  while (!stop) {
+    if (auto position = graph_position()) return *position;
+    if (std::chrono::steady_clock::now() > deadline) {
+      return make_error(ErrorCode::kDds, "no {} after {} s (is streak-graph up?)",
+                        dds::topics::kGraphPosition.name, config_.readers.timeout_s);
+    }
+    status_->heartbeat(msg::STATE_IDLE, "waiting for streak-graph's position");
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return GraphPosition{};
+}
+
+bool IngestService::graph_restarted() const {
+  const auto position = graph_position();
+  return position && position->run_id != followed_run_;
+}
+
+void IngestService::follow(const GraphPosition& position) {
+  if (followed_run_ != 0) {
+    spdlog::warn("ingest: streak-graph restarted; streaming again from seq {}", position.next_seq);
+  } else if (position.next_seq > 1) {
+    spdlog::info("ingest: streak-graph has every seq below {}; resuming there", position.next_seq);
+  }
+  followed_run_ = position.run_id;
+  skip_below_ = position.next_seq;
+  seq_ = 0;
+  session_ = -1;
+  household_.clear();
+  train_ended_ = false;
+  validator_.reset();
+}
+
 Status IngestService::run_dataset(const std::atomic<bool>& stop) {
   if (auto ready = wait_for_readers(stop); !ready) return ready;
+  while (!stop) {
+    auto position = await_graph_position(stop);
+    if (!position) return position.error();
+    if (stop) break;
+    follow(*position);
+    if (auto streamed = stream_dataset(stop); !streamed) return streamed;
+    if (stop || graph_restarted()) continue;
+    if (auto persisted = await_graph_persisted(stop); !persisted) return persisted;
+    if (!graph_restarted()) break;
+  }
+  return ok_status();
+}
+
+Status IngestService::await_graph_persisted(const std::atomic<bool>& stop) {
+  // The graph service may leave first (--exit-after-sessions) or die for good: then give up,
+  // after long enough for a supervisor to have restarted it.
+  constexpr auto kGraphGone = std::chrono::seconds(30);
+  auto last_seen = std::chrono::steady_clock::now();
+  while (!stop && !graph_restarted()) {
+    if (const auto position = graph_position(); position && position->next_seq > seq_) {
+      return ok_status();
+    }
+    if (observations_->matched() > 0) last_seen = std::chrono::steady_clock::now();
+    if (std::chrono::steady_clock::now() - last_seen > kGraphGone) {
+      spdlog::warn("ingest: streak-graph left without persisting up to seq {}", seq_);
+      return ok_status();
+    }
+    status_->heartbeat(msg::STATE_IDLE,
+                       fmt::format("waiting for streak-graph to persist up to seq {}", seq_));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return ok_status();
+}
+
+Status IngestService::stream_dataset(const std::atomic<bool>& stop) {
   std::vector<std::string> names = config_.households;
   if (names.empty()) names = source_->household_names();
   for (const std::string& name : names) {
-    if (stop) break;
+    if (stop || graph_restarted()) break;
     auto nodes = source_->household_nodes(name);
     if (!nodes) {
-      status_->reject(config_.data_dir, name, nodes.error().message);
+      if (sends_next()) status_->reject(config_.data_dir, name, nodes.error().message);
       continue;
     }
     auto logs = source_->day_logs(name, *nodes, scene::BadRows::kSkip);
     if (!logs) {
-      status_->reject(config_.data_dir, name, logs.error().message);
+      if (sends_next()) status_->reject(config_.data_dir, name, logs.error().message);
       continue;
     }
     std::uint32_t n_train = 0;
@@ -112,25 +201,27 @@ Status IngestService::run_dataset(const std::atomic<bool>& stop) {
     nodes_ = std::move(*nodes);
     if (auto begun = begin_session(name, n_train, n_test); !begun) return begun;
     for (const scene::DayLog& log : *logs) {
-      if (stop) break;
+      if (stop || graph_restarted()) break;
       if (log.split == scene::Split::kTest) {
         if (!config_.include_test) continue;
         if (!train_ended_) {
           if (auto ended = end_training(); !ended) return ended;
-          if (config_.await_model) {
+          if (config_.await_model && sends_next()) {
             if (auto ready = wait_for_model(static_cast<std::uint32_t>(session_ + 1), stop);
                 !ready) {
               return ready;
             }
+            if (graph_restarted()) return ok_status();
           }
         }
       }
       if (auto begun = begin_day(log.split, log.index, log.first_time_min); !begun) return begun;
       for (const std::string& skipped : log.skipped_rows) {  // "FILE:LINE: reason"
-        status_->reject(config_.data_dir, log.source, "row skipped: " + skipped);
+        if (sends_next()) status_->reject(config_.data_dir, log.source, "row skipped: " + skipped);
       }
       for (std::size_t row = 0; row < log.observations.size() && !stop; ++row) {
-        pace(log.observations[row].time_min, stop);
+        if (graph_restarted()) return ok_status();
+        if (sends_next()) pace(log.observations[row].time_min, stop);
         if (auto offered = offer(log.observations[row], log.where(row)); !offered) return offered;
       }
       if (auto ended = end_day(log.last_time_min); !ended) return ended;
@@ -145,8 +236,25 @@ Status IngestService::run_dataset(const std::atomic<bool>& stop) {
 Status IngestService::run_live(const std::atomic<bool>& stop) {
   spdlog::info("ingest: relaying {} -> {}", dds::topics::kRawObservations.name,
                dds::topics::kObservations.name);
+  // Continue the graph's stream: its seqs, and the session it is in.
+  auto position = await_graph_position(stop);
+  if (!position) return position.error();
+  followed_run_ = position->run_id;
+  seq_ = position->next_seq - 1;
+  if (!position->household.empty()) {
+    auto nodes = source_->household_nodes(position->household);
+    if (nodes) {
+      household_ = position->household;
+      session_ = position->session;
+      nodes_ = std::move(*nodes);
+    }
+  } else {
+    session_ = position->session;
+  }
   double last_input_s = wall_seconds();
   while (!stop) {
+    if (auto resent = resend_to_restarted_graph(); !resent) return resent;
+    forget_persisted();
     auto message = raw_inbox_.pop(std::chrono::milliseconds(100));
     if (message) {
       last_input_s = wall_seconds();
@@ -208,11 +316,51 @@ Status IngestService::relay(const msg::Observation& message) {
   return offer(*row, source);
 }
 
+Status IngestService::resend_to_restarted_graph() {
+  if (!graph_restarted()) return ok_status();
+  const GraphPosition position = *graph_position();
+  followed_run_ = position.run_id;
+  spdlog::warn("ingest: streak-graph restarted at seq {}; resending from there", position.next_seq);
+  const auto seq_of = [](const auto& item) {
+    return std::visit([](const auto& message) { return message.seq(); }, item);
+  };
+  if (position.next_seq <= seq_ &&
+      (unpersisted_.empty() || seq_of(unpersisted_.front()) > position.next_seq)) {
+    status_->reject(dds::topics::kObservations.name,
+                    fmt::format("seqs {}..{}", position.next_seq, seq_),
+                    "cannot resend to the restarted streak-graph: not kept (ingest restarted "
+                    "since it sent them)");
+  }
+  for (const auto& item : unpersisted_) {
+    if (seq_of(item) < position.next_seq) continue;
+    Status written = std::holds_alternative<msg::Observation>(item)
+                         ? observations_->write(std::get<msg::Observation>(item))
+                         : events_->write(std::get<msg::SessionEvent>(item));
+    if (!written) return written;
+    ++n_resent_;
+  }
+  return ok_status();
+}
+
+void IngestService::forget_persisted() {
+  const auto position = graph_position();
+  if (!position || position->run_id != followed_run_) return;
+  while (!unpersisted_.empty() && std::visit([](const auto& m) { return m.seq(); },
+                                             unpersisted_.front()) < position->next_seq) {
+    unpersisted_.pop_front();
+  }
+}
+
 Status IngestService::publish_event(msg::SessionEvent& event) {
   event.household(household_);
   event.session(session_);
   event.seq(++seq_);
+  if (event.seq() < skip_below_) {
+    ++n_skipped_;
+    return ok_status();
+  }
   if (auto written = events_->write(event); !written) return written;
+  if (config_.live) unpersisted_.emplace_back(event);
   status_->count_published();
   return ok_status();
 }
@@ -249,7 +397,8 @@ Status IngestService::wait_for_model(std::uint32_t version, const std::atomic<bo
       std::chrono::steady_clock::now() +
       std::chrono::milliseconds(static_cast<std::int64_t>(config_.await_timeout_s * 1000));
   while (newest_model_ < version) {
-    if (stop) return ok_status();
+    // A restarted graph service needs the stream again before any model can come.
+    if (stop || graph_restarted()) return ok_status();
     if (std::chrono::steady_clock::now() > deadline) {
       return make_error(ErrorCode::kState, "no model version {} after {} s (is streak-train up?)",
                         version, config_.await_timeout_s);
@@ -294,8 +443,10 @@ Status IngestService::offer(const scene::Observation& row, const std::string& so
   // The validator is the graph service's assembler run ahead: a row it refuses would break the
   // day there too, so it is stopped here, where its origin is known.
   if (auto checked = validator_->add(row); !checked) {
-    status_->reject(config_.live ? dds::topics::kRawObservations.name : config_.data_dir, source,
-                    checked.error().message);
+    if (sends_next()) {
+      status_->reject(config_.live ? dds::topics::kRawObservations.name : config_.data_dir, source,
+                      checked.error().message);
+    }
     return ok_status();
   }
   msg::Observation message;
@@ -307,15 +458,20 @@ Status IngestService::offer(const scene::Observation& row, const std::string& so
   message.object_id(row.object_id);
   message.relation(relation_msg(row.relation));
   message.location_id(row.location_id);
-  if (auto written = observations_->write(message); !written) return written;
-  status_->count_published();
+  if (message.seq() < skip_below_) {
+    ++n_skipped_;
+  } else {
+    if (auto written = observations_->write(message); !written) return written;
+    if (config_.live) unpersisted_.emplace_back(message);
+    status_->count_published();
+  }
   last_row_time_ = row.time_min;
   ++day_rows_;
   return ok_status();
 }
 
 Status IngestService::end_day(double last_time_min) {
-  if (auto closed = validator_->finish(last_time_min); !closed) {
+  if (auto closed = validator_->finish(last_time_min); !closed && sends_next()) {
     status_->reject(config_.data_dir, fmt::format("{} day {} end", household_, day_),
                     closed.error().message);
   }

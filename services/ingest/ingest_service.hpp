@@ -4,11 +4,21 @@
 // DayAssembler, and publishes the valid ones on streak/observations with session and day events on
 // streak/session. A bad row is skipped, counted, logged and published on streak/rejects; the rest
 // goes through.
+// Crash safety: ingest streams from where streak-graph stands (streak/graph/position, persisted
+// by the graph service): at its own start (a restart resumes there), and again whenever the graph
+// service restarted (its run id changed). The dataset is streamed again from the start with every
+// item below that seq left out, so seqs stay those of the first pass; in live mode the items the
+// graph has not persisted yet are kept and resent. Dataset mode ends once the graph service
+// persisted the whole stream.
 #pragma once
 
 #include <atomic>
+#include <deque>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "streak/dds/await_readers.hpp"
@@ -58,6 +68,28 @@ class IngestService {
   Status relay(const msg::Observation& message);
   Status wait_for_readers(const std::atomic<bool>& stop);
 
+  // Where streak-graph stands; the stream follows one graph run at a time.
+  struct GraphPosition {
+    std::uint64_t run_id = 0;
+    std::uint64_t next_seq = 1;
+    std::int32_t session = -1;
+    std::string household;
+  };
+  std::optional<GraphPosition> graph_position() const;
+  Result<GraphPosition> await_graph_position(const std::atomic<bool>& stop);
+  // The graph service restarted since the stream began following it.
+  bool graph_restarted() const;
+  // Dataset mode: (re)starts the stream's state and leaves out everything below position.next_seq.
+  void follow(const GraphPosition& position);
+  Status stream_dataset(const std::atomic<bool>& stop);
+  // Dataset mode: returns once the graph service persisted every seq sent (or restarted).
+  Status await_graph_persisted(const std::atomic<bool>& stop);
+  // Live mode: resend what a restarted graph service lacks, forget what it persisted.
+  Status resend_to_restarted_graph();
+  void forget_persisted();
+  // Items below skip_below_ were processed by the graph already: counted, not sent.
+  bool sends_next() const { return seq_ + 1 >= skip_below_; }
+
   // One household's stream: session events around its days.
   Status begin_session(const std::string& household, std::uint32_t n_train, std::uint32_t n_test);
   Status end_session();
@@ -80,6 +112,14 @@ class IngestService {
   dds::Inbox<msg::Observation> raw_inbox_;
   std::atomic<std::uint32_t> newest_model_{0};
   bool train_ended_ = false;
+  mutable std::mutex position_mutex_;
+  std::optional<GraphPosition> graph_position_;  // newest from streak/graph/position
+  std::uint64_t followed_run_ = 0;               // the graph run the stream follows
+  std::uint64_t skip_below_ = 1;
+  std::uint64_t n_skipped_ = 0;  // items the graph had already (resumed streams)
+  std::uint64_t n_resent_ = 0;   // live mode: items sent again to a restarted graph
+  // Live mode: what was sent and the graph has not persisted yet, in seq order.
+  std::deque<std::variant<msg::Observation, msg::SessionEvent>> unpersisted_;
 
   // The open session and day.
   std::string household_;
@@ -97,6 +137,7 @@ class IngestService {
   // Last, so they are destroyed first: their callbacks use the members above.
   std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> raw_;
   std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
+  std::unique_ptr<dds::Reader<msg::StreamPositionPubSubType>> graph_positions_;
 };
 
 }  // namespace streak::services

@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
   app.add_option("--steps", config.n_steps, "rollout steps of dt per tick prediction (1..12)")
       ->capture_default_str();
   app.add_option("--dt", config.dt_min, "grid step in minutes")->capture_default_str();
+  app.add_option("--state", config.state_path,
+                 "file keeping the last state answered per household: a restart answers what "
+                 "it missed, nothing twice (none: not kept)");
   app.add_option("--threshold", config.threshold,
                  "a move counts only if its probability exceeds this")
       ->capture_default_str();

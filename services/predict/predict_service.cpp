@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "streak/core/state_file.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/learn/model_mask.hpp"
 #include "streak/model/kernel_isa.hpp"
@@ -33,6 +34,7 @@ Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceConte
   auto source = scene::DatasetSource::open(config.data_dir);
   if (!source) return source.error();
   std::unique_ptr<PredictService> self(new PredictService(ctx, config, source->vocabulary()));
+  if (auto loaded = self->load_state(); !loaded) return loaded.error();
 
   auto predictions =
       dds::Writer<msg::RelocationPredictionPubSubType>::create(ctx, dds::topics::kPredictions);
@@ -71,6 +73,58 @@ PredictService::PredictService(dds::ServiceContext& ctx, const PredictConfig& co
       vocabulary_(std::move(vocabulary)),
       mask_(learn::model_mask(vocabulary_)),
       n_params_(model::ParamLayout(vocabulary_.size()).n_params()) {}
+
+namespace {
+constexpr const char* kStateFormat = "streak-predict-state";
+constexpr int kStateVersion = 1;
+}  // namespace
+
+Status PredictService::load_state() {
+  if (config_.state_path.empty()) return ok_status();
+  auto doc = load_state_file(config_.state_path, kStateFormat, kStateVersion);
+  if (!doc) return doc.error();
+  if (!*doc) return ok_status();
+  try {
+    answered_ = (**doc).at("answered").get<std::map<std::string, std::uint64_t>>();
+    counts_.n_missed = (**doc).at("n_missed").get<std::uint64_t>();
+  } catch (const nlohmann::json::exception& e) {
+    return make_error(ErrorCode::kParse, "{}: {}", config_.state_path, e.what());
+  }
+  admitted_ = answered_;
+  for (const auto& [household, seq] : answered_) {
+    spdlog::info("predict: {} answered up to state seq {}; continuing after it", household, seq);
+  }
+  return ok_status();
+}
+
+bool PredictService::admit(const msg::GraphState& state) {
+  std::uint64_t& last = admitted_[state.household()];
+  if (state.seq() <= last) {
+    std::lock_guard lock(counts_mutex_);
+    ++counts_.n_repeated;
+    return false;
+  }
+  if (state.seq() > last + 1) {
+    const std::uint64_t missed = state.seq() - last - 1;
+    {
+      std::lock_guard lock(counts_mutex_);
+      counts_.n_missed += missed;
+    }
+    status_->reject(
+        dds::topics::kGraphStates.name,
+        fmt::format("{} state seqs {}..{}", state.household(), last + 1, state.seq() - 1),
+        fmt::format("{} ticks never arrived: not answered", missed));
+  }
+  last = state.seq();
+  return true;
+}
+
+Status PredictService::mark_answered(const msg::GraphState& state) {
+  answered_[state.household()] = state.seq();
+  if (config_.state_path.empty()) return ok_status();
+  return save_state_file(config_.state_path, kStateFormat, kStateVersion,
+                         {{"answered", answered_}, {"n_missed", counts().n_missed}});
+}
 
 PredictCounts PredictService::counts() const {
   std::lock_guard lock(counts_mutex_);
@@ -116,6 +170,7 @@ Status PredictService::run(const std::atomic<bool>& stop) {
     Status handled = ok_status();
     if (auto* state = std::get_if<msg::GraphState>(&*item)) {
       status_->count_received();
+      if (!admit(*state)) continue;
       if (config_.await_model) {
         hold(std::move(*state));
         handled = release_held_states();
@@ -137,9 +192,9 @@ Status PredictService::run(const std::atomic<bool>& stop) {
   const PredictCounts counts = this->counts();
   spdlog::info(
       "predict: {} states and {} requests answered, {} relocations predicted, {} models "
-      "adopted (newest v{}), {} rejected",
+      "adopted (newest v{}), {} rejected, {} states answered before, {} ticks missed",
       counts.n_states, counts.n_requests, counts.n_relocations, counts.n_models,
-      model_version_.load(), status_->n_rejected());
+      model_version_.load(), status_->n_rejected(), counts.n_repeated, counts.n_missed);
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
   return ok_status();
 }
@@ -269,7 +324,7 @@ Status PredictService::on_state(const msg::GraphState& state) {
                     fmt::format("{} day {} tick {} seq {}", state.household(), state.day(),
                                 state.tick(), state.seq()),
                     *reason);
-    return ok_status();
+    return mark_answered(state);
   }
   msg::RelocationPrediction prediction;
   prediction.household(state.household());
@@ -278,7 +333,8 @@ Status PredictService::on_state(const msg::GraphState& state) {
   prediction.day(state.day());
   prediction.tick(state.tick());
   prediction.time_min(state.time_min());
-  return predict(parent, config_.n_steps, prediction);
+  if (auto predicted = predict(parent, config_.n_steps, prediction); !predicted) return predicted;
+  return mark_answered(state);
 }
 
 Status PredictService::on_request(const msg::PredictionRequest& request) {

@@ -102,6 +102,7 @@ TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
 
   services::GraphConfig graph_config;
   graph_config.data_dir = dirty_.path();
+  graph_config.sample_window = 0;  // no buffer here
   auto graph = services::GraphService::create(*graph_ctx, graph_config);
   ASSERT_TRUE(graph.ok()) << graph.error().message;
   testing::Background graph_thread(**graph);
@@ -208,6 +209,7 @@ TEST_F(IngestGraphTest, LiveObservationsAreValidatedAndRelayed) {
 
   services::GraphConfig graph_config;
   graph_config.data_dir = clean_.path();
+  graph_config.sample_window = 0;  // no buffer here
   auto graph = services::GraphService::create(*graph_ctx, graph_config);
   ASSERT_TRUE(graph.ok()) << graph.error().message;
   testing::Background graph_thread(**graph);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// streak-predict in a test process over loopback, each test on its own domain (150-155, 159-161,
+// streak-predict in a test process over loopback, each test on its own domain (150-155, 159-163,
 // 181, 182), fed synthetic graph states: one prediction per state tick (model version 0 and no
 // relocations before any model), the newest snapshot used as soon as it arrived, the relocations
 // equal to a rollout written here from algorithm.md with the model library (and to a hand-built
@@ -469,9 +469,10 @@ TEST_F(PredictServiceTest, BadInputIsRejectedAndCountedAndTheServiceKeepsAnsweri
   out_of_range[3] = n;
   std::vector<std::int16_t> parentless = dds::to_wire(states_[0]);
   parentless[static_cast<std::size_t>(vocabulary_.evaluated_nodes().front())] = -1;
+  // Three ticks (seqs 1-3), each broken another way.
   publish_state(0, short_state);
-  publish_state(0, out_of_range);
-  publish_state(0, parentless);
+  publish_state(1, out_of_range);
+  publish_state(2, parentless);
   publish_request(1, 0, 0);
   publish_request(2, 13, 0);
   publish_request(0, 5, 0);
@@ -485,7 +486,7 @@ TEST_F(PredictServiceTest, BadInputIsRejectedAndCountedAndTheServiceKeepsAnsweri
   ASSERT_TRUE(wait_until([&] { return sut_->n_rejected() == 9; }, kWait));
   EXPECT_EQ(sut_->model_version(), 1u);
 
-  publish_state(1);
+  publish_state(3);
   publish_request(4, 2, 2);
   ASSERT_TRUE(wait_predictions(2));
   const auto predictions = predictions_->items();
@@ -493,7 +494,7 @@ TEST_F(PredictServiceTest, BadInputIsRejectedAndCountedAndTheServiceKeepsAnsweri
   EXPECT_EQ(predictions[0].request_id(), 0u);
   EXPECT_EQ(predictions[0].model_version(), 1u);
   EXPECT_EQ(predictions[1].request_id(), 4u);
-  expect_same(reference_rollout(good, vocabulary_, states_[1], times_[1], 12, 0.0),
+  expect_same(reference_rollout(good, vocabulary_, states_[3], times_[3], 12, 0.0),
               predictions[0].relocations());
 
   ASSERT_TRUE(wait_until([&] { return rejects_->size() == 9; }, kWait));
@@ -545,6 +546,41 @@ TEST_F(PredictServiceTest, ForgedSnapshotsAreNeverAdopted) {
     EXPECT_EQ(rejects[r].topic(), dds::topics::kModelSnapshots.name);
     EXPECT_NE(rejects[r].reason().find(reasons[r]), std::string::npos) << rejects[r].reason();
   }
+}
+
+// The answered marks persist (--state): a restarted predictor gets the recent states again from
+// the graph's durable state stream and answers exactly those it had not, and counts a tick that
+// never arrived.
+TEST_F(PredictServiceTest, ARestartedPredictorAnswersTheTicksItMissedAndNothingTwice) {
+  services::PredictConfig config;
+  config.state_path = (data_.path() / "predict-state.json").string();
+  start(163, config);
+  for (std::size_t k = 0; k < 3; ++k) publish_state(k);
+  ASSERT_TRUE(wait_predictions(3));
+  background_->stop();
+  ASSERT_TRUE(background_->ok());
+  background_.reset();
+  sut_.reset();
+
+  publish_state(3);  // while it is down
+  publish_state(4);
+  config.data_dir = data_.path();
+  auto restarted = services::PredictService::create(*service_ctx_, config);
+  ASSERT_TRUE(restarted.ok()) << restarted.error().message;
+  sut_ = std::move(*restarted);
+  background_ = std::make_unique<testing::Background<services::PredictService>>(*sut_);
+  ASSERT_TRUE(wait_predictions(5));
+  ASSERT_TRUE(wait_until([&] { return sut_->counts().n_repeated == 3; }, kWait));
+  publish_state(6);  // seq 7: seq 6 never comes
+  ASSERT_TRUE(wait_predictions(6));
+  ASSERT_TRUE(wait_until([&] { return rejects_->size() == 1; }, kWait));
+  EXPECT_EQ(sut_->counts().n_missed, 1u);
+  EXPECT_EQ(sut_->counts().n_states, 3u);  // this run's answers: ticks 3, 4 and 6
+  std::vector<std::uint32_t> ticks;
+  for (const auto& prediction : predictions_->items()) ticks.push_back(prediction.tick());
+  EXPECT_EQ(ticks, (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 6}));
+  EXPECT_NE(rejects_->items()[0].reason().find("1 ticks never arrived"), std::string::npos)
+      << rejects_->items()[0].reason();
 }
 
 }  // namespace
