@@ -2,8 +2,9 @@
 # The STREAK pipeline as containers, one service per process, talking DDS over the compose
 # network (UDPv4 with initial peers: deploy/profiles/hosts.xml). Validate with
 # `docker-compose config -q`. Point DATA_DIR at a dataset (e.g. your HOMER download).
-# The buffer's SQLite database and the trainer's checkpoints live in named volumes, so a restarted
-# container resumes where it stopped.
+# Every service owns its state in a named volume (the buffer's SQLite database, the trainer's
+# checkpoints, the graph's and the predictor's state files), so a container restarted on failure
+# (`restart: on-failure`) resumes where it stopped (README, Crash safety).
 # Secured by default (DDS Security): the one-shot `certs` service makes the CA, the identities
 # and their permissions into the `security` volume on the first run (kept afterwards, never in
 # the image or the repository), and each service uses the identity of its name.
@@ -20,7 +21,7 @@ x-streak-service: &streak-service
     context: .
     dockerfile: deploy/Dockerfile
   image: streak:latest
-  restart: unless-stopped
+  restart: on-failure
   environment:
     STREAK_DOMAIN_ID: "${STREAK_DOMAIN_ID:-0}"
     STREAK_TRANSPORT: default
@@ -65,17 +66,26 @@ services:
   predict:
     <<: *streak-service
     hostname: predict
-    command: ["streak-predict", "--data", "/data", "--await-model"]
+    command: ["streak-predict", "--data", "/data", "--await-model",
+              "--state", "/var/lib/streak/state/predict.json"]
+    volumes:
+      - "${DATA_DIR:-./data}:/data:ro"
+      - security:/var/lib/streak/security:ro
+      - predict-state:/var/lib/streak/state
 
   graph:
     <<: *streak-service
     hostname: graph
-    command: ["streak-graph", "--data", "/data", "--wait-state-readers", "1"]
+    command: ["streak-graph", "--data", "/data", "--wait-state-readers", "1",
+              "--state", "/var/lib/streak/state/graph.json"]
+    volumes:
+      - "${DATA_DIR:-./data}:/data:ro"
+      - security:/var/lib/streak/security:ro
+      - graph-state:/var/lib/streak/state
 
   ingest:
     <<: *streak-service
     hostname: ingest
-    restart: "no"
     depends_on:
       <<: *after-certs
       graph: {condition: service_started}
@@ -95,3 +105,5 @@ volumes:
   security:
   buffer-db:
   checkpoints:
+  graph-state:
+  predict-state:

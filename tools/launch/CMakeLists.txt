@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
-# ChildProcess is also what the restart tests use to start and SIGKILL services; the services'
+# ChildProcess and Supervisor are also what the restart and chaos tests use to start, SIGKILL and
+# restart services; the services'
 # command lines are a library of their own so that a test reads them without starting anything.
-streak_add_library(NAME child_process SOURCES child_process.cpp DEPS streak_core)
+streak_add_library(NAME child_process SOURCES child_process.cpp supervisor.cpp DEPS streak_core)
 target_include_directories(streak_child_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 streak_add_library(NAME service_args SOURCES service_args.cpp DEPS streak_learn)
 target_include_directories(streak_service_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

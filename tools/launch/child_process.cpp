@@ -27,11 +27,11 @@ int exit_code_of(int status) {
 
 Result<ChildProcess> ChildProcess::spawn(const std::string& name,
                                          const std::vector<std::string>& argv,
-                                         const std::filesystem::path& log_file) {
+                                         const std::filesystem::path& log_file, bool append) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+                                   O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   std::vector<char*> args;

@@ -17,8 +17,9 @@ namespace streak::launch {
 
 class ChildProcess {
  public:
+  // The child's stdout and stderr go to log_file (appended to with `append`: a restart).
   static Result<ChildProcess> spawn(const std::string& name, const std::vector<std::string>& argv,
-                                    const std::filesystem::path& log_file);
+                                    const std::filesystem::path& log_file, bool append = false);
   ChildProcess(ChildProcess&& other) noexcept;
   ChildProcess& operator=(ChildProcess&& other) noexcept;  // stops a child still running first
   ChildProcess(const ChildProcess&) = delete;

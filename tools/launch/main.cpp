@@ -5,18 +5,22 @@
 // the trainer checkpointed (streak-experiment evaluate) and the memory per session (SQLite).
 // Secured by default: the DDS Security folder (CA, identities, permissions) is made on the first
 // run into OUT/security, and every participant, ours included, uses its identity of it.
+// Supervised: a service that crashes is restarted (Supervisor) and the run completes; a stall
+// (nothing new for a minute) is reported with what each service says it waits on. --chaos SEED
+// SIGKILLs each service once at a seeded moment (the chaos test).
 // deploy/run.sh calls it.
 #include <cstdlib>
+#include <random>
 #include <thread>
 
 #include <spdlog/spdlog.h>
 
-#include "child_process.hpp"
 #include "service_args.hpp"
 #include "streak/dds/service_main.hpp"
 #include "streak/learn/strategy_options.hpp"
 #include "streak/scene/dataset.hpp"
 #include "streak/scene/synthetic.hpp"
+#include "supervisor.hpp"
 #include "watcher.hpp"
 
 namespace {
@@ -33,8 +37,22 @@ struct LaunchOptions {
   launch::PipelineSettings pipeline;
   int predictions_per_model = 5;
   bool insecure = false;  // no DDS Security: any participant on the domain may read and publish
+  int max_restarts = 10;  // per service
+  std::optional<std::uint64_t> chaos_seed;  // SIGKILL each service once, at a seeded moment
+  double chaos_window_s = 20.0;             // ... within this many seconds of the start
   sdds::CommonOptions common;
 };
+
+// When --chaos kills which service: one moment per service, uniform in [1 s, window).
+std::vector<std::pair<double, std::string>> chaos_plan(std::uint64_t seed, double window_s,
+                                                       const std::vector<std::string>& names) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> moment(1.0, std::max(window_s, 1.0));
+  std::vector<std::pair<double, std::string>> plan;
+  for (const std::string& name : names) plan.emplace_back(moment(random), name);
+  std::sort(plan.begin(), plan.end());
+  return plan;
+}
 
 fs::path executable(const LaunchOptions& options, const std::string& dir, const std::string& name) {
   return options.bin_dir / dir / name / ("streak-" + name);
@@ -72,67 +90,32 @@ Status prepare_security(LaunchOptions& options) {
   return streak::ok_status();
 }
 
-class Pipeline {
- public:
-  explicit Pipeline(const LaunchOptions& options) : options_(options) {}
-  ~Pipeline() { stop_all(); }
-
-  Status start(const std::string& name, std::vector<std::string> args) {
-    std::vector<std::string> argv{executable(options_, "services", name).string()};
-    argv.insert(argv.end(), args.begin(), args.end());
-    for (const std::string& arg :
-         {std::string("--domain"), std::to_string(options_.common.dds.domain_id),
-          std::string("--transport"), options_.common.transport}) {
-      argv.push_back(arg);
-    }
-    // Each service takes the identity of its own name (not an inherited STREAK_IDENTITY).
-    argv.insert(argv.end(), {"--security", options_.common.dds.security.dir, "--identity", name});
-    if (!options_.common.peers.empty()) argv.insert(argv.end(), {"--peers", options_.common.peers});
-    if (const std::string& server = options_.common.dds.discovery_server; !server.empty()) {
-      argv.insert(argv.end(), {"--discovery-server", server});
-    }
-    const fs::path log = options_.out_dir / "logs" / (name + ".log");
-    auto child = launch::ChildProcess::spawn(name, argv, log);
-    if (!child) return child.error();
-    spdlog::info("started streak-{} (pid {}), log {}", name, child->pid(), log.string());
-    children_.push_back(std::move(*child));
-    return streak::ok_status();
+// The command line of one service: its own arguments and the DDS flags every service takes.
+std::vector<std::string> service_argv(const LaunchOptions& options, const std::string& name,
+                                      const std::vector<std::string>& args) {
+  std::vector<std::string> argv{executable(options, "services", name).string()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  for (const std::string& arg :
+       {std::string("--domain"), std::to_string(options.common.dds.domain_id),
+        std::string("--transport"), options.common.transport}) {
+    argv.push_back(arg);
   }
-
-  // An error if a child failed; true once `name` exited 0.
-  streak::Result<bool> exited(const std::string& name) {
-    bool done = false;
-    for (auto& child : children_) {
-      const auto code = child.poll();
-      if (code && *code != 0) {
-        return streak::make_error(streak::ErrorCode::kState,
-                                  "streak-{} failed with exit code {} (see its log)", child.name(),
-                                  *code);
-      }
-      if (child.name() == name) done = code.has_value();
-    }
-    return done;
+  // Each service takes the identity of its own name (not an inherited STREAK_IDENTITY).
+  argv.insert(argv.end(), {"--security", options.common.dds.security.dir, "--identity", name});
+  if (!options.common.peers.empty()) argv.insert(argv.end(), {"--peers", options.common.peers});
+  if (const std::string& server = options.common.dds.discovery_server; !server.empty()) {
+    argv.insert(argv.end(), {"--discovery-server", server});
   }
-
-  void stop_all() {
-    for (auto& child : children_) {
-      const int code = child.stop();
-      spdlog::info("streak-{} stopped (exit code {})", child.name(), code);
-    }
-    children_.clear();
-  }
-
- private:
-  const LaunchOptions& options_;
-  std::vector<launch::ChildProcess> children_;
-};
+  return argv;
+}
 
 Status launch_pipeline(LaunchOptions& options) {
   if (auto applied = sdds::apply_common_options(options.common); !applied) return applied;
   fs::remove_all(options.out_dir / "checkpoints");
-  fs::remove(options.out_dir / "buffer.db");
-  fs::remove(options.out_dir / "buffer.db-wal");
-  fs::remove(options.out_dir / "buffer.db-shm");
+  for (const char* owned :
+       {"buffer.db", "buffer.db-wal", "buffer.db-shm", "graph-state.json", "predict-state.json"}) {
+    fs::remove(options.out_dir / owned);
+  }
   fs::create_directories(options.out_dir / "logs");
   if (auto secured = prepare_security(options); !secured) return secured;
   launch::PipelineSettings& settings = options.pipeline;
@@ -158,27 +141,63 @@ Status launch_pipeline(LaunchOptions& options) {
   const std::string db = (options.out_dir / "buffer.db").string();
   settings.db_path = db;
   settings.checkpoint_dir = (options.out_dir / "checkpoints").string();
-  Pipeline pipeline(options);
+  settings.graph_state = (options.out_dir / "graph-state.json").string();
+  settings.predict_state = (options.out_dir / "predict-state.json").string();
+  launch::Supervisor supervisor(options.max_restarts);
+  std::vector<std::string> names;
   for (const launch::ServiceCommand& service : launch::service_commands(settings)) {
-    if (auto s = pipeline.start(service.name, service.args); !s) return s;
+    const fs::path log = options.out_dir / "logs" / (service.name + ".log");
+    if (auto s =
+            supervisor.start(service.name, service_argv(options, service.name, service.args), log);
+        !s) {
+      return s;
+    }
+    names.push_back(service.name);
+  }
+  auto chaos = options.chaos_seed ? chaos_plan(*options.chaos_seed, options.chaos_window_s, names)
+                                  : std::vector<std::pair<double, std::string>>{};
+  for (const auto& [at, name] : chaos) {
+    spdlog::info("chaos: SIGKILL streak-{} at {:.2f} s", name, at);
   }
 
   // Done when the stream is through and the model of the last session is out.
   const auto& stop = sdds::stop_requested();
+  const auto seconds_since_start = [&started] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  std::size_t n_killed = 0;
+  bool stall_reported = false;
+  const auto supervise = [&]() -> Status {
+    if (auto polled = supervisor.poll(); !polled) return polled;
+    while (n_killed < chaos.size() && seconds_since_start() >= chaos[n_killed].first) {
+      supervisor.kill(chaos[n_killed++].second);
+    }
+    if (watcher.idle_for() < std::chrono::minutes(1)) {
+      stall_reported = false;
+    } else if (!stall_reported) {
+      stall_reported = true;
+      spdlog::warn("nothing new for a minute; the services say:{}", watcher.service_report());
+    }
+    return streak::ok_status();
+  };
   while (!stop) {
-    auto ingest_done = pipeline.exited("ingest");
-    if (!ingest_done) return ingest_done.error();
-    if (*ingest_done && watcher.newest_model() >= n_sessions) break;
+    if (auto supervised = supervise(); !supervised) return supervised;
+    if (supervisor.done("ingest") && watcher.newest_model() >= n_sessions) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   // The predictor answers every state tick; with a model a tick costs a 12-step rollout, so it
   // may still be working through the last test days.
-  const auto predictions_deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
   while (!stop && watcher.n_predictions() < watcher.n_states() &&
-         std::chrono::steady_clock::now() < predictions_deadline) {
+         watcher.idle_for() < std::chrono::seconds(30)) {
+    if (auto supervised = supervise(); !supervised) return supervised;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  pipeline.stop_all();
+  supervisor.stop_all();
+  std::string restarts;
+  for (const std::string& name : names) {
+    restarts += fmt::format(" {} {},", name, supervisor.restarts(name));
+  }
+  spdlog::info("restarts:{} chaos kills {} of {}", restarts, n_killed, chaos.size());
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (stop) return streak::make_error(streak::ErrorCode::kState, "interrupted");
@@ -241,6 +260,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--show-predictions", options.predictions_per_model,
                  "predictions printed per model version")
+      ->capture_default_str();
+  app.add_option("--max-restarts", options.max_restarts,
+                 "restarts of one crashed service before the run fails")
+      ->capture_default_str();
+  app.add_option("--chaos", options.chaos_seed,
+                 "SIGKILL each service once at a moment drawn with this seed (fault testing)");
+  app.add_option("--chaos-window", options.chaos_window_s,
+                 "--chaos: the kills fall within this many seconds of the start")
       ->capture_default_str();
   app.add_flag("--insecure", options.insecure,
                "run without DDS Security (any participant on the domain may read and publish)");

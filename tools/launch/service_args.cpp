@@ -18,10 +18,13 @@ std::vector<ServiceCommand> service_commands(const PipelineSettings& s) {
   // Graph states and predictions are volatile: a reader gets only what was written after the
   // writer matched it. So the graph service holds its stream until the predictor and the
   // launcher's watcher matched, and the predictor until the watcher did: every tick is answered.
-  std::vector<std::string> predict{"--data", s.data_dir, "--await-model",
-                                   "--wait-prediction-readers", "1"};
+  std::vector<std::string> predict{"--data",  s.data_dir,      "--await-model",
+                                   "--state", s.predict_state, "--wait-prediction-readers",
+                                   "1"};
   std::vector<std::string> graph{"--data",
                                  s.data_dir,
+                                 "--state",
+                                 s.graph_state,
                                  "--exit-after-sessions",
                                  std::to_string(s.households.size()),
                                  "--wait-state-readers",

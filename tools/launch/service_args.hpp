@@ -19,6 +19,8 @@ struct PipelineSettings {
   std::string data_dir;
   std::string db_path;
   std::string checkpoint_dir;
+  std::string graph_state;              // the graph service's checkpoint log
+  std::string predict_state;            // the predictor's answered-tick marks
   std::vector<std::string> households;  // session order
   std::string strategy = "streak";
   int epochs = 50;
