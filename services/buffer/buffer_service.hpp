@@ -43,6 +43,8 @@ class BufferService {
  public:
   static Result<std::unique_ptr<BufferService>> create(dds::ServiceContext& ctx,
                                                        const BufferServiceConfig& config);
+  // A listener waiting for room in the inbox is released before the readers go.
+  ~BufferService() { inbox_.close(); }
   Status run(const std::atomic<bool>& stop);
 
   store::BufferStore& store() { return *store_; }

@@ -22,6 +22,7 @@ nlohmann::json to_json(const GraphCheckpoint& c) {
   }
   return {{"next_seq", c.next_seq},
           {"sample_seq", c.sample_seq},
+          {"state_seq", c.state_seq},
           {"household", c.household},
           {"session", c.session},
           {"home", c.home},
@@ -35,6 +36,7 @@ GraphCheckpoint from_json(const nlohmann::json& j) {  // throws on a missing or 
   GraphCheckpoint c;
   c.next_seq = j.at("next_seq").get<std::uint64_t>();
   c.sample_seq = j.at("sample_seq").get<std::uint64_t>();
+  c.state_seq = j.at("state_seq").get<std::uint64_t>();
   c.household = j.at("household").get<std::string>();
   c.session = j.at("session").get<std::int32_t>();
   c.home = j.at("home").get<scene::ParentVector>();
@@ -67,23 +69,25 @@ Result<CheckpointLog> CheckpointLog::load(const std::filesystem::path& path) {
   return log;
 }
 
-bool CheckpointLog::drop_committed(std::uint64_t buffer_next_seq) {
-  std::size_t newest_committed = 0;
+bool CheckpointLog::drop_done(const ConsumerMarks& done) {
+  std::size_t newest_done = 0;
   for (std::size_t i = 0; i < kept_.size(); ++i) {
-    if (kept_[i].sample_seq < buffer_next_seq) newest_committed = i;
+    if (kept_[i].sample_seq < done.samples_next_seq && kept_[i].state_seq < done.states_next_seq) {
+      newest_done = i;
+    }
   }
-  kept_.erase(kept_.begin(), kept_.begin() + static_cast<std::ptrdiff_t>(newest_committed));
-  return newest_committed > 0;
+  kept_.erase(kept_.begin(), kept_.begin() + static_cast<std::ptrdiff_t>(newest_done));
+  return newest_done > 0;
 }
 
-Status CheckpointLog::append(GraphCheckpoint checkpoint, std::uint64_t buffer_next_seq) {
+Status CheckpointLog::append(GraphCheckpoint checkpoint, const ConsumerMarks& done) {
   kept_.push_back(std::move(checkpoint));
-  drop_committed(buffer_next_seq);
+  drop_done(done);
   return save();
 }
 
-Result<bool> CheckpointLog::prune(std::uint64_t buffer_next_seq) {
-  if (!drop_committed(buffer_next_seq)) return false;
+Result<bool> CheckpointLog::prune(const ConsumerMarks& done) {
+  if (!drop_done(done)) return false;
   if (auto saved = save(); !saved) return saved.error();
   return true;
 }

@@ -12,6 +12,22 @@
 #include "streak/scene/event_log.hpp"
 
 namespace streak::services {
+namespace {
+
+// A reader that keeps the highest next_seq a consumer published in `newest`.
+Result<std::unique_ptr<dds::Reader<msg::StreamPositionPubSubType>>> track_position(
+    dds::ServiceContext& ctx, const dds::TopicDef<msg::StreamPositionPubSubType>& topic,
+    std::atomic<std::uint64_t>& newest) {
+  return dds::Reader<msg::StreamPositionPubSubType>::create(
+      ctx, topic, [&newest](msg::StreamPosition&& position) {
+        std::uint64_t seen = newest;
+        while (position.next_seq() > seen &&
+               !newest.compare_exchange_weak(seen, position.next_seq())) {
+        }
+      });
+}
+
+}  // namespace
 
 Result<std::unique_ptr<GraphService>> GraphService::create(dds::ServiceContext& ctx,
                                                            const GraphConfig& config) {
@@ -55,15 +71,13 @@ Result<std::unique_ptr<GraphService>> GraphService::create(dds::ServiceContext& 
       [owner](msg::SessionEvent&& item) { owner->inbox_.push(std::move(item)); });
   if (!session_events) return session_events.error();
   self->events_ = std::move(*session_events);
-  auto buffer_position = dds::Reader<msg::StreamPositionPubSubType>::create(
-      ctx, dds::topics::kBufferPosition, [owner](msg::StreamPosition&& committed) {
-        std::uint64_t seen = owner->buffer_next_seq_;
-        while (committed.next_seq() > seen &&
-               !owner->buffer_next_seq_.compare_exchange_weak(seen, committed.next_seq())) {
-        }
-      });
+  auto buffer_position = track_position(ctx, dds::topics::kBufferPosition, self->buffer_next_seq_);
   if (!buffer_position) return buffer_position.error();
   self->buffer_position_ = std::move(*buffer_position);
+  auto predict_position =
+      track_position(ctx, dds::topics::kPredictPosition, self->predict_next_seq_);
+  if (!predict_position) return predict_position.error();
+  self->predict_position_ = std::move(*predict_position);
   return self;
 }
 
@@ -80,6 +94,7 @@ GraphService::GraphService(dds::ServiceContext& ctx, const GraphConfig& config,
 void GraphService::restore(const GraphCheckpoint& c) {
   sequencer_ = Sequencer(c.next_seq);
   seq_ = c.sample_seq;
+  state_seq_ = c.state_seq;
   household_ = c.household;
   session_ = c.session;
   home_ = c.home;
@@ -102,6 +117,7 @@ GraphCheckpoint GraphService::checkpoint() const {
   GraphCheckpoint c;
   c.next_seq = sequencer_.next_seq();
   c.sample_seq = seq_;
+  c.state_seq = state_seq_;
   c.household = household_;
   c.session = session_;
   c.home = home_;
@@ -112,20 +128,21 @@ GraphCheckpoint GraphService::checkpoint() const {
   return c;
 }
 
-std::uint64_t GraphService::committed_by_buffer() const {
-  // Without a window there is no buffer to wait for: only the newest checkpoint is kept.
-  return config_.sample_window == 0 ? std::numeric_limits<std::uint64_t>::max()
-                                    : buffer_next_seq_.load();
+ConsumerMarks GraphService::consumer_marks() const {
+  // Without a window there is no such consumer to wait for.
+  constexpr std::uint64_t kAll = std::numeric_limits<std::uint64_t>::max();
+  return {config_.sample_window == 0 ? kAll : buffer_next_seq_.load(),
+          config_.state_window == 0 ? kAll : predict_next_seq_.load()};
 }
 
 Status GraphService::persist() {
   if (day_) return ok_status();
-  if (auto saved = checkpoints_.append(checkpoint(), committed_by_buffer()); !saved) return saved;
+  if (auto saved = checkpoints_.append(checkpoint(), consumer_marks()); !saved) return saved;
   return publish_position();
 }
 
 Status GraphService::prune_checkpoints() {
-  auto pruned = checkpoints_.prune(committed_by_buffer());
+  auto pruned = checkpoints_.prune(consumer_marks());
   if (!pruned) return pruned.error();
   return *pruned ? publish_position() : ok_status();
 }
@@ -140,39 +157,42 @@ Status GraphService::publish_position() {
   return position_->write(position);
 }
 
-Status GraphService::await_buffer(std::uint64_t seq) {
-  if (config_.sample_window == 0) return ok_status();
+void GraphService::await_consumer(std::uint64_t seq, std::uint64_t window,
+                                  const std::atomic<std::uint64_t>& done, const char* who) {
+  if (window == 0) return;
   bool logged = false;
-  while (seq >= buffer_next_seq_ + config_.sample_window) {
-    if (stop_ != nullptr && *stop_) return ok_status();
+  while (seq >= done + window && !(stop_ != nullptr && *stop_)) {
     const std::string waiting =
-        fmt::format("waiting for streak-buffer to commit sample seq {} (committed below {})",
-                    seq - config_.sample_window, buffer_next_seq_.load());
+        fmt::format("waiting for {} (seq {} out, done below {})", who, seq - 1, done.load());
     if (!logged) spdlog::info("graph: {}", waiting);
     logged = true;
     status_->heartbeat(msg::STATE_IDLE, waiting);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return ok_status();
 }
 
-void GraphService::await_buffer_commit_all(const std::atomic<bool>& stop) {
-  if (config_.sample_window == 0 || seq_ == 0) return;
+void GraphService::await_consumers(const std::atomic<bool>& stop) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!stop && buffer_next_seq_ <= seq_ && std::chrono::steady_clock::now() < deadline) {
-    status_->heartbeat(
-        msg::STATE_IDLE,
-        fmt::format("waiting for streak-buffer to commit up to sample seq {}", seq_));
+  const auto finished = [this] {
+    const ConsumerMarks done = consumer_marks();
+    return done.samples_next_seq > seq_ && done.states_next_seq > state_seq_;
+  };
+  while (!stop && !finished() && std::chrono::steady_clock::now() < deadline) {
+    status_->heartbeat(msg::STATE_IDLE,
+                       fmt::format("waiting for streak-buffer to commit up to sample seq {} and "
+                                   "streak-predict to answer up to state seq {}",
+                                   seq_, state_seq_));
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (auto pruned = prune_checkpoints(); !pruned) {
     spdlog::warn("graph: {}", pruned.error().message);
   }
-  if (buffer_next_seq_ <= seq_) {
+  if (!finished()) {
     spdlog::warn(
-        "graph: the buffer committed sample seqs below {} of {}; a restart regenerates "
-        "from ingest seq {}",
-        buffer_next_seq_.load(), seq_, checkpoints_.restart_point().next_seq);
+        "graph: the buffer committed sample seqs below {} of {}, the predictor answered state "
+        "seqs below {} of {}; a restart regenerates from ingest seq {}",
+        buffer_next_seq_.load(), seq_, predict_next_seq_.load(), state_seq_,
+        checkpoints_.restart_point().next_seq);
   }
 }
 
@@ -224,7 +244,7 @@ Status GraphService::run(const std::atomic<bool>& stop) {
     report_gap();
     status_->heartbeat(msg::STATE_BUSY, household_);
   }
-  await_buffer_commit_all(stop);
+  await_consumers(stop);
   samples_->wait_for_acknowledgments(std::chrono::seconds(30));
   sample_events_->wait_for_acknowledgments(std::chrono::seconds(30));
   states_->wait_for_acknowledgments(std::chrono::seconds(30));
@@ -342,7 +362,9 @@ Status GraphService::publish(scene::AssembledSteps&& steps) {
     state.day(day_index_);
     state.tick(tick_);
     state.time_min(tick.time_min);
-    state.seq(++counts.n_ticks);
+    ++counts.n_ticks;
+    await_consumer(state_seq_ + 1, config_.state_window, predict_next_seq_, "streak-predict");
+    state.seq(++state_seq_);
     state.parent(dds::to_wire(tick.state));
     if (auto written = states_->write(state); !written) return written;
 
@@ -353,7 +375,7 @@ Status GraphService::publish(scene::AssembledSteps&& steps) {
     delta.day(day_index_);
     delta.tick(tick_);
     delta.time_min(tick.time_min);
-    delta.seq(counts.n_ticks);
+    delta.seq(state_seq_);
     if (!previous_tick_.empty()) {
       const scene::Sample step{tick.time_min, previous_tick_, tick.state};
       const auto types = home_.empty() ? std::vector<scene::ChangeType>(tick.state.size())
@@ -379,7 +401,7 @@ Status GraphService::publish(scene::AssembledSteps&& steps) {
     message.split(split);
     message.day(day_index_);
     message.index_in_day(day_samples_++);
-    if (auto room = await_buffer(seq_ + 1); !room) return room;
+    await_consumer(seq_ + 1, config_.sample_window, buffer_next_seq_, "streak-buffer");
     message.seq(++seq_);
     message.time_min(sample.time_min);
     message.before(dds::to_wire(sample.before));
@@ -400,7 +422,7 @@ Status GraphService::publish_sample_event(msg::SessionEventKind kind) {
   event.split(dds::split_octet(split_));
   event.day(day_index_);
   event.last_seq(seq_);
-  if (auto room = await_buffer(seq_ + 1); !room) return room;
+  await_consumer(seq_ + 1, config_.sample_window, buffer_next_seq_, "streak-buffer");
   event.seq(++seq_);
   event.n_items(kind == msg::DAY_END ? day_samples_
                                      : static_cast<std::uint32_t>(counts.n_train_samples));

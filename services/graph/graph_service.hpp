@@ -6,8 +6,9 @@
 // Crash safety: after every session event that leaves no day open the service checkpoints
 // (graph_checkpoint.hpp) and publishes on streak/graph/position where a restart would continue;
 // ingest resends from there. The sample stream stays within sample_window seqs of what the
-// buffer committed (streak/buffer/position), so the durable sample history always holds every
-// sample the buffer may still need.
+// buffer committed (streak/buffer/position) and the state stream within state_window seqs of
+// what the predictor answered (streak/predict/position), so their durable histories always hold
+// what either may still need, and a restart regenerates what they might lack.
 #pragma once
 
 #include <atomic>
@@ -38,6 +39,8 @@ struct GraphConfig {
   // limit, for runs without a buffer). Below the durable history's depth, so a restarted buffer
   // gets every sample it had not committed.
   std::uint64_t sample_window = 4096;
+  // The same for graph states and the predictor's answered position (0: no predictor runs).
+  std::uint64_t state_window = 4096;
   // Take no observation before this many readers of streak/graph/state matched (the predictor,
   // a watcher): the state stream is volatile, so a tick published before they match is lost to
   // them.
@@ -48,6 +51,8 @@ class GraphService {
  public:
   static Result<std::unique_ptr<GraphService>> create(dds::ServiceContext& ctx,
                                                       const GraphConfig& config);
+  // A listener waiting for room in the inbox is released before the readers go.
+  ~GraphService() { inbox_.close(); }
 
   // Processes the stream until stop (or until exit_after_sessions sessions ended).
   Status run(const std::atomic<bool>& stop);
@@ -64,9 +69,10 @@ class GraphService {
   Status on_observation(const msg::Observation& observation);
   Status publish(scene::AssembledSteps&& steps);
   Status publish_sample_event(msg::SessionEventKind kind);
-  // Before sample-stream seq `seq` goes out: waits while it lies sample_window beyond the
-  // buffer's committed position.
-  Status await_buffer(std::uint64_t seq);
+  // Before seq `seq` of a stream goes out: waits while it lies `window` beyond the consumer's
+  // position `done` (`who` names the consumer in the status).
+  void await_consumer(std::uint64_t seq, std::uint64_t window,
+                      const std::atomic<std::uint64_t>& done, const char* who);
   GraphCheckpoint checkpoint() const;
   void restore(const GraphCheckpoint& checkpoint);
   // After an item: checkpoint if no day is open.
@@ -75,11 +81,11 @@ class GraphService {
   Status prune_checkpoints();
   // Where a restart would continue, for ingest.
   Status publish_position();
-  // At the end: the buffer commits everything, so the position reaches the end of the stream.
-  void await_buffer_commit_all(const std::atomic<bool>& stop);
+  // At the end: the consumers finish, so the position reaches the end of the stream.
+  void await_consumers(const std::atomic<bool>& stop);
   // No item popped for a while though later ones wait: say which seq is missing.
   void report_gap();
-  std::uint64_t committed_by_buffer() const;
+  ConsumerMarks consumer_marks() const;
 
   dds::ServiceContext& ctx_;
   GraphConfig config_;
@@ -94,8 +100,10 @@ class GraphService {
   Sequencer sequencer_;
   CheckpointLog checkpoints_;
   std::uint64_t run_id_ = 0;
-  std::atomic<std::uint64_t> buffer_next_seq_{1};  // from streak/buffer/position
-  const std::atomic<bool>* stop_ = nullptr;        // run()'s
+  std::atomic<std::uint64_t> buffer_next_seq_{1};   // from streak/buffer/position
+  std::atomic<std::uint64_t> predict_next_seq_{1};  // from streak/predict/position
+  std::uint64_t state_seq_ = 0;                     // last seq on the state stream
+  const std::atomic<bool>* stop_ = nullptr;         // run()'s
   std::chrono::steady_clock::time_point last_progress_;
   bool gap_reported_ = false;
 
@@ -117,6 +125,7 @@ class GraphService {
   std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> observations_;
   std::unique_ptr<dds::Reader<msg::SessionEventPubSubType>> events_;
   std::unique_ptr<dds::Reader<msg::StreamPositionPubSubType>> buffer_position_;
+  std::unique_ptr<dds::Reader<msg::StreamPositionPubSubType>> predict_position_;
 };
 
 }  // namespace streak::services

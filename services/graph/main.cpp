@@ -22,6 +22,10 @@ int main(int argc, char** argv) {
                  "publish no sample this many seqs beyond what streak-buffer committed (0: no "
                  "limit, for a run without a buffer)")
       ->capture_default_str();
+  app.add_option("--state-window", config.state_window,
+                 "publish no graph state this many seqs beyond what streak-predict answered (0: "
+                 "no limit, for a run without a predictor)")
+      ->capture_default_str();
   streak::dds::add_reader_wait_options(app, config.state_readers, "state-readers",
                                        "take no observation before this many graph-state readers "
                                        "matched (e.g. 1 for streak-predict): none misses a tick");

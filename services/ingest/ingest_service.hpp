@@ -50,6 +50,8 @@ class IngestService {
  public:
   static Result<std::unique_ptr<IngestService>> create(dds::ServiceContext& ctx,
                                                        const IngestConfig& config);
+  // A listener waiting for room in the inbox is released before the readers go.
+  ~IngestService() { raw_inbox_.close(); }
 
   // Dataset mode: streams everything and returns (or returns early on stop). Live mode: relays
   // until stop.

@@ -40,6 +40,10 @@ Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceConte
       dds::Writer<msg::RelocationPredictionPubSubType>::create(ctx, dds::topics::kPredictions);
   if (!predictions) return predictions.error();
   self->predictions_ = std::move(*predictions);
+  auto position =
+      dds::Writer<msg::StreamPositionPubSubType>::create(ctx, dds::topics::kPredictPosition);
+  if (!position) return position.error();
+  self->position_ = std::move(*position);
   auto status = dds::StatusReporter::create(ctx, "predict");
   if (!status) return status.error();
   self->status_ = std::move(*status);
@@ -85,20 +89,18 @@ Status PredictService::load_state() {
   if (!doc) return doc.error();
   if (!*doc) return ok_status();
   try {
-    answered_ = (**doc).at("answered").get<std::map<std::string, std::uint64_t>>();
+    answered_seq_ = (**doc).at("answered_seq").get<std::uint64_t>();
     counts_.n_missed = (**doc).at("n_missed").get<std::uint64_t>();
   } catch (const nlohmann::json::exception& e) {
     return make_error(ErrorCode::kParse, "{}: {}", config_.state_path, e.what());
   }
-  admitted_ = answered_;
-  for (const auto& [household, seq] : answered_) {
-    spdlog::info("predict: {} answered up to state seq {}; continuing after it", household, seq);
-  }
+  admitted_seq_ = answered_seq_;
+  spdlog::info("predict: states answered up to seq {}; continuing after it", answered_seq_);
   return ok_status();
 }
 
 bool PredictService::admit(const msg::GraphState& state) {
-  std::uint64_t& last = admitted_[state.household()];
+  std::uint64_t& last = admitted_seq_;
   if (state.seq() <= last) {
     std::lock_guard lock(counts_mutex_);
     ++counts_.n_repeated;
@@ -110,20 +112,35 @@ bool PredictService::admit(const msg::GraphState& state) {
       std::lock_guard lock(counts_mutex_);
       counts_.n_missed += missed;
     }
-    status_->reject(
-        dds::topics::kGraphStates.name,
-        fmt::format("{} state seqs {}..{}", state.household(), last + 1, state.seq() - 1),
-        fmt::format("{} ticks never arrived: not answered", missed));
+    status_->reject(dds::topics::kGraphStates.name,
+                    fmt::format("state seqs {}..{} (before {}'s)", last + 1, state.seq() - 1,
+                                state.household()),
+                    fmt::format("{} ticks never arrived: not answered", missed));
   }
   last = state.seq();
   return true;
 }
 
 Status PredictService::mark_answered(const msg::GraphState& state) {
-  answered_[state.household()] = state.seq();
-  if (config_.state_path.empty()) return ok_status();
-  return save_state_file(config_.state_path, kStateFormat, kStateVersion,
-                         {{"answered", answered_}, {"n_missed", counts().n_missed}});
+  answered_seq_ = state.seq();
+  if (!config_.state_path.empty()) {
+    if (auto saved =
+            save_state_file(config_.state_path, kStateFormat, kStateVersion,
+                            {{"answered_seq", answered_seq_}, {"n_missed", counts().n_missed}});
+        !saved) {
+      return saved;
+    }
+  }
+  return publish_position();
+}
+
+Status PredictService::publish_position() {
+  msg::StreamPosition position;
+  position.consumer("predict");
+  position.run_id(0);
+  position.next_seq(answered_seq_ + 1);
+  position.session(-1);
+  return position_->write(position);
 }
 
 PredictCounts PredictService::counts() const {
@@ -156,6 +173,7 @@ Status PredictService::run(const std::atomic<bool>& stop) {
       !ready) {
     return ready;
   }
+  if (auto published = publish_position(); !published) return published;
   status_->heartbeat(msg::STATE_RUNNING, "waiting for graph states", true);
   while (!stop) {
     auto item = inbox_.pop(std::chrono::milliseconds(100));

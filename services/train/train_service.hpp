@@ -33,6 +33,8 @@ class TrainService {
  public:
   static Result<std::unique_ptr<TrainService>> create(dds::ServiceContext& ctx,
                                                       const TrainServiceConfig& config);
+  // A listener waiting for room in the inbox is released before the readers go.
+  ~TrainService() { inbox_.close(); }
   Status run(const std::atomic<bool>& stop);
 
   std::int32_t n_completed_sessions() const { return learner_->n_completed_sessions(); }

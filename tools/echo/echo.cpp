@@ -36,6 +36,7 @@ Result<std::uint64_t> run_echo(dds::ServiceContext& ctx, const EchoOptions& opti
     out.flush();
     ++n_written;
   }
+  lines.close();  // a listener waiting for room must not hold up the subscription's removal
   return n_written;
 }
 

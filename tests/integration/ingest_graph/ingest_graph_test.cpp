@@ -102,7 +102,8 @@ TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
 
   services::GraphConfig graph_config;
   graph_config.data_dir = dirty_.path();
-  graph_config.sample_window = 0;  // no buffer here
+  graph_config.sample_window = 0;  // no buffer and no predictor here
+  graph_config.state_window = 0;
   auto graph = services::GraphService::create(*graph_ctx, graph_config);
   ASSERT_TRUE(graph.ok()) << graph.error().message;
   testing::Background graph_thread(**graph);
@@ -209,7 +210,8 @@ TEST_F(IngestGraphTest, LiveObservationsAreValidatedAndRelayed) {
 
   services::GraphConfig graph_config;
   graph_config.data_dir = clean_.path();
-  graph_config.sample_window = 0;  // no buffer here
+  graph_config.sample_window = 0;  // no buffer and no predictor here
+  graph_config.state_window = 0;
   auto graph = services::GraphService::create(*graph_ctx, graph_config);
   ASSERT_TRUE(graph.ok()) << graph.error().message;
   testing::Background graph_thread(**graph);

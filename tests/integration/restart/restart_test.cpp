@@ -71,7 +71,9 @@ TEST_F(RestartTest, KilledBufferAndTrainerResumeToTheUninterruptedResult) {
 
   auto buffer = start_buffer();
   auto train = start_train();
-  auto graph = start("graph", STREAK_GRAPH_EXE, {"--data", data_dir().string()});
+  // No predictor here: the graph service need not wait for one.
+  auto graph =
+      start("graph", STREAK_GRAPH_EXE, {"--data", data_dir().string(), "--state-window", "0"});
   // About two seconds per household's training days, so the buffer dies mid-session.
   auto ingest = start("ingest", STREAK_INGEST_EXE,
                       {"--data", data_dir().string(), "--realtime", "60000", "--await-model",

@@ -95,6 +95,14 @@ inline constexpr TopicDef<msg::StreamPositionPubSubType> kBufferPosition{
     .summary = "sample seqs the buffer has committed",
     .writers = {R::kBuffer},
     .readers = {R::kGraph, R::kEcho}};
+// What the predictor has answered of the graph's state stream: the graph service runs at most a
+// window ahead of it, and after its own restart regenerates the states from there.
+inline constexpr TopicDef<msg::StreamPositionPubSubType> kPredictPosition{
+    .name = "streak/predict/position",
+    .qos = QosProfile::kLatest,
+    .summary = "state seqs the predictor has answered",
+    .writers = {R::kPredict},
+    .readers = {R::kGraph, R::kEcho}};
 inline constexpr TopicDef<msg::TrainingSetPubSubType> kTrainingSets{
     .name = "streak/buffer/training_set",
     .qos = QosProfile::kReplayable,
@@ -161,15 +169,12 @@ constexpr TopicAccess access_of(const TopicDef<TypeSupportT>& def) {
 
 // Every topic, in the order above.
 inline constexpr std::tuple kAllTopics{
-    topics::kRawObservations,  topics::kObservations,
-    topics::kSessionEvents,    topics::kGraphDeltas,
-    topics::kGraphStates,      topics::kSamples,
-    topics::kSampleEvents,     topics::kGraphPosition,
-    topics::kBufferPosition,   topics::kTrainingSets,
-    topics::kModelSnapshots,   topics::kSampleFeatures,
-    topics::kTrainingProgress, topics::kPredictionRequests,
-    topics::kPredictions,      topics::kStatus,
-    topics::kRejects,
+    topics::kRawObservations, topics::kObservations,     topics::kSessionEvents,
+    topics::kGraphDeltas,     topics::kGraphStates,      topics::kSamples,
+    topics::kSampleEvents,    topics::kGraphPosition,    topics::kBufferPosition,
+    topics::kPredictPosition, topics::kTrainingSets,     topics::kModelSnapshots,
+    topics::kSampleFeatures,  topics::kTrainingProgress, topics::kPredictionRequests,
+    topics::kPredictions,     topics::kStatus,           topics::kRejects,
 };
 
 // make(def...) over every topic of kAllTopics: each call site builds its own table from the one

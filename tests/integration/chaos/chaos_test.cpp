@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: Apache-2.0
+// Chaos: streak-launch runs the five services as processes on a private domain and, with
+// --chaos SEED, SIGKILLs each of them once at a moment drawn from the seed; its supervisor
+// restarts them. The run must end as an uninterrupted one does: the final weights and the memory
+// equal the offline learning core's bit for bit, every sample stored exactly once, every state
+// tick answered, each test-day tick by the model trained on its household. STREAK_CHAOS_SEED
+// replays a failing seed.
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "child_process.hpp"
+#include "dds_test_support.hpp"
+#include "offline_learning.hpp"
+#include "streak/dds/wire.hpp"
+#include "streak/learn/strategy.hpp"
+#include "streak/learn/strategy_checkpoint.hpp"
+#include "streak/store/buffer_store.hpp"
+#include "synthetic_fixture.hpp"
+
+namespace streak {
+namespace {
+
+using testing::Collector;
+using testing::wait_until;
+
+constexpr int kDomain = 166;
+constexpr int kEpochs = 20;
+constexpr std::uint64_t kSeed = 3;
+
+std::uint64_t chaos_seed() {
+  const char* text = std::getenv("STREAK_CHAOS_SEED");
+  return text != nullptr ? std::strtoull(text, nullptr, 10) : 20261218;
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(ChaosTest, EveryServiceKilledOnceAndRestartedEndsAsTheUninterruptedRun) {
+  testing::TempDir dir;
+  auto dataset = testing::write_synthetic(dir.path() / "data", 3, 2, 1);
+  ASSERT_TRUE(dataset.ok()) << dataset.error().message;
+
+  auto probe = testing::loopback_context(kDomain, "probe");
+  ASSERT_TRUE(probe);
+  Collector<msg::GraphStatePubSubType> states(*probe, dds::topics::kGraphStates);
+  Collector<msg::RelocationPredictionPubSubType> predictions(*probe, dds::topics::kPredictions);
+
+  const std::uint64_t seed = chaos_seed();
+  std::printf("chaos seed %llu (replay with STREAK_CHAOS_SEED=%llu)\n",
+              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed));
+  const std::filesystem::path out = dir.path() / "out";
+  const std::filesystem::path log = dir.path() / "launch.log";
+  auto launch = launch::ChildProcess::spawn("launch",
+                                            {STREAK_LAUNCH_EXE,
+                                             "--bin",
+                                             STREAK_BUILD_DIR,
+                                             "--out",
+                                             out.string(),
+                                             "--data",
+                                             (dir.path() / "data").string(),
+                                             "--domain",
+                                             std::to_string(kDomain),
+                                             "--transport",
+                                             "loopback",
+                                             "--insecure",
+                                             "--epochs",
+                                             std::to_string(kEpochs),
+                                             "--seed",
+                                             std::to_string(kSeed),
+                                             "--realtime",
+                                             "60000",
+                                             "--chaos",
+                                             std::to_string(seed),
+                                             "--chaos-window",
+                                             "12"},
+                                            log);
+  ASSERT_TRUE(launch.ok()) << launch.error().message;
+  std::optional<int> code;
+  ASSERT_TRUE(
+      wait_until([&] { return (code = launch->poll()).has_value(); }, std::chrono::seconds(600)));
+  const std::string output = read_text(log);
+  ASSERT_EQ(*code, 0) << output;
+  EXPECT_NE(output.find("chaos kills 5 of 5"), std::string::npos) << output;
+  for (const char* name : {"ingest", "graph", "buffer", "train", "predict"}) {
+    EXPECT_NE(output.find(fmt::format("restarted streak-{}", name)), std::string::npos)
+        << name << " was not restarted\n"
+        << output;
+  }
+
+  // The uninterrupted result: the services' default preset.
+  learn::StrategyConfig config = *learn::strategy_preset("streak");
+  config.n_epochs = kEpochs;
+  config.seed = kSeed;
+  testing::OfflineLearning offline;
+  testing::learn_offline(*dataset, config, offline);
+  if (::testing::Test::HasFatalFailure()) return;
+  auto final_checkpoint = learn::load_strategy_checkpoint(out / "checkpoints" / "session_2");
+  ASSERT_TRUE(final_checkpoint.ok()) << final_checkpoint.error().message;
+  const Eigen::VectorXf& expected = offline.runner->model().params();
+  const Eigen::VectorXf& weights = final_checkpoint->model.params;
+  ASSERT_EQ(weights.size(), expected.size());
+  EXPECT_TRUE((weights.array() == expected.array()).all())
+      << "max |difference| " << (weights - expected).cwiseAbs().maxCoeff();
+  auto store = store::BufferStore::open(out / "buffer.db", dataset->vocabulary.size());
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  testing::expect_same_memory(offline.memory, **store);
+
+  // Every sample stored, once (the keys are the primary key, so a count equal to the dataset's
+  // is every one of them).
+  for (std::size_t k = 0; k < dataset->households.size(); ++k) {
+    for (const auto split : {scene::Split::kTrain, scene::Split::kTest}) {
+      const auto& days = split == scene::Split::kTrain ? dataset->households[k].train
+                                                       : dataset->households[k].test;
+      std::int64_t n = 0;
+      for (const auto& day : days) n += static_cast<std::int64_t>(day.samples.size());
+      auto stored = (*store)->count_samples(static_cast<std::int32_t>(k), split);
+      ASSERT_TRUE(stored.ok());
+      EXPECT_EQ(*stored, n) << "session " << k << " " << scene::split_name(split);
+    }
+  }
+
+  // Every tick answered; a test-day tick by its session's model.
+  std::map<std::tuple<std::string, int, std::int32_t, std::uint32_t>, std::int32_t> ticks;
+  for (const auto& state : states.items()) {
+    ticks[{state.household(), state.split(), state.day(), state.tick()}] = state.session();
+  }
+  std::set<std::tuple<std::string, int, std::int32_t, std::uint32_t>> answered;
+  for (const auto& prediction : predictions.items()) {
+    const auto key = std::make_tuple(prediction.household(), int{prediction.split()},
+                                     prediction.day(), prediction.tick());
+    const auto tick = ticks.find(key);
+    ASSERT_NE(tick, ticks.end()) << "a prediction for a tick never published";
+    answered.insert(key);
+    if (prediction.split() == dds::split_octet(scene::Split::kTest)) {
+      EXPECT_EQ(prediction.model_version(), static_cast<std::uint32_t>(tick->second + 1))
+          << prediction.household() << " test day " << prediction.day() << " tick "
+          << prediction.tick();
+    }
+  }
+  EXPECT_EQ(answered.size(), ticks.size()) << "ticks never answered";
+  EXPECT_GT(ticks.size(), 0u);
+}
+
+}  // namespace
+}  // namespace streak
