@@ -211,6 +211,8 @@ void GraphService::report_gap() {
 }
 
 Status GraphService::run(const std::atomic<bool>& stop) {
+  // Where the stream continues, at once: ingest waits for it.
+  if (auto published = publish_position(); !published) return published;
   if (auto ready = dds::await_readers(*states_, config_.state_readers, stop, *status_,
                                       "is streak-predict up?");
       !ready) {
@@ -218,7 +220,6 @@ Status GraphService::run(const std::atomic<bool>& stop) {
   }
   stop_ = &stop;
   last_progress_ = std::chrono::steady_clock::now();
-  if (auto published = publish_position(); !published) return published;
   status_->heartbeat(msg::STATE_RUNNING, "waiting for observations", true);
   std::uint64_t n_redelivered = 0;
   while (!stop) {

@@ -203,9 +203,10 @@ Status launch_pipeline(LaunchOptions& options) {
   if (stop) return streak::make_error(streak::ErrorCode::kState, "interrupted");
   spdlog::info(
       "pipeline done in {:.1f} s: {} sessions, model version {}, {} predictions for {} "
-      "state ticks, {} rejects",
+      "state ticks, {} rejects; {} test-day predictions, {} not by their session's model",
       seconds, watcher.n_sessions_streamed(), watcher.newest_model(), watcher.n_predictions(),
-      watcher.n_states(), watcher.n_rejects());
+      watcher.n_states(), watcher.n_rejects(), watcher.n_test_predictions(),
+      watcher.n_test_by_another_model());
 
   std::printf("\n## Memory buffer per session (SQLite %s)\n\n", db.c_str());
   std::fflush(stdout);

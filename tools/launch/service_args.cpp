@@ -15,9 +15,9 @@ std::vector<ServiceCommand> service_commands(const PipelineSettings& s) {
     buffer.push_back(arg);
     train.push_back(arg);
   }
-  // Graph states and predictions are volatile: a reader gets only what was written after the
-  // writer matched it. So the graph service holds its stream until the predictor and the
-  // launcher's watcher matched, and the predictor until the watcher did: every tick is answered.
+  // The graph service holds its stream until the predictor and the launcher's watcher matched,
+  // and the predictor until the watcher did, so the start does not depend on the recent history
+  // those topics keep for readers that join late (a restarted service's).
   std::vector<std::string> predict{"--data",  s.data_dir,      "--await-model",
                                    "--state", s.predict_state, "--wait-prediction-readers",
                                    "1"};

@@ -8,13 +8,9 @@
 #include <spdlog/spdlog.h>
 
 namespace streak::launch {
-namespace {
-
-std::chrono::milliseconds back_off(int restarts) {
-  return std::chrono::milliseconds(1000 << std::min(restarts, 4));
+std::chrono::milliseconds Supervisor::back_off(int restarts) const {
+  return first_back_off_ * (1 << std::min(restarts, 4));
 }
-
-}  // namespace
 
 Status Supervisor::start(const std::string& name, std::vector<std::string> argv,
                          const std::filesystem::path& log_file) {

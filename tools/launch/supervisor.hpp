@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Supervisor: the launcher's children, restarted when they crash, like compose's
 // `restart: on-failure`: a child that exits non-zero (or is killed) is started again with the
-// same command line after a back-off (1 s, doubling, at most 16 s), its log appended to; after
+// same command line after a back-off (first_back_off, doubling, at most 16 times it), its log
+// appended to; after
 // max_restarts restarts of one service the run fails. A child that exits 0 is done.
 #pragma once
 
@@ -17,7 +18,9 @@ namespace streak::launch {
 
 class Supervisor {
  public:
-  explicit Supervisor(int max_restarts = 10) : max_restarts_(max_restarts) {}
+  explicit Supervisor(int max_restarts = 10,
+                      std::chrono::milliseconds first_back_off = std::chrono::seconds(1))
+      : max_restarts_(max_restarts), first_back_off_(first_back_off) {}
   ~Supervisor() { stop_all(); }
 
   Status start(const std::string& name, std::vector<std::string> argv,
@@ -46,7 +49,10 @@ class Supervisor {
   Service* find(const std::string& name);
   const Service* find(const std::string& name) const;
 
+  std::chrono::milliseconds back_off(int restarts) const;
+
   int max_restarts_;
+  std::chrono::milliseconds first_back_off_;
   std::vector<Service> services_;
 };
 

@@ -31,6 +31,10 @@ class Watcher {
   std::uint64_t n_predictions() const { return n_predictions_; }
   std::uint64_t n_states() const { return n_states_; }
   std::uint64_t n_rejects() const { return n_rejects_; }
+  // Test-day ticks answered, and how many of them by a model other than their session's
+  // (version session + 1): what --await-model rules out.
+  std::uint64_t n_test_predictions() const { return n_test_predictions_; }
+  std::uint64_t n_test_by_another_model() const { return n_test_by_another_model_; }
   // Since when nothing new happened (a sample-stream event, a state, an epoch, a model, a
   // prediction), and what each service last said it was doing: what a stall waits on.
   std::chrono::steady_clock::duration idle_for() const;
@@ -53,11 +57,14 @@ class Watcher {
   std::atomic<std::uint64_t> n_predictions_{0};
   std::atomic<std::uint64_t> n_states_{0};
   std::atomic<std::uint64_t> n_rejects_{0};
+  std::atomic<std::uint64_t> n_test_predictions_{0};
+  std::atomic<std::uint64_t> n_test_by_another_model_{0};
   mutable std::mutex seen_mutex_;
   std::set<std::int32_t> sessions_ended_;
   std::map<std::string, std::uint64_t> newest_state_seq_;  // per household
   std::set<std::tuple<std::string, int, std::int32_t, std::uint32_t>> answered_ticks_;
   std::map<std::string, std::string> service_detail_;  // service -> its last status
+  std::map<std::string, std::int32_t> session_of_;     // household -> its learning session
   std::atomic<std::int64_t> last_progress_ns_{
       std::chrono::steady_clock::now().time_since_epoch().count()};
   std::mutex print_mutex_;

@@ -86,8 +86,15 @@ TEST(ChaosTest, EveryServiceKilledOnceAndRestartedEndsAsTheUninterruptedRun) {
   ASSERT_TRUE(
       wait_until([&] { return (code = launch->poll()).has_value(); }, std::chrono::seconds(600)));
   const std::string output = read_text(log);
+  for (const char* summary : {"restarts:", "pipeline done"}) {  // for the record
+    const auto at = output.find(summary);
+    if (at != std::string::npos) {
+      std::printf("%s\n", output.substr(at, output.find('\n', at) - at).c_str());
+    }
+  }
   ASSERT_EQ(*code, 0) << output;
   EXPECT_NE(output.find("chaos kills 5 of 5"), std::string::npos) << output;
+  EXPECT_NE(output.find(" 0 not by their session's model"), std::string::npos) << output;
   for (const char* name : {"ingest", "graph", "buffer", "train", "predict"}) {
     EXPECT_NE(output.find(fmt::format("restarted streak-{}", name)), std::string::npos)
         << name << " was not restarted\n"

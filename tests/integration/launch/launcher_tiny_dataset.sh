@@ -16,6 +16,7 @@ line=$(grep "pipeline done" "$work/launch.log")
 predictions=$(echo "$line" | sed -E 's/.* ([0-9]+) predictions for ([0-9]+) state ticks.*/\1/')
 ticks=$(echo "$line" | sed -E 's/.* ([0-9]+) predictions for ([0-9]+) state ticks.*/\2/')
 [ "$predictions" = "$ticks" ] && [ "$ticks" -gt 0 ] || fail "$predictions predictions for $ticks ticks"
+echo "$line" | grep -q " 0 not by their session's model" || fail "test-day ticks answered by another model"
 grep -q "model version 2" "$work/launch.log" || fail "no second model version"
 grep -q "## After learning session 1" "$work/launch.log" || fail "no final tables"
 grep -q "| household1 |" "$work/launch.log" || fail "no table row of household1"

@@ -17,7 +17,8 @@ enum class QosProfile {
   // KEEP_LAST kDurableDepth, heartbeat 100 ms. The writer stays within a window of the
   // consumer's committed position (kBufferPosition), so whatever it has not committed is there.
   kDurableStream,
-  // Streams a restarted consumer catches up on (graph states): RELIABLE, TRANSIENT_LOCAL,
+  // Streams a restarted consumer catches up on (graph states, predictions): RELIABLE,
+  // TRANSIENT_LOCAL,
   // KEEP_ALL bounded to kRecentDepth; a full writer blocks until the oldest is acknowledged,
   // and the newest kRecentDepth acknowledged ones stay for a consumer that comes back.
   kRecentStream,

@@ -134,9 +134,11 @@ inline constexpr TopicDef<msg::PredictionRequestPubSubType> kPredictionRequests{
     .summary = "explicit prediction requests",
     .writers = {R::kRobot},
     .readers = {R::kPredict, R::kEcho}};
+// Recent history: a reader matched a moment after a restarted predictor began answering still
+// gets those answers.
 inline constexpr TopicDef<msg::RelocationPredictionPubSubType> kPredictions{
     .name = "streak/predict/relocations",
-    .qos = QosProfile::kStream,
+    .qos = QosProfile::kRecentStream,
     .summary = "predicted relocations per state",
     .writers = {R::kPredict},
     .readers = {R::kRobot, R::kEcho}};
