@@ -52,15 +52,16 @@ Result<Vocabulary> build_raw_vocabulary(const fs::path& root,
       return make_error(ErrorCode::kValidation, "{}: no training routines",
                         (root / name / "routines_train").string());
     }
-    auto first = read_raw_routine(routines->front(), *classes);
+    const std::vector<Node>& household = classes->nodes;
+    auto first = read_raw_routine(routines->front(), household, classes->dropped_ids);
     if (!first) return first.error();
     const SparseGraph& graph = first->graphs.front();
-    for (std::size_t i = 0; i < classes->size(); ++i) {
-      const Node& node = (*classes)[i];
+    for (std::size_t i = 0; i < household.size(); ++i) {
+      const Node& node = household[i];
       if (!index_of.emplace(node.id, static_cast<NodeIndex>(nodes.size())).second) continue;
       nodes.push_back(node);
       parent_ids.push_back(
-          graph.parent[i] < 0 ? -1 : (*classes)[static_cast<std::size_t>(graph.parent[i])].id);
+          graph.parent[i] < 0 ? -1 : household[static_cast<std::size_t>(graph.parent[i])].id);
     }
   }
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -124,10 +125,10 @@ Result<HouseholdNodes> DatasetSource::household_nodes(const std::string& name) c
   auto classes = read_raw_classes(path);
   if (!classes) return classes.error();
   std::vector<std::string> origins;
-  for (std::size_t k = 0; k < classes->size(); ++k) {
-    origins.push_back(fmt::format("{}: node {}", path.string(), (*classes)[k].id));
+  for (const Node& node : classes->nodes) {
+    origins.push_back(fmt::format("{}: node {}", path.string(), node.id));
   }
-  return HouseholdNodes::create(vocabulary_, std::move(*classes), origins);
+  return HouseholdNodes::create(vocabulary_, std::move(classes->nodes), origins);
 }
 
 Result<std::vector<DayLog>> DatasetSource::day_logs(const std::string& name,
@@ -138,6 +139,10 @@ Result<std::vector<DayLog>> DatasetSource::day_logs(const std::string& name,
     if (!days) return days.error();
     return std::move(days->logs);
   }
+  // The clothes_* ids the household leaves out: routine edges name them, and an id that is in
+  // neither list is an error.
+  auto classes = read_raw_classes(root_ / name / "classes.json");
+  if (!classes) return classes.error();
   std::vector<DayLog> logs;
   for (const Split split : {Split::kTrain, Split::kTest}) {
     const fs::path folder =
@@ -145,7 +150,7 @@ Result<std::vector<DayLog>> DatasetSource::day_logs(const std::string& name,
     auto paths = list_raw_routines(folder);
     if (!paths) return paths.error();
     for (const fs::path& path : *paths) {
-      auto routine = read_raw_routine(path, nodes.nodes());
+      auto routine = read_raw_routine(path, nodes.nodes(), classes->dropped_ids);
       if (!routine) return routine.error();
       const std::string stem = path.filename().string();
       std::int32_t index = 0;

@@ -8,14 +8,14 @@
 
 namespace streak::scene {
 
-Result<std::vector<Node>> read_raw_classes(const std::filesystem::path& path) {
+Result<RawClasses> read_raw_classes(const std::filesystem::path& path) {
   auto text = detail::read_gz_file(path);
   if (!text) return text.error();
   const nlohmann::json document = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
   if (document.is_discarded()) {
     return make_error(ErrorCode::kParse, "{}: malformed JSON", path.string());
   }
-  std::vector<Node> nodes;
+  RawClasses classes;
   try {
     const auto& records = document.at("nodes");
     for (std::size_t k = 0; k < records.size(); ++k) {
@@ -24,14 +24,17 @@ Result<std::vector<Node>> read_raw_classes(const std::filesystem::path& path) {
       node.id = record.at("id").get<std::int32_t>();
       node.class_name = record.at("class_name").get<std::string>();
       node.category = record.at("category").get<std::string>();
-      if (node.class_name.starts_with("clothes_")) continue;
+      if (node.class_name.starts_with("clothes_")) {
+        classes.dropped_ids.push_back(node.id);
+        continue;
+      }
       node.movable = is_movable_category(node.category);
-      nodes.push_back(std::move(node));
+      classes.nodes.push_back(std::move(node));
     }
   } catch (const nlohmann::json::exception& e) {
     return make_error(ErrorCode::kParse, "{}: {}", path.string(), e.what());
   }
-  return nodes;
+  return classes;
 }
 
 }  // namespace streak::scene

@@ -3,6 +3,9 @@
 // in-tree over the household's nodes, and turning the states into observation rows.
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <limits>
+#include <optional>
 #include <unordered_map>
 
 #include "detail/gz_file.hpp"
@@ -13,14 +16,44 @@
 namespace streak::scene {
 namespace {
 
+// Node id -> local index for the household's nodes, kDropped for the clothes_* nodes it leaves out.
 using IdMap = std::unordered_map<std::int32_t, std::int32_t>;
+constexpr std::int32_t kDropped = -1;
+
+// Where the scanner is, for the messages of checks that are not syntax.
+struct Place {
+  const std::string& file;
+  std::size_t graph = 0;
+  std::size_t edge = 0;
+};
+
+// An edge end as a household node: its local index, or kDropped. kValidation naming the file,
+// graph, edge and id when it is missing, not an integer or not a node of classes.json.
+Result<std::int32_t> edge_end(const std::optional<double>& id, std::string_view key,
+                              const IdMap& local_of, const Place& place) {
+  if (!id) {
+    return make_error(ErrorCode::kValidation, "{}: graph {}: edge {} has no {}", place.file,
+                      place.graph, place.edge, key);
+  }
+  // Range first: casting a double outside int32 is undefined.
+  const bool integer = *id == std::floor(*id) && *id >= std::numeric_limits<std::int32_t>::min() &&
+                       *id <= std::numeric_limits<std::int32_t>::max();
+  const auto found = integer ? local_of.find(static_cast<std::int32_t>(*id)) : local_of.end();
+  if (found == local_of.end()) {
+    return make_error(ErrorCode::kValidation,
+                      "{}: graph {}: edge {}: {} {} is not a node of the household (classes.json)",
+                      place.file, place.graph, place.edge, key, *id);
+  }
+  return found->second;
+}
 
 // One edge object {from_id, relation_type, to_id}, appended to out if it is an INSIDE or ON edge
 // between two kept nodes (other relations and clothes_* nodes are dropped).
-Status scan_edge(detail::JsonScanner& scanner, const IdMap& local_of, std::vector<RawEdge>& out) {
+Status scan_edge(detail::JsonScanner& scanner, const IdMap& local_of, const Place& place,
+                 std::vector<RawEdge>& out) {
   if (auto open = scanner.expect('{'); !open) return open.error();
-  double from = -1.0;
-  double to = -1.0;
+  std::optional<double> from;
+  std::optional<double> to;
   std::string_view relation;
   if (!scanner.consume('}')) {
     while (true) {
@@ -43,20 +76,23 @@ Status scan_edge(detail::JsonScanner& scanner, const IdMap& local_of, std::vecto
       if (!*more) break;
     }
   }
+  auto source = edge_end(from, "from_id", local_of, place);
+  if (!source) return source.error();
+  auto target = edge_end(to, "to_id", local_of, place);
+  if (!target) return target.error();
   const auto parsed = parse_relation(relation);
-  const auto source = local_of.find(static_cast<std::int32_t>(from));
-  const auto target = local_of.find(static_cast<std::int32_t>(to));
-  if (parsed && source != local_of.end() && target != local_of.end()) {
-    out.push_back(RawEdge{source->second, target->second, *parsed});
+  if (parsed && *source != kDropped && *target != kDropped) {
+    out.push_back(RawEdge{*source, *target, *parsed});
   }
   return ok_status();
 }
 
-Status scan_edges(detail::JsonScanner& scanner, const IdMap& local_of, std::vector<RawEdge>& out) {
+Status scan_edges(detail::JsonScanner& scanner, const IdMap& local_of, Place place,
+                  std::vector<RawEdge>& out) {
   if (auto open = scanner.expect('['); !open) return open.error();
   if (scanner.consume(']')) return ok_status();
-  while (true) {
-    if (auto edge = scan_edge(scanner, local_of, out); !edge) return edge.error();
+  for (place.edge = 0;; ++place.edge) {
+    if (auto edge = scan_edge(scanner, local_of, place, out); !edge) return edge.error();
     auto more = scanner.next_element(']');
     if (!more) return more.error();
     if (!*more) return ok_status();
@@ -64,7 +100,8 @@ Status scan_edges(detail::JsonScanner& scanner, const IdMap& local_of, std::vect
 }
 
 // One graph object; only "edges" is read.
-Status scan_graph(detail::JsonScanner& scanner, const IdMap& local_of, std::vector<RawEdge>& out) {
+Status scan_graph(detail::JsonScanner& scanner, const IdMap& local_of, const Place& place,
+                  std::vector<RawEdge>& out) {
   if (auto open = scanner.expect('{'); !open) return open.error();
   if (scanner.consume('}')) return ok_status();
   while (true) {
@@ -72,7 +109,7 @@ Status scan_graph(detail::JsonScanner& scanner, const IdMap& local_of, std::vect
     if (!key) return key.error();
     if (auto colon = scanner.expect(':'); !colon) return colon.error();
     if (*key == "edges") {
-      if (auto edges = scan_edges(scanner, local_of, out); !edges) return edges.error();
+      if (auto edges = scan_edges(scanner, local_of, place, out); !edges) return edges.error();
     } else if (auto skipped = scanner.skip_value(); !skipped) {
       return skipped.error();
     }
@@ -95,13 +132,16 @@ Status scan_times(detail::JsonScanner& scanner, std::vector<double>& times) {
   }
 }
 
-Status scan_graphs(detail::JsonScanner& scanner, const IdMap& local_of,
+Status scan_graphs(detail::JsonScanner& scanner, const IdMap& local_of, const std::string& file,
                    std::vector<std::vector<RawEdge>>& graphs) {
   if (auto open = scanner.expect('['); !open) return open.error();
   if (scanner.consume(']')) return ok_status();
   while (true) {
+    const Place place{file, graphs.size()};
     graphs.emplace_back();
-    if (auto graph = scan_graph(scanner, local_of, graphs.back()); !graph) return graph.error();
+    if (auto graph = scan_graph(scanner, local_of, place, graphs.back()); !graph) {
+      return graph.error();
+    }
     auto more = scanner.next_element(']');
     if (!more) return more.error();
     if (!*more) return ok_status();
@@ -129,14 +169,17 @@ Status check_tree(const SparseGraph& graph, const std::vector<Node>& nodes,
 }  // namespace
 
 Result<RawRoutine> read_raw_routine(const std::filesystem::path& path,
-                                    const std::vector<Node>& nodes) {
+                                    const std::vector<Node>& nodes,
+                                    const std::vector<std::int32_t>& dropped_ids) {
   auto text = detail::read_gz_file(path);
   if (!text) return text.error();
   IdMap local_of;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     local_of.emplace(nodes[i].id, static_cast<std::int32_t>(i));
   }
-  detail::JsonScanner scanner(path.string(), *text);
+  for (const std::int32_t id : dropped_ids) local_of.emplace(id, kDropped);
+  const std::string file = path.string();
+  detail::JsonScanner scanner(file, *text);
   RawRoutine routine;
   std::vector<std::vector<RawEdge>> graph_edges;
   if (auto open = scanner.expect('{'); !open) return open.error();
@@ -149,7 +192,7 @@ Result<RawRoutine> read_raw_routine(const std::filesystem::path& path,
       if (*key == "times") {
         field = scan_times(scanner, routine.times);
       } else if (*key == "graphs") {
-        field = scan_graphs(scanner, local_of, graph_edges);
+        field = scan_graphs(scanner, local_of, file, graph_edges);
       } else {
         field = scanner.skip_value();
       }
@@ -162,9 +205,12 @@ Result<RawRoutine> read_raw_routine(const std::filesystem::path& path,
   if (routine.times.empty()) {
     return make_error(ErrorCode::kValidation, "{}: no times", path.string());
   }
-  if (graph_edges.size() < routine.times.size()) {
-    return make_error(ErrorCode::kValidation, "{}: {} graphs for {} times", path.string(),
-                      graph_edges.size(), routine.times.size());
+  // The form's g_0..g_K for t_0..t_{K-1}: one graph more is g_K; any other count is a file cut
+  // or put together wrongly, and pairing its states with the times would be a guess.
+  if (graph_edges.size() != routine.times.size() + 1) {
+    return make_error(ErrorCode::kValidation,
+                      "{}: {} graphs for {} times (the raw form has one graph more than times)",
+                      file, graph_edges.size(), routine.times.size());
   }
   for (std::size_t k = 1; k < routine.times.size(); ++k) {
     if (routine.times[k] < routine.times[k - 1]) {

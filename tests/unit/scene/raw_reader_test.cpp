@@ -126,26 +126,33 @@ class RawReaderTest : public ::testing::Test {
            ", " + graph(with(furniture_edges(), {edge(10, "ON", 2)})) + ", " +
            graph(with(furniture_edges(), {edge(10, "INSIDE", 3)})) + R"(], "extra": {"a": [1]}})";
   }
-  std::vector<Node> nodes() const {
+  RawClasses classes() const {
     auto classes = read_raw_classes(scratch_.write("classes.json", kClasses));
     EXPECT_TRUE(classes.ok());
     return *classes;
+  }
+  std::vector<Node> nodes() const { return classes().nodes; }
+  // The routine read against kClasses' household.
+  Result<RawRoutine> read(const std::filesystem::path& path) const {
+    const RawClasses household = classes();
+    return read_raw_routine(path, household.nodes, household.dropped_ids);
   }
   testing::ScratchDir scratch_;
 };
 
 TEST_F(RawReaderTest, ClassesDropClothesAndSetMovable) {
-  const auto sut = nodes();
-  ASSERT_EQ(sut.size(), 4U);
-  EXPECT_EQ(sut[3].class_name, "mug");
-  EXPECT_TRUE(sut[3].movable);
-  EXPECT_FALSE(sut[1].movable);
+  const auto sut = classes();
+  ASSERT_EQ(sut.nodes.size(), 4U);
+  EXPECT_EQ(sut.nodes[3].class_name, "mug");
+  EXPECT_TRUE(sut.nodes[3].movable);
+  EXPECT_FALSE(sut.nodes[1].movable);
+  EXPECT_EQ(sut.dropped_ids, std::vector<std::int32_t>{50});
 }
 
 TEST_F(RawReaderTest, RoutineBecomesFirstRowsAndChangeRows) {
   const auto household = nodes();
   const auto path = write_gz("routines_train/000.json.gz", good_routine());
-  const auto routine = read_raw_routine(path, household);
+  const auto routine = read(path);
   ASSERT_TRUE(routine.ok()) << routine.error().message;
   ASSERT_EQ(routine->graphs.size(), 3U);  // g_K dropped
   const DayLog sut = raw_routine_to_day_log(*routine, household, Split::kTrain, 0, "r");
@@ -169,7 +176,7 @@ TEST_F(RawReaderTest, NodeWithoutParentNamesFileAndGraph) {
                              R"({"times": [400, 410], "graphs": [)" +
                                  graph(with(furniture_edges(), {edge(10, "ON", 2)})) + ", " +
                                  graph(furniture_edges()) + ", " + graph(furniture_edges()) + "]}");
-  const auto sut = read_raw_routine(path, nodes());
+  const auto sut = read(path);
   ASSERT_FALSE(sut.ok());
   EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
   EXPECT_THAT(sut.error().message, HasSubstr("bad.json.gz: graph 1: node 10 (mug) has no parents"));
@@ -181,16 +188,70 @@ TEST_F(RawReaderTest, NodeWithTwoParentsNamesFileAndGraph) {
                R"({"times": [400], "graphs": [)" +
                    graph(with(furniture_edges(), {edge(10, "ON", 2), edge(10, "INSIDE", 3)})) +
                    ", " + graph(furniture_edges()) + "]}");
-  const auto sut = read_raw_routine(path, nodes());
+  const auto sut = read(path);
   ASSERT_FALSE(sut.ok());
   EXPECT_THAT(sut.error().message,
               HasSubstr("bad.json.gz: graph 0: node 10 (mug) has two or more parents"));
 }
 
+TEST_F(RawReaderTest, GraphCountOtherThanTimesPlusOneNamesFile) {
+  // Two times need g_0, g_1 and the final g_2: both one graph fewer and one more are refused.
+  for (const int n_graphs : {2, 4}) {
+    std::string text = R"({"times": [400, 410], "graphs": [)";
+    for (int k = 0; k < n_graphs; ++k) {
+      text += (k > 0 ? ", " : "") + graph(with(furniture_edges(), {edge(10, "ON", 2)}));
+    }
+    const auto path = write_gz("count.json.gz", text + "]}");
+    const auto sut = read(path);
+    ASSERT_FALSE(sut.ok()) << n_graphs << " graphs";
+    EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
+    EXPECT_THAT(sut.error().message,
+                HasSubstr(fmt::format("count.json.gz: {} graphs for 2 times", n_graphs)));
+  }
+}
+
+TEST_F(RawReaderTest, EdgeToAnUnknownNodeNamesFileGraphAndId) {
+  // Node 77 is in no list of the household, on a CLOSE edge the reader would otherwise drop.
+  const auto path = write_gz(
+      "unknown.json.gz",
+      R"({"times": [400, 410], "graphs": [)" + graph(with(furniture_edges(), {edge(10, "ON", 2)})) +
+          ", " + graph(with(furniture_edges(), {edge(10, "ON", 2), edge(10, "CLOSE", 77)})) + ", " +
+          graph(with(furniture_edges(), {edge(10, "ON", 2)})) + "]}");
+  const auto sut = read(path);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
+  EXPECT_THAT(sut.error().message,
+              HasSubstr("unknown.json.gz: graph 1: edge 4: to_id 77 is not a node of the "
+                        "household"));
+}
+
+TEST_F(RawReaderTest, EdgeIdThatIsNoInt32OrMissingNamesFileGraphAndEdge) {
+  // 1e300 and 2.5 are numbers but no node id (and 1e300 cannot even be cast to one).
+  for (const auto& [from, shown] :
+       {std::pair{"1e300", "1e+300"}, {"2.5", "2.5"}, {"-3000000000", "-3000000000"}}) {
+    const auto path = write_gz(
+        "id.json.gz", R"({"times": [400], "graphs": [{"edges": [{"from_id": )" + std::string(from) +
+                          R"(, "relation_type": "ON", "to_id": 2}]}, )" + graph(furniture_edges()) +
+                          "]}");
+    const auto sut = read(path);
+    ASSERT_FALSE(sut.ok()) << from;
+    EXPECT_THAT(sut.error().message,
+                HasSubstr("id.json.gz: graph 0: edge 0: from_id " + std::string(shown)))
+        << from;
+  }
+  const auto path =
+      write_gz("no_id.json.gz",
+               R"({"times": [400], "graphs": [{"edges": [{"relation_type": "ON", "to_id": 2}]}, )" +
+                   graph(furniture_edges()) + "]}");
+  const auto sut = read(path);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, HasSubstr("no_id.json.gz: graph 0: edge 0 has no from_id"));
+}
+
 TEST_F(RawReaderTest, TruncatedDocumentFails) {
   const std::string text = good_routine();
   const auto path = write_gz("cut.json.gz", text.substr(0, text.size() / 2));
-  const auto sut = read_raw_routine(path, nodes());
+  const auto sut = read(path);
   ASSERT_FALSE(sut.ok());
   EXPECT_EQ(sut.error().code, ErrorCode::kParse);
   EXPECT_THAT(sut.error().message, HasSubstr("cut.json.gz: byte"));
@@ -233,7 +294,7 @@ TEST_F(RawReaderTest, AGzipBombStopsAtTheInputLimit) {
   for (int i = 0; i < 260; ++i) gzwrite(file, chunk.data(), static_cast<unsigned>(chunk.size()));
   gzclose(file);
   ASSERT_LT(std::filesystem::file_size(path), kMaxInputBytes / 100);
-  const auto sut = read_raw_routine(path, nodes());
+  const auto sut = read(path);
   ASSERT_FALSE(sut.ok());
   EXPECT_EQ(sut.error().code, ErrorCode::kIo);
   EXPECT_THAT(sut.error().message, HasSubstr("000.json.gz: decompresses to more than 268435456"));
@@ -243,7 +304,7 @@ TEST_F(RawReaderTest, ASymlinkToADeviceIsNotARoutine) {
   const auto path = scratch_.path() / "routines_train" / "000.json.gz";
   std::filesystem::create_directories(path.parent_path());
   std::filesystem::create_symlink("/dev/zero", path);
-  const auto sut = read_raw_routine(path, nodes());
+  const auto sut = read(path);
   ASSERT_FALSE(sut.ok());
   EXPECT_THAT(sut.error().message, HasSubstr("000.json.gz: not a regular file"));
 }

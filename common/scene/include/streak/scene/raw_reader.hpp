@@ -34,19 +34,27 @@ struct SparseGraph {
 // and there is no k with C(i, k) and C(k, j), i.e. the most specific container of each node.
 SparseGraph sparsify(std::int32_t n_nodes, const std::vector<RawEdge>& edges);
 
-// classes.json's nodes in order without clothes_* nodes; movable by is_movable_category,
-// initial_parent kNoParent. Errors name the file.
-Result<std::vector<Node>> read_raw_classes(const std::filesystem::path& path);
+// classes.json: its nodes in order without clothes_* nodes (movable by is_movable_category,
+// initial_parent kNoParent), and the ids of the clothes_* nodes left out, which routine edges
+// still name. Errors name the file.
+struct RawClasses {
+  std::vector<Node> nodes;
+  std::vector<std::int32_t> dropped_ids;
+};
+Result<RawClasses> read_raw_classes(const std::filesystem::path& path);
 
 // One routine file: times t_0..t_{K-1} and the sparsified graphs g_0..g_{K-1} (g_K is read but
-// dropped). nodes is the household's node list (household order). Errors name the file and, for a
-// non-room node with no parent or two parents, or a room with a parent, the graph index.
+// dropped). nodes is the household's node list (household order), dropped_ids the classes.json
+// ids it leaves out. Errors name the file and, where one is at fault, the graph index: a graph
+// count other than the form's len(times) + 1; an edge whose from_id or to_id is missing or is
+// neither in nodes nor in dropped_ids; a non-room node with no parent or two, a room with one.
 struct RawRoutine {
   std::vector<double> times;
   std::vector<SparseGraph> graphs;
 };
 Result<RawRoutine> read_raw_routine(const std::filesystem::path& path,
-                                    const std::vector<Node>& nodes);
+                                    const std::vector<Node>& nodes,
+                                    const std::vector<std::int32_t>& dropped_ids);
 
 // The routine as observation rows: at times[0] a row for every non-room node, later a row for
 // each node whose parent or relation changed, each time in node order. The compact HOMER logs
