@@ -17,11 +17,14 @@ Result<std::string> read_gz_file(const std::filesystem::path& path) {
   if (!file) return make_error(ErrorCode::kIo, "{}: cannot open file", path.string());
   gzbuffer(file.get(), 1U << 17U);
   std::string text;
-  constexpr unsigned kChunk = 1U << 20U;
+  // The buffer is zero-filled as it grows: 64 KiB first, so a small file (classes.json, a fuzz
+  // input) does not cost a fresh megabyte (that made fuzzing 3 times slower), then 1 MiB reads.
+  constexpr unsigned kLargeChunk = 1U << 20U;
+  unsigned chunk = 1U << 16U;
   while (true) {
     const std::size_t old_size = text.size();
-    text.resize(old_size + kChunk);
-    const int n = gzread(file.get(), text.data() + old_size, kChunk);
+    text.resize(old_size + chunk);
+    const int n = gzread(file.get(), text.data() + old_size, chunk);
     if (n < 0) {
       int code = 0;
       const char* message = gzerror(file.get(), &code);
@@ -29,6 +32,7 @@ Result<std::string> read_gz_file(const std::filesystem::path& path) {
     }
     text.resize(old_size + static_cast<std::size_t>(n));
     if (n == 0) break;
+    if (static_cast<unsigned>(n) == chunk) chunk = kLargeChunk;
     if (text.size() > kMaxInputBytes) {
       return make_error(ErrorCode::kIo, "{}: decompresses to more than {} bytes (a gzip bomb?)",
                         path.string(), kMaxInputBytes);
