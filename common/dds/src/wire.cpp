@@ -36,7 +36,46 @@ Result<scene::ParentVector> from_wire(const std::vector<std::int16_t>& parent, s
   return out;
 }
 
+namespace {
+
+// The fields every message of a household's day carries (an observation has no session).
+Status check_day_place(const std::string& household, std::uint32_t split, std::int32_t day) {
+  if (household.empty() || household.size() > scene::kMaxNameLength) {
+    return make_error(ErrorCode::kValidation, "household name of {} characters, expected 1..{}",
+                      household.size(), scene::kMaxNameLength);
+  }
+  if (split > 1) {
+    return make_error(ErrorCode::kValidation, "split {} is neither 0 (train) nor 1 (test)", split);
+  }
+  if (day < 0 || day >= scene::kMaxDays) {
+    return make_error(ErrorCode::kValidation, "day {} outside [0, {})", day, scene::kMaxDays);
+  }
+  return ok_status();
+}
+
+// The fields a sample and a session event share.
+Status check_place(const std::string& household, std::int32_t session, std::uint8_t split,
+                   std::int32_t day) {
+  if (Status place = check_day_place(household, split, day); !place) return place;
+  if (session < 0 || session >= scene::kMaxSessions) {
+    return make_error(ErrorCode::kValidation, "session {} outside [0, {})", session,
+                      scene::kMaxSessions);
+  }
+  return ok_status();
+}
+
+}  // namespace
+
 Result<scene::Observation> from_msg(const msg::Observation& message) {
+  // The ingest opens a day from a live observation's split, day and time, and looks its
+  // household up by name: none of them may be out of range.
+  if (Status place = check_day_place(message.household(), message.split(), message.day()); !place) {
+    return place.error();
+  }
+  if (!scene::is_day_time(message.time_min())) {
+    return make_error(ErrorCode::kValidation, "time {} outside a day's [0, {}] minutes",
+                      message.time_min(), scene::kMaxDayMinutes);
+  }
   scene::Observation row;
   row.time_min = message.time_min();
   row.object_id = message.object_id();
@@ -50,31 +89,6 @@ Result<scene::Observation> from_msg(const msg::Observation& message) {
   }
   return row;
 }
-
-namespace {
-
-// The fields a sample and a session event share.
-Status check_place(const std::string& household, std::int32_t session, std::uint8_t split,
-                   std::int32_t day) {
-  if (household.empty() || household.size() > scene::kMaxNameLength) {
-    return make_error(ErrorCode::kValidation, "household name of {} characters, expected 1..{}",
-                      household.size(), scene::kMaxNameLength);
-  }
-  if (session < 0 || session >= scene::kMaxSessions) {
-    return make_error(ErrorCode::kValidation, "session {} outside [0, {})", session,
-                      scene::kMaxSessions);
-  }
-  if (split > 1) {
-    return make_error(ErrorCode::kValidation, "split {} is neither 0 (train) nor 1 (test)",
-                      static_cast<int>(split));
-  }
-  if (day < 0 || day >= scene::kMaxDays) {
-    return make_error(ErrorCode::kValidation, "day {} outside [0, {})", day, scene::kMaxDays);
-  }
-  return ok_status();
-}
-
-}  // namespace
 
 Status check_session_event(const msg::SessionEvent& event) {
   if (Status place = check_place(event.household(), event.session(), event.split(), event.day());

@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -114,6 +115,50 @@ TEST(WireTest, ForgedSessionEventsAreRefusedWithTheReason) {
   msg::SessionEvent unknown = good_day_end();
   unknown.kind(static_cast<msg::SessionEventKind>(42));
   EXPECT_THAT(check_session_event(unknown).error().message, HasSubstr("unknown event kind 42"));
+}
+
+msg::Observation good_observation() {
+  msg::Observation observation;
+  observation.household("household0");
+  observation.split(msg::SPLIT_TEST);
+  observation.day(3);
+  observation.time_min(1500.5);
+  observation.object_id(10);
+  observation.relation(msg::RELATION_ON);
+  observation.location_id(2);
+  return observation;
+}
+
+TEST(WireTest, AGoodObservationPasses) {
+  auto row = from_msg(good_observation());
+  ASSERT_TRUE(row.ok()) << row.error().message;
+  EXPECT_DOUBLE_EQ(row->time_min, 1500.5);
+  EXPECT_EQ(row->object_id, 10);
+  EXPECT_EQ(row->relation, scene::Relation::kOn);
+  EXPECT_EQ(row->location_id, 2);
+}
+
+// A live observation opens the ingest's day (its split, day and time) and names the household
+// it looks up: found missing while writing the wire fuzz target's checks.
+TEST(WireTest, ForgedObservationFieldsAreRefusedWithTheReason) {
+  const std::pair<std::function<void(msg::Observation&)>, const char*> forgeries[] = {
+      {[](auto& o) { o.household(""); }, "household name of 0 characters"},
+      {[](auto& o) { o.household(std::string(100000, 'h')); }, "household name of 100000"},
+      {[](auto& o) { o.split(static_cast<msg::Split>(7)); }, "split 7 is neither"},
+      {[](auto& o) { o.day(-5); }, "day -5 outside"},
+      {[](auto& o) { o.day(std::numeric_limits<std::int32_t>::max()); }, "day 2147483647"},
+      {[](auto& o) { o.time_min(1e9); }, "time 1000000000 outside a day's"},
+      {[](auto& o) { o.time_min(std::nan("")); }, "time nan outside"},
+      {[](auto& o) { o.relation(static_cast<msg::Relation>(7)); }, "unknown relation value 7"},
+  };
+  for (const auto& [apply, reason] : forgeries) {
+    msg::Observation observation = good_observation();
+    apply(observation);
+    auto refused = from_msg(observation);
+    ASSERT_FALSE(refused.ok()) << reason;
+    EXPECT_EQ(refused.error().code, ErrorCode::kValidation) << reason;
+    EXPECT_THAT(refused.error().message, HasSubstr(reason));
+  }
 }
 
 TEST(WireTest, EventTimesAreCheckedOnlyWhereTheKindUsesThem) {

@@ -25,7 +25,8 @@ std::uint8_t split_octet(scene::Split split);
 std::vector<std::int16_t> to_wire(const scene::ParentVector& parent);
 Result<scene::ParentVector> from_wire(const std::vector<std::int16_t>& parent, std::size_t n);
 
-// Observation message -> scene row; kValidation for a relation outside the enum.
+// Observation message -> scene row; kValidation for a household name, split, day or time out of
+// range (scene/limits.hpp) or a relation outside the enum. Ids are the DayAssembler's to check.
 Result<scene::Observation> from_msg(const msg::Observation& message);
 
 // A TrainingSample message -> scene Sample, checking its key and time against scene/limits.hpp
