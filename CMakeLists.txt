@@ -14,6 +14,9 @@ endif()
 option(STREAK_WERROR "Treat compiler warnings as errors" OFF)
 option(STREAK_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(STREAK_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# libFuzzer targets in tests/fuzz; instruments every target, so a build directory of its own
+# (tests/fuzz/run.sh). Clang only.
+option(STREAK_FUZZ "Build the libFuzzer targets (clang, ASan, UBSan)" OFF)
 # Portable by default (a Docker image may run on another CPU); `native` for benchmarks and
 # long experiments on the machine that runs them.
 set(STREAK_ARCH "" CACHE STRING "Value for -march= (empty: compiler default, e.g. native)")
@@ -45,6 +48,9 @@ find_package(OpenSSL REQUIRED)  # DDS Security: certificates checked before Fast
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(StreakTargets)
+if(STREAK_FUZZ)
+  include(StreakFuzz)  # before any target: the libraries under test get its flags too
+endif()
 
 if(STREAK_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -57,6 +63,9 @@ add_subdirectory(services)
 add_subdirectory(tools)
 if(STREAK_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(STREAK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(STREAK_BUILD_BENCH)
   find_package(benchmark REQUIRED)

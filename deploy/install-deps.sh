@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox docker-compose clang-format openssl libssl-dev
   iproute2 nftables python3
+  clang-14 libfuzzer-14-dev
 )
 
 missing=()
