@@ -28,6 +28,7 @@ crashed=0
 for target in "${targets[@]}"; do
   work=$out/$target
   mkdir -p "$work/corpus"
+  rm -f "$work"/fuzz-*.log "$work"/log
   args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
         -artifact_prefix="$work/")
   [ -f "$root/tests/fuzz/dict/$target.dict" ] && args+=(-dict="$root/tests/fuzz/dict/$target.dict")
@@ -36,8 +37,11 @@ for target in "${targets[@]}"; do
   # shellcheck disable=SC2086  # STREAK_FUZZ_ARGS is a list of flags
   (cd "$work" && "$build/tests/fuzz/fuzz_$target" "${args[@]}" ${STREAK_FUZZ_ARGS:-} corpus \
     "$root/tests/fuzz/corpus/$target" >log 2>&1) || rc=$?
-  executions=$( { grep -ho 'stat::number_of_executed_units: [0-9]*' "$work"/log \
-                   "$work"/fuzz-*.log 2>/dev/null || true; } | awk '{n += $2} END {print n + 0}')
+  # With -jobs the main log repeats the workers' logs: count those alone when there are any.
+  logs=("$work"/fuzz-*.log)
+  [ -e "${logs[0]}" ] || logs=("$work/log")
+  executions=$( { grep -ho 'stat::number_of_executed_units: [0-9]*' "${logs[@]}" || true; } |
+                 awk '{n += $2} END {print n + 0}')
   if [ "$rc" -eq 0 ]; then
     printf 'fuzz %-12s %12s executions in %s s, corpus %s inputs: no crash\n' "$target" \
       "$executions" "$seconds" "$(ls "$work/corpus" | wc -l)"
