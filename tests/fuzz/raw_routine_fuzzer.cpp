@@ -14,11 +14,14 @@
 namespace streak::fuzz {
 namespace {
 
-// What read_raw_routine promises of a routine it returns: a graph per time, times in order, and a
-// tree over the household (rooms without a parent, every other node with exactly one).
+// What read_raw_routine promises of a routine it returns: a graph per time, at most a day's
+// states, times in order, and a tree over the household (rooms without a parent, every other node
+// with exactly one).
 void check_routine(const scene::RawRoutine& routine, const TinyScene& scene) {
   check(!routine.times.empty() && routine.graphs.size() == routine.times.size(),
         "a graph per time");
+  check(routine.times.size() <= static_cast<std::size_t>(scene::kMaxStatesPerDay),
+        "states within a day's limit");
   for (std::size_t k = 1; k < routine.times.size(); ++k) {
     check(routine.times[k - 1] <= routine.times[k], "times in order");
   }

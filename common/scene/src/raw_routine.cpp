@@ -10,6 +10,7 @@
 
 #include "detail/gz_file.hpp"
 #include "detail/json_scan.hpp"
+#include "streak/scene/limits.hpp"
 #include "streak/scene/raw_reader.hpp"
 #include "streak/scene/vocabulary.hpp"
 
@@ -119,10 +120,22 @@ Status scan_graph(detail::JsonScanner& scanner, const IdMap& local_of, const Pla
   }
 }
 
-Status scan_times(detail::JsonScanner& scanner, std::vector<double>& times) {
+// Counted while scanning: 256 MiB of "{}," (a 250 KB .json.gz) were 85 million empty graphs and
+// 3.4 GB before the count was checked.
+Status check_state_count(std::size_t count, const char* what, std::size_t limit,
+                         const std::string& file) {
+  if (count < limit) return ok_status();
+  return make_error(ErrorCode::kValidation, "{}: more than {} {} (a day has at most {} states)",
+                    file, limit, what, kMaxStatesPerDay);
+}
+
+Status scan_times(detail::JsonScanner& scanner, const std::string& file,
+                  std::vector<double>& times) {
   if (auto open = scanner.expect('['); !open) return open.error();
   if (scanner.consume(']')) return ok_status();
   while (true) {
+    const auto limit = static_cast<std::size_t>(kMaxStatesPerDay);
+    if (auto count = check_state_count(times.size(), "times", limit, file); !count) return count;
     auto value = scanner.number();
     if (!value) return value.error();
     times.push_back(*value);
@@ -137,6 +150,8 @@ Status scan_graphs(detail::JsonScanner& scanner, const IdMap& local_of, const st
   if (auto open = scanner.expect('['); !open) return open.error();
   if (scanner.consume(']')) return ok_status();
   while (true) {
+    const auto limit = static_cast<std::size_t>(kMaxStatesPerDay) + 1;
+    if (auto count = check_state_count(graphs.size(), "graphs", limit, file); !count) return count;
     const Place place{file, graphs.size()};
     graphs.emplace_back();
     if (auto graph = scan_graph(scanner, local_of, place, graphs.back()); !graph) {
@@ -190,7 +205,7 @@ Result<RawRoutine> read_raw_routine(const std::filesystem::path& path,
       if (auto colon = scanner.expect(':'); !colon) return colon.error();
       Status field = ok_status();
       if (*key == "times") {
-        field = scan_times(scanner, routine.times);
+        field = scan_times(scanner, file, routine.times);
       } else if (*key == "graphs") {
         field = scan_graphs(scanner, local_of, file, graph_edges);
       } else {

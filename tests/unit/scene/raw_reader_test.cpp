@@ -248,6 +248,23 @@ TEST_F(RawReaderTest, EdgeIdThatIsNoInt32OrMissingNamesFileGraphAndEdge) {
   EXPECT_THAT(sut.error().message, HasSubstr("no_id.json.gz: graph 0: edge 0 has no from_id"));
 }
 
+TEST_F(RawReaderTest, TimeAndGraphCountsStopAtTheDayLimitWhileScanning) {
+  // One more than a day may have: refused as scanned, before the count comparison (and before a
+  // list of empty graphs could grow to gigabytes).
+  std::string times = R"({"times": [)";
+  for (std::int32_t k = 0; k <= kMaxStatesPerDay; ++k) times += k > 0 ? ", 400" : "400";
+  auto sut = read(write_gz("times.json.gz", times + R"(], "graphs": []})"));
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
+  EXPECT_THAT(sut.error().message, HasSubstr("times.json.gz: more than 65536 times"));
+
+  std::string graphs = R"({"graphs": [{})";
+  for (std::int32_t k = 0; k <= kMaxStatesPerDay; ++k) graphs += ", {}";
+  sut = read(write_gz("graphs.json.gz", graphs + R"(], "times": [400]})"));
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, HasSubstr("graphs.json.gz: more than 65537 graphs"));
+}
+
 TEST_F(RawReaderTest, TruncatedDocumentFails) {
   const std::string text = good_routine();
   const auto path = write_gz("cut.json.gz", text.substr(0, text.size() / 2));
