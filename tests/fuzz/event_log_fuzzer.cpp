@@ -14,7 +14,9 @@ namespace {
 
 constexpr const char* kLabel = "fuzz.csv";
 
-void check_errors_named(const scene::EventLog& log) {
+// Bounded, and each naming its FILE:LINE.
+void check_skipped(const scene::EventLog& log) {
+  check(log.skipped.size() <= scene::kMaxSkippedRows, "skipped rows within the limit");
   for (const std::string& reason : log.skipped) {
     check(names(reason, std::string(kLabel) + ":"), "a skipped row names FILE:LINE");
   }
@@ -72,7 +74,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (lenient) {
     fuzz::check(lenient->lines.size() == lenient->observations.size(), "a line per row");
-    fuzz::check_errors_named(*lenient);
+    fuzz::check_skipped(*lenient);
     fuzz::assemble(*lenient, scene);
   }
   if (text.starts_with("split,")) fuzz::read_days(data, size);

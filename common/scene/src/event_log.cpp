@@ -33,6 +33,11 @@ Result<EventLog> read_rows(detail::CsvReader& reader, BadRows bad_rows) {
     Result<Observation> row = more ? parse_row(reader) : Result<Observation>(more.error());
     if (!row) {
       if (bad_rows == BadRows::kFail) return row.error();
+      // A 64 MB file of "x" lines was 33 million messages and 4.2 GB.
+      if (log.skipped.size() == kMaxSkippedRows) {
+        return make_error(ErrorCode::kParse, "{}: more than {} malformed rows (the first: {})",
+                          reader.label(), kMaxSkippedRows, log.skipped.front());
+      }
       log.skipped.push_back(row.error().message);  // the reader is already past the bad line
       continue;
     }

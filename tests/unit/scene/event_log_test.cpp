@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "scene_fixture.hpp"
+#include "streak/scene/limits.hpp"
 
 namespace streak::scene {
 namespace {
@@ -129,6 +130,21 @@ TEST_F(EventLogTest, MalformedRowsAreSkippedAndListedWhenAsked) {
   EXPECT_THAT(sut->skipped[2], HasSubstr("day.csv:5: unknown relation 'NEAR'"));
   EXPECT_EQ(sut->skipped[3],
             "day.csv:7: truncated last line (no trailing newline, 2 of 4 columns)");
+}
+
+TEST_F(EventLogTest, AFileOfJunkLinesIsRefusedAtTheSkippedRowLimit) {
+  std::string text = std::string(kEventLogHeader) + "\n360,2,INSIDE,1\n";
+  for (std::size_t k = 0; k < kMaxSkippedRows; ++k) text += "x\n";
+  const auto kept = parse_event_log("day.csv", text, BadRows::kSkip);
+  ASSERT_TRUE(kept.ok()) << kept.error().message;
+  EXPECT_EQ(kept->skipped.size(), kMaxSkippedRows);
+
+  const auto sut = parse_event_log("day.csv", text + "x\n", BadRows::kSkip);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kParse);
+  EXPECT_EQ(sut.error().message,
+            "day.csv: more than 1000 malformed rows (the first: day.csv:3: expected 4 columns, "
+            "got 1)");
 }
 
 TEST_F(EventLogTest, MissingFileIsAnIoError) {

@@ -35,7 +35,7 @@ struct EventLog {
 
 // kIo if unreadable; kParse for an empty file or a wrong header, and with BadRows::kFail for a
 // row with a wrong column count (also a truncated last line), a blank line, a non-numeric field
-// or a relation other than INSIDE/ON.
+// or a relation other than INSIDE/ON; with BadRows::kSkip for more than kMaxSkippedRows of them.
 Result<EventLog> read_event_log(const std::filesystem::path& path,
                                 BadRows bad_rows = BadRows::kFail);
 // The same for text already in memory; label stands for the file name in messages.

@@ -17,6 +17,9 @@ inline constexpr std::int32_t kMaxDays = 1 << 16;
 inline constexpr std::int32_t kMaxSamplesPerDay = 1 << 16;
 // States of one day (a raw routine's times; its graphs are one more): HOMER has at most 193.
 inline constexpr std::int32_t kMaxStatesPerDay = 1 << 16;
+// Malformed rows one event log may have skipped (BadRows::kSkip): each is kept as a message, and
+// a file of junk lines is not a day with bad rows.
+inline constexpr std::size_t kMaxSkippedRows = 1000;
 // Household names and other identifiers carried as strings.
 inline constexpr std::size_t kMaxNameLength = 256;
 // Input files, on disk and after gzip decompression (a HOMER day is about 40 KB compressed and
