@@ -2,6 +2,7 @@
 // zlib-based whole-file reading (see detail/gz_file.hpp).
 #include "detail/gz_file.hpp"
 
+#include <algorithm>
 #include <memory>
 
 #include <zlib.h>
@@ -15,12 +16,15 @@ Result<std::string> read_gz_file(const std::filesystem::path& path) {
   if (Status readable = check_input_file(path); !readable) return readable.error();
   const std::unique_ptr<gzFile_s, decltype(&gzclose)> file(gzopen(path.c_str(), "rb"), &gzclose);
   if (!file) return make_error(ErrorCode::kIo, "{}: cannot open file", path.string());
-  gzbuffer(file.get(), 1U << 17U);
+  // zlib's input buffer (128 KiB, its output buffer twice that) need not outgrow the file.
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  gzbuffer(file.get(), static_cast<unsigned>(std::clamp<std::uintmax_t>(size, 8192, 1U << 17U)));
   std::string text;
-  // The buffer is zero-filled as it grows: 64 KiB first, so a small file (classes.json, a fuzz
+  // The buffer is zero-filled as it grows: 16 KiB first, so a small file (classes.json, a fuzz
   // input) does not cost a fresh megabyte (that made fuzzing 3 times slower), then 1 MiB reads.
   constexpr unsigned kLargeChunk = 1U << 20U;
-  unsigned chunk = 1U << 16U;
+  unsigned chunk = 1U << 14U;
   while (true) {
     const std::size_t old_size = text.size();
     text.resize(old_size + chunk);
