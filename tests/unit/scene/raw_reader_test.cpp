@@ -301,6 +301,23 @@ TEST_F(RawReaderTest, RawDatasetWithoutUnionFileBuildsItsVocabulary) {
   EXPECT_EQ(sut->households[0].home[3], 1);
 }
 
+TEST_F(RawReaderTest, FilesAroundTheReadChunkSizesAreReadWhole) {
+  // read_gz_file reads 16 KiB first, then 1 MiB at a time: a document ending on either side of
+  // those boundaries, gzipped or plain, must come out whole (padded in front, so a lost tail
+  // would cut the JSON).
+  for (const std::size_t size :
+       {std::size_t{16383}, std::size_t{16384}, std::size_t{16385},
+        std::size_t{(1U << 20U) + (1U << 14U)}, std::size_t{(1U << 20U) + (1U << 14U) + 1}}) {
+    const std::string text = std::string(size - kClasses.size(), ' ') + kClasses;
+    for (const auto& path :
+         {write_gz("padded.json.gz", text), scratch_.write("padded.json", text)}) {
+      const auto sut = read_raw_classes(path);
+      ASSERT_TRUE(sut.ok()) << size << ": " << sut.error().message;
+      EXPECT_EQ(sut->nodes.size(), 4U) << size;
+    }
+  }
+}
+
 TEST_F(RawReaderTest, AGzipBombStopsAtTheInputLimit) {
   // 260 MiB of spaces compress to about 250 KB; reading stops once 256 MiB are out.
   const auto path = scratch_.path() / "routines_train" / "000.json.gz";
