@@ -29,9 +29,11 @@ Result<std::string> read_gz_file(const std::filesystem::path& path) {
     const std::size_t old_size = text.size();
     text.resize(old_size + chunk);
     const int n = gzread(file.get(), text.data() + old_size, chunk);
-    if (n < 0) {
-      int code = 0;
-      const char* message = gzerror(file.get(), &code);
+    // A cut gzip stream ends with 0, not -1: "unexpected end of file" is only in gzerror (it
+    // read as the shorter text, or whole when only the CRC trailer was cut: fuzz_gz_file).
+    int code = Z_OK;
+    const char* message = gzerror(file.get(), &code);
+    if (n < 0 || code != Z_OK) {
       return make_error(ErrorCode::kIo, "{}: read error: {}", path.string(), message);
     }
     text.resize(old_size + static_cast<std::size_t>(n));

@@ -4,6 +4,9 @@
 // raw dataset without union_nodes.csv loading through load_dataset.
 #include "streak/scene/raw_reader.hpp"
 
+#include <fstream>
+#include <iterator>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -315,6 +318,23 @@ TEST_F(RawReaderTest, FilesAroundTheReadChunkSizesAreReadWhole) {
       ASSERT_TRUE(sut.ok()) << size << ": " << sut.error().message;
       EXPECT_EQ(sut->nodes.size(), 4U) << size;
     }
+  }
+}
+
+TEST_F(RawReaderTest, ACutGzipFileIsAnIoErrorNotAShorterText) {
+  // zlib ends a cut stream like a complete one (gzread returns 0); only gzerror tells. Cut in
+  // the 8-byte trailer, the routine itself was all there and read as good (found by
+  // fuzz_gz_file); cut in the data, the JSON scanner blamed the document.
+  const auto whole = write_gz("whole.json.gz", good_routine());
+  std::ifstream in(whole, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::size_t cut : {std::size_t{4}, std::size_t{8}, bytes.size() / 2}) {
+    const auto path = scratch_.write("cut.json.gz", bytes.substr(0, bytes.size() - cut));
+    const auto sut = read(path);
+    ASSERT_FALSE(sut.ok()) << "cut " << cut;
+    EXPECT_EQ(sut.error().code, ErrorCode::kIo) << "cut " << cut;
+    EXPECT_THAT(sut.error().message, HasSubstr("cut.json.gz: read error"));
+    EXPECT_THAT(sut.error().message, HasSubstr("unexpected end of file"));
   }
 }
 

@@ -10,7 +10,8 @@
 namespace streak::scene::detail {
 
 // The decompressed content of path; kIo if it cannot be opened, is not a regular file, is corrupt
-// or decompresses to more than kMaxInputBytes (checked as it grows, so a bomb costs no more).
+// or cut short, or decompresses to more than kMaxInputBytes (checked as it grows, so a bomb costs
+// no more).
 Result<std::string> read_gz_file(const std::filesystem::path& path);
 
 }  // namespace streak::scene::detail
