@@ -4,6 +4,9 @@
 // raw dataset without union_nodes.csv loading through load_dataset.
 #include "streak/scene/raw_reader.hpp"
 
+#include <fstream>
+#include <iterator>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -126,26 +129,33 @@ class RawReaderTest : public ::testing::Test {
            ", " + graph(with(furniture_edges(), {edge(10, "ON", 2)})) + ", " +
            graph(with(furniture_edges(), {edge(10, "INSIDE", 3)})) + R"(], "extra": {"a": [1]}})";
   }
-  std::vector<Node> nodes() const {
+  RawClasses classes() const {
     auto classes = read_raw_classes(scratch_.write("classes.json", kClasses));
     EXPECT_TRUE(classes.ok());
     return *classes;
+  }
+  std::vector<Node> nodes() const { return classes().nodes; }
+  // The routine read against kClasses' household.
+  Result<RawRoutine> read(const std::filesystem::path& path) const {
+    const RawClasses household = classes();
+    return read_raw_routine(path, household.nodes, household.dropped_ids);
   }
   testing::ScratchDir scratch_;
 };
 
 TEST_F(RawReaderTest, ClassesDropClothesAndSetMovable) {
-  const auto sut = nodes();
-  ASSERT_EQ(sut.size(), 4U);
-  EXPECT_EQ(sut[3].class_name, "mug");
-  EXPECT_TRUE(sut[3].movable);
-  EXPECT_FALSE(sut[1].movable);
+  const auto sut = classes();
+  ASSERT_EQ(sut.nodes.size(), 4U);
+  EXPECT_EQ(sut.nodes[3].class_name, "mug");
+  EXPECT_TRUE(sut.nodes[3].movable);
+  EXPECT_FALSE(sut.nodes[1].movable);
+  EXPECT_EQ(sut.dropped_ids, std::vector<std::int32_t>{50});
 }
 
 TEST_F(RawReaderTest, RoutineBecomesFirstRowsAndChangeRows) {
   const auto household = nodes();
   const auto path = write_gz("routines_train/000.json.gz", good_routine());
-  const auto routine = read_raw_routine(path, household);
+  const auto routine = read(path);
   ASSERT_TRUE(routine.ok()) << routine.error().message;
   ASSERT_EQ(routine->graphs.size(), 3U);  // g_K dropped
   const DayLog sut = raw_routine_to_day_log(*routine, household, Split::kTrain, 0, "r");
@@ -169,7 +179,7 @@ TEST_F(RawReaderTest, NodeWithoutParentNamesFileAndGraph) {
                              R"({"times": [400, 410], "graphs": [)" +
                                  graph(with(furniture_edges(), {edge(10, "ON", 2)})) + ", " +
                                  graph(furniture_edges()) + ", " + graph(furniture_edges()) + "]}");
-  const auto sut = read_raw_routine(path, nodes());
+  const auto sut = read(path);
   ASSERT_FALSE(sut.ok());
   EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
   EXPECT_THAT(sut.error().message, HasSubstr("bad.json.gz: graph 1: node 10 (mug) has no parents"));
@@ -181,16 +191,87 @@ TEST_F(RawReaderTest, NodeWithTwoParentsNamesFileAndGraph) {
                R"({"times": [400], "graphs": [)" +
                    graph(with(furniture_edges(), {edge(10, "ON", 2), edge(10, "INSIDE", 3)})) +
                    ", " + graph(furniture_edges()) + "]}");
-  const auto sut = read_raw_routine(path, nodes());
+  const auto sut = read(path);
   ASSERT_FALSE(sut.ok());
   EXPECT_THAT(sut.error().message,
               HasSubstr("bad.json.gz: graph 0: node 10 (mug) has two or more parents"));
 }
 
+TEST_F(RawReaderTest, GraphCountOtherThanTimesPlusOneNamesFile) {
+  // Two times need g_0, g_1 and the final g_2: both one graph fewer and one more are refused.
+  for (const int n_graphs : {2, 4}) {
+    std::string text = R"({"times": [400, 410], "graphs": [)";
+    for (int k = 0; k < n_graphs; ++k) {
+      text += (k > 0 ? ", " : "") + graph(with(furniture_edges(), {edge(10, "ON", 2)}));
+    }
+    const auto path = write_gz("count.json.gz", text + "]}");
+    const auto sut = read(path);
+    ASSERT_FALSE(sut.ok()) << n_graphs << " graphs";
+    EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
+    EXPECT_THAT(sut.error().message,
+                HasSubstr(fmt::format("count.json.gz: {} graphs for 2 times", n_graphs)));
+  }
+}
+
+TEST_F(RawReaderTest, EdgeToAnUnknownNodeNamesFileGraphAndId) {
+  // Node 77 is in no list of the household, on a CLOSE edge the reader would otherwise drop.
+  const auto path = write_gz(
+      "unknown.json.gz",
+      R"({"times": [400, 410], "graphs": [)" + graph(with(furniture_edges(), {edge(10, "ON", 2)})) +
+          ", " + graph(with(furniture_edges(), {edge(10, "ON", 2), edge(10, "CLOSE", 77)})) + ", " +
+          graph(with(furniture_edges(), {edge(10, "ON", 2)})) + "]}");
+  const auto sut = read(path);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
+  EXPECT_THAT(sut.error().message,
+              HasSubstr("unknown.json.gz: graph 1: edge 4: to_id 77 is not a node of the "
+                        "household"));
+}
+
+TEST_F(RawReaderTest, EdgeIdThatIsNoInt32OrMissingNamesFileGraphAndEdge) {
+  // 1e300 and 2.5 are numbers but no node id (and 1e300 cannot even be cast to one).
+  for (const auto& [from, shown] :
+       {std::pair{"1e300", "1e+300"}, {"2.5", "2.5"}, {"-3000000000", "-3000000000"}}) {
+    const auto path = write_gz(
+        "id.json.gz", R"({"times": [400], "graphs": [{"edges": [{"from_id": )" + std::string(from) +
+                          R"(, "relation_type": "ON", "to_id": 2}]}, )" + graph(furniture_edges()) +
+                          "]}");
+    const auto sut = read(path);
+    ASSERT_FALSE(sut.ok()) << from;
+    EXPECT_THAT(sut.error().message,
+                HasSubstr("id.json.gz: graph 0: edge 0: from_id " + std::string(shown)))
+        << from;
+  }
+  const auto path =
+      write_gz("no_id.json.gz",
+               R"({"times": [400], "graphs": [{"edges": [{"relation_type": "ON", "to_id": 2}]}, )" +
+                   graph(furniture_edges()) + "]}");
+  const auto sut = read(path);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, HasSubstr("no_id.json.gz: graph 0: edge 0 has no from_id"));
+}
+
+TEST_F(RawReaderTest, TimeAndGraphCountsStopAtTheDayLimitWhileScanning) {
+  // One more than a day may have: refused as scanned, before the count comparison (and before a
+  // list of empty graphs could grow to gigabytes).
+  std::string times = R"({"times": [)";
+  for (std::int32_t k = 0; k <= kMaxStatesPerDay; ++k) times += k > 0 ? ", 400" : "400";
+  auto sut = read(write_gz("times.json.gz", times + R"(], "graphs": []})"));
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kValidation);
+  EXPECT_THAT(sut.error().message, HasSubstr("times.json.gz: more than 65536 times"));
+
+  std::string graphs = R"({"graphs": [{})";
+  for (std::int32_t k = 0; k <= kMaxStatesPerDay; ++k) graphs += ", {}";
+  sut = read(write_gz("graphs.json.gz", graphs + R"(], "times": [400]})"));
+  ASSERT_FALSE(sut.ok());
+  EXPECT_THAT(sut.error().message, HasSubstr("graphs.json.gz: more than 65537 graphs"));
+}
+
 TEST_F(RawReaderTest, TruncatedDocumentFails) {
   const std::string text = good_routine();
   const auto path = write_gz("cut.json.gz", text.substr(0, text.size() / 2));
-  const auto sut = read_raw_routine(path, nodes());
+  const auto sut = read(path);
   ASSERT_FALSE(sut.ok());
   EXPECT_EQ(sut.error().code, ErrorCode::kParse);
   EXPECT_THAT(sut.error().message, HasSubstr("cut.json.gz: byte"));
@@ -223,6 +304,40 @@ TEST_F(RawReaderTest, RawDatasetWithoutUnionFileBuildsItsVocabulary) {
   EXPECT_EQ(sut->households[0].home[3], 1);
 }
 
+TEST_F(RawReaderTest, FilesAroundTheReadChunkSizesAreReadWhole) {
+  // read_gz_file reads 16 KiB first, then 1 MiB at a time: a document ending on either side of
+  // those boundaries, gzipped or plain, must come out whole (padded in front, so a lost tail
+  // would cut the JSON).
+  for (const std::size_t size :
+       {std::size_t{16383}, std::size_t{16384}, std::size_t{16385},
+        std::size_t{(1U << 20U) + (1U << 14U)}, std::size_t{(1U << 20U) + (1U << 14U) + 1}}) {
+    const std::string text = std::string(size - kClasses.size(), ' ') + kClasses;
+    for (const auto& path :
+         {write_gz("padded.json.gz", text), scratch_.write("padded.json", text)}) {
+      const auto sut = read_raw_classes(path);
+      ASSERT_TRUE(sut.ok()) << size << ": " << sut.error().message;
+      EXPECT_EQ(sut->nodes.size(), 4U) << size;
+    }
+  }
+}
+
+TEST_F(RawReaderTest, ACutGzipFileIsAnIoErrorNotAShorterText) {
+  // zlib ends a cut stream like a complete one (gzread returns 0); only gzerror tells. Cut in
+  // the 8-byte trailer, the routine itself was all there and read as good (found by
+  // fuzz_gz_file); cut in the data, the JSON scanner blamed the document.
+  const auto whole = write_gz("whole.json.gz", good_routine());
+  std::ifstream in(whole, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::size_t cut : {std::size_t{4}, std::size_t{8}, bytes.size() / 2}) {
+    const auto path = scratch_.write("cut.json.gz", bytes.substr(0, bytes.size() - cut));
+    const auto sut = read(path);
+    ASSERT_FALSE(sut.ok()) << "cut " << cut;
+    EXPECT_EQ(sut.error().code, ErrorCode::kIo) << "cut " << cut;
+    EXPECT_THAT(sut.error().message, HasSubstr("cut.json.gz: read error"));
+    EXPECT_THAT(sut.error().message, HasSubstr("unexpected end of file"));
+  }
+}
+
 TEST_F(RawReaderTest, AGzipBombStopsAtTheInputLimit) {
   // 260 MiB of spaces compress to about 250 KB; reading stops once 256 MiB are out.
   const auto path = scratch_.path() / "routines_train" / "000.json.gz";
@@ -233,7 +348,7 @@ TEST_F(RawReaderTest, AGzipBombStopsAtTheInputLimit) {
   for (int i = 0; i < 260; ++i) gzwrite(file, chunk.data(), static_cast<unsigned>(chunk.size()));
   gzclose(file);
   ASSERT_LT(std::filesystem::file_size(path), kMaxInputBytes / 100);
-  const auto sut = read_raw_routine(path, nodes());
+  const auto sut = read(path);
   ASSERT_FALSE(sut.ok());
   EXPECT_EQ(sut.error().code, ErrorCode::kIo);
   EXPECT_THAT(sut.error().message, HasSubstr("000.json.gz: decompresses to more than 268435456"));
@@ -243,7 +358,7 @@ TEST_F(RawReaderTest, ASymlinkToADeviceIsNotARoutine) {
   const auto path = scratch_.path() / "routines_train" / "000.json.gz";
   std::filesystem::create_directories(path.parent_path());
   std::filesystem::create_symlink("/dev/zero", path);
-  const auto sut = read_raw_routine(path, nodes());
+  const auto sut = read(path);
   ASSERT_FALSE(sut.ok());
   EXPECT_THAT(sut.error().message, HasSubstr("000.json.gz: not a regular file"));
 }
