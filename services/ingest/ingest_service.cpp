@@ -196,12 +196,19 @@ Status IngestService::stream_dataset(const std::atomic<bool>& stop) {
     }
     std::uint32_t n_train = 0;
     std::uint32_t n_test = 0;
-    for (const auto& log : *logs) (log.split == scene::Split::kTrain ? n_train : n_test)++;
+    for (const auto& log : *logs) {
+      if (log.unreadable.empty()) (log.split == scene::Split::kTrain ? n_train : n_test)++;
+    }
     if (!config_.include_test) n_test = 0;
     nodes_ = std::move(*nodes);
     if (auto begun = begin_session(name, n_train, n_test); !begun) return begun;
     for (const scene::DayLog& log : *logs) {
       if (stop || graph_restarted()) break;
+      if (!log.unreadable.empty()) {
+        if (sends_next())
+          status_->reject(config_.data_dir, log.source, "day skipped: " + log.unreadable);
+        continue;
+      }
       if (log.split == scene::Split::kTest) {
         if (!config_.include_test) continue;
         if (!train_ended_) {

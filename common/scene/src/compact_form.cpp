@@ -15,12 +15,19 @@ Result<CompactDays> read_compact_days(const std::filesystem::path& household_dir
     const auto path =
         household_dir / split_name(record.split) / fmt::format("{:03d}.csv", record.index);
     auto log = read_event_log(path, bad_rows);
-    if (!log) return log.error();
     DayLog day;
     day.split = record.split;
     day.index = record.index;
     day.first_time_min = record.first_time_min;
     day.last_time_min = record.last_time_min;
+    if (!log) {
+      // A bad day, not a bad household: with kSkip the other days still go through.
+      if (bad_rows != BadRows::kSkip) return log.error();
+      day.source = path.string();
+      day.unreadable = log.error().message;
+      days.logs.push_back(std::move(day));
+      continue;
+    }
     day.observations = std::move(log->observations);
     day.source = path.string();
     day.origins = std::move(log->lines);

@@ -151,10 +151,20 @@ Result<std::vector<DayLog>> DatasetSource::day_logs(const std::string& name,
     if (!paths) return paths.error();
     for (const fs::path& path : *paths) {
       auto routine = read_raw_routine(path, nodes.nodes(), classes->dropped_ids);
-      if (!routine) return routine.error();
       const std::string stem = path.filename().string();
       std::int32_t index = 0;
       std::from_chars(stem.data(), stem.data() + stem.size(), index);
+      if (!routine) {
+        // A bad day, not a bad household: with kSkip the other days still go through.
+        if (bad_rows != BadRows::kSkip) return routine.error();
+        DayLog day;
+        day.split = split;
+        day.index = index;
+        day.source = path.string();
+        day.unreadable = routine.error().message;
+        logs.push_back(std::move(day));
+        continue;
+      }
       logs.push_back(raw_routine_to_day_log(*routine, nodes.nodes(), split, index, path.string()));
     }
   }

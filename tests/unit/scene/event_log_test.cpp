@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include "scene_fixture.hpp"
+#include "streak/scene/dataset.hpp"
 #include "streak/scene/limits.hpp"
+#include "streak/scene/synthetic.hpp"
 
 namespace streak::scene {
 namespace {
@@ -145,6 +147,34 @@ TEST_F(EventLogTest, AFileOfJunkLinesIsRefusedAtTheSkippedRowLimit) {
   EXPECT_EQ(sut.error().message,
             "day.csv: more than 1000 malformed rows (the first: day.csv:3: expected 4 columns, "
             "got 1)");
+}
+
+// Bad days, not bad households: read with kSkip, a day file past the limit is left out with its
+// reason and the household's other days are read; read strictly it fails the household.
+TEST_F(EventLogTest, AnUnreadableDayIsLeftOutAloneWhenSkipping) {
+  SyntheticConfig config;
+  config.n_households = 1;
+  config.n_train_days = 3;
+  config.n_test_days = 1;
+  ASSERT_TRUE(write_synthetic_dataset(scratch_.path(), config).ok());
+  std::string junk = std::string(kEventLogHeader) + "\n";
+  for (std::size_t k = 0; k <= kMaxSkippedRows; ++k) junk += "x\n";
+  std::ofstream(scratch_.path() / "household0" / "train" / "001.csv") << junk;
+  auto source = DatasetSource::open(scratch_.path());
+  ASSERT_TRUE(source.ok()) << source.error().message;
+  auto nodes = source->household_nodes("household0");
+  ASSERT_TRUE(nodes.ok()) << nodes.error().message;
+
+  auto logs = source->day_logs("household0", *nodes, BadRows::kSkip);
+  ASSERT_TRUE(logs.ok()) << logs.error().message;
+  ASSERT_EQ(logs->size(), 4U);
+  EXPECT_THAT((*logs)[1].unreadable, HasSubstr("more than 1000 malformed rows"));
+  EXPECT_TRUE((*logs)[1].observations.empty());
+  for (const std::size_t k : {std::size_t{0}, std::size_t{2}, std::size_t{3}}) {
+    EXPECT_TRUE((*logs)[k].unreadable.empty()) << k;
+    EXPECT_FALSE((*logs)[k].observations.empty()) << k;
+  }
+  EXPECT_FALSE(source->day_logs("household0", *nodes, BadRows::kFail).ok());
 }
 
 TEST_F(EventLogTest, MissingFileIsAnIoError) {

@@ -28,6 +28,9 @@ struct DayLog {
   bool origins_are_graphs = false;
   // "FILE:LINE: reason" of each malformed row left out when read with BadRows::kSkip.
   std::vector<std::string> skipped_rows;
+  // Read with BadRows::kSkip: why the whole day file was left out (too many malformed rows, a
+  // routine that breaks the raw form); empty for a day that was read. Such a day has no rows.
+  std::string unreadable;
 
   // "FILE:LINE" or "FILE: graph K" of row i.
   std::string where(std::size_t row) const;
