@@ -7,13 +7,18 @@
 # (`restart: on-failure`) resumes where it stopped (README, Crash safety).
 # Secured by default (DDS Security): the one-shot `certs` service makes the CA, the identities
 # and their permissions into the `security` volume on the first run (kept afterwards, never in
-# the image or the repository), and each service uses the identity of its name.
+# the image or the repository) and exports each identity into a volume of its own
+# (`identity-NAME`: the CA certificate, the governance and that one key), so each service mounts
+# only its own key and no container but `certs` sees the CA's key.
 # `STREAK_SECURITY= docker-compose up` (set but empty) runs unsecured, the old behaviour.
 # STREAK_STRATEGY names the learning preset the buffer and the trainer share (`streak`, the
 # validated default, or `streak-paper`, the paper's recipe; see docs/results.md): its beta and
 # lambda come with it, so the two services cannot disagree.
-# Optional Discovery Server: `docker-compose --profile discovery up` with
-# STREAK_PROFILE=/etc/streak/profiles/discovery-client.xml.
+# Optional Discovery Server (unsecured: Fast DDS 2.9 cannot secure it), as a second file so that
+# compose implementations without `profiles:` support (podman-compose 1.0) do not start it:
+#   STREAK_SECURITY= STREAK_PROFILE=/etc/streak/profiles/discovery-client.xml \
+#     docker-compose -f docker-compose.yml -f deploy/compose.discovery.yml up
+# deploy/containers.sh builds the image and runs this file with podman (no registry needed).
 version: "3.8"
 
 x-streak-service: &streak-service
@@ -31,17 +36,22 @@ x-streak-service: &streak-service
   depends_on: &after-certs
     certs:
       condition: service_completed_successfully
-  volumes:
-    - "${DATA_DIR:-./data}:/data:ro"
-    - security:/var/lib/streak/security:ro
 
 services:
   certs:
     image: streak:latest
     restart: "no"
-    command: ["streak-make-certs", "/var/lib/streak/security"]
+    command: ["streak-make-certs", "--export", "/var/lib/streak/export", "/var/lib/streak/security",
+              "ingest", "graph", "buffer", "train", "predict", "echo", "robot"]
     volumes:
       - security:/var/lib/streak/security
+      - identity-ingest:/var/lib/streak/export/ingest
+      - identity-graph:/var/lib/streak/export/graph
+      - identity-buffer:/var/lib/streak/export/buffer
+      - identity-train:/var/lib/streak/export/train
+      - identity-predict:/var/lib/streak/export/predict
+      - identity-echo:/var/lib/streak/export/echo
+      - identity-robot:/var/lib/streak/export/robot
 
   buffer:
     <<: *streak-service
@@ -50,7 +60,7 @@ services:
               "--strategy", "${STREAK_STRATEGY:-streak}"]
     volumes:
       - "${DATA_DIR:-./data}:/data:ro"
-      - security:/var/lib/streak/security:ro
+      - identity-buffer:/var/lib/streak/security:ro
       - buffer-db:/var/lib/streak/db
 
   train:
@@ -60,7 +70,7 @@ services:
               "--strategy", "${STREAK_STRATEGY:-streak}", "--epochs", "${STREAK_EPOCHS:-50}"]
     volumes:
       - "${DATA_DIR:-./data}:/data:ro"
-      - security:/var/lib/streak/security:ro
+      - identity-train:/var/lib/streak/security:ro
       - checkpoints:/var/lib/streak/checkpoints
 
   predict:
@@ -70,7 +80,7 @@ services:
               "--state", "/var/lib/streak/state/predict.json"]
     volumes:
       - "${DATA_DIR:-./data}:/data:ro"
-      - security:/var/lib/streak/security:ro
+      - identity-predict:/var/lib/streak/security:ro
       - predict-state:/var/lib/streak/state
 
   graph:
@@ -80,7 +90,7 @@ services:
               "--state", "/var/lib/streak/state/graph.json"]
     volumes:
       - "${DATA_DIR:-./data}:/data:ro"
-      - security:/var/lib/streak/security:ro
+      - identity-graph:/var/lib/streak/security:ro
       - graph-state:/var/lib/streak/state
 
   ingest:
@@ -94,15 +104,19 @@ services:
       predict: {condition: service_started}
     command: ["streak-ingest", "--data", "/data", "--await-model",
               "--realtime", "${STREAK_REALTIME:-0}"]
-
-  discovery:
-    image: streak:latest
-    profiles: ["discovery"]
-    hostname: discovery
-    command: ["fast-discovery-server", "-i", "0", "-l", "0.0.0.0", "-p", "11811"]
+    volumes:
+      - "${DATA_DIR:-./data}:/data:ro"
+      - identity-ingest:/var/lib/streak/security:ro
 
 volumes:
   security:
+  identity-ingest:
+  identity-graph:
+  identity-buffer:
+  identity-train:
+  identity-predict:
+  identity-echo:
+  identity-robot:
   buffer-db:
   checkpoints:
   graph-state:

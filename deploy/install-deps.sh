@@ -2,18 +2,35 @@
 # SPDX-License-Identifier: Apache-2.0
 # Installs every Debian 12 package STREAK needs to build, test, plot and validate its deployment.
 # Idempotent and non-interactive; run as root (or through sudo).
+#   install-deps.sh               build, tests, benchmarks, fuzzing, multi-host test, plots
+#   install-deps.sh --build-only  only what building the programs needs (the container image)
+#   install-deps.sh --containers  the container engine of deploy/containers.sh (podman, runc,
+#                                 podman-compose, mmdebstrap)
 set -euo pipefail
 
-packages=(
-  build-essential cmake pkg-config git
-  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libeigen3-dev libsqlite3-dev sqlite3 zlib1g-dev
+build_packages=(
+  build-essential cmake pkg-config
+  libfastrtps-dev libfastcdr-dev fastddsgen
+  libeigen3-dev libsqlite3-dev zlib1g-dev
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
+  openssl libssl-dev
+)
+dev_packages=(
+  git sqlite3 fastdds-tools
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox docker-compose clang-format openssl libssl-dev
+  gnuplot-nox docker-compose clang-format
   iproute2 nftables python3
   clang-14 libfuzzer-14-dev
 )
+container_packages=(podman runc podman-compose mmdebstrap netavark aardvark-dns iptables uidmap python3)
+
+case "${1:-}" in
+  "") packages=("${build_packages[@]}" "${dev_packages[@]}") ;;
+  --build-only) packages=("${build_packages[@]}") ;;
+  --containers) packages=("${container_packages[@]}") ;;
+  -h|--help) sed -n '3,7p' "$0"; exit 0 ;;
+  *) echo "install-deps.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

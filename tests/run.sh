@@ -25,4 +25,5 @@ cmake -S "$root" -B "$build/portable" -DCMAKE_BUILD_TYPE=Release -DSTREAK_ARCH= 
 cmake --build "$build/portable" -j"$(nproc)" --target kernel_dispatch_tests kernel_isa_probe
 ctest --test-dir "$build/portable" --output-on-failure -R '^KernelDispatch\.'
 docker-compose -f "$root/docker-compose.yml" config -q
-echo "docker-compose.yml: valid"
+docker-compose -f "$root/docker-compose.yml" -f "$root/deploy/compose.discovery.yml" config -q
+echo "docker-compose.yml (and with deploy/compose.discovery.yml): valid"

@@ -6,11 +6,13 @@
 # missing is made, so a second run adds identities and keeps the CA. Layout: see
 # common/dds/include/streak/dds/security.hpp.
 #   make-certs.sh [--tool streak-security] [--start YYYYMMDDHHMMSSZ --end YYYYMMDDHHMMSSZ]
-#                 DIR [NAME[:ROLE] ...]
+#                 [--export ROOT] DIR [NAME[:ROLE] ...]
 # NAME defaults to the seven roles (ingest graph buffer train predict echo robot); ROLE defaults
 # to NAME, e.g. `make-certs.sh out/security kitchen-robot:robot`; a certificate's subject is
 # O=STREAK, OU=ROLE, CN=NAME. --start/--end set the new certificates' validity (default: now,
-# 10 years).
+# 10 years). --export ROOT also writes ROOT/NAME for each identity: a security folder of the same
+# layout holding only the CA certificate, the governance and that one identity, without the CA's
+# key or any other identity's, for a container that must hold its own key and no other.
 set -euo pipefail
 # streak-security: the one beside this script (build tree, image) or on PATH.
 here=$(dirname "$0")
@@ -18,12 +20,14 @@ tool=${STREAK_SECURITY_TOOL:-streak-security}
 [ -x "$here/streak-security" ] && [ -z "${STREAK_SECURITY_TOOL:-}" ] && tool=$here/streak-security
 start=""
 end=""
+export_root=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --tool) tool=$2; shift 2 ;;
     --start) start=$2; shift 2 ;;
     --end) end=$2; shift 2 ;;
-    -h|--help) sed -n '3,13p' "$0"; exit 0 ;;
+    --export) export_root=$2; shift 2 ;;
+    -h|--help) sed -n '3,16p' "$0"; exit 0 ;;
     -*) echo "make-certs.sh: unknown option $1" >&2; exit 2 ;;
     *) break ;;
   esac
@@ -117,4 +121,16 @@ for entry in "${identities[@]}"; do
   fi
   sign "$id/permissions.xml" "$id/permissions.p7s"
   echo "make-certs: identity $name (role $role) in $id"
+done
+
+[ -n "$export_root" ] || exit 0
+for entry in "${identities[@]}"; do
+  name=${entry%%:*}
+  out=$export_root/$name
+  mkdir -p "$out/ca" "$out/$name"
+  install -m 644 "$ca/ca.pem" "$out/ca/ca.pem"
+  install -m 644 "$dir/governance.p7s" "$out/governance.p7s"
+  install -m 644 "$dir/$name/cert.pem" "$dir/$name/permissions.p7s" "$out/$name/"
+  install -m 600 "$dir/$name/key.pem" "$out/$name/key.pem"
+  echo "make-certs: exported identity $name to $out"
 done

@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
-// DDS Security over loopback, each test on its own domain (170-174), with a security folder made
+// DDS Security over loopback, each test on its own domain (170-175), with a security folder made
 // once per run by the project's script: a permitted writer/reader pair gets every sample through;
 // a participant without certificates neither reads nor gets anything through; an identity is
 // refused a writer its permissions do not grant (echo may not publish snapshots); expired
 // certificates and certificates of another CA are refused, with the reason, before a participant
 // exists; and a writer that access control let in by a permissions mistake is still dropped by
-// the readers when its certificate's role may not write the topic.
+// the readers when its certificate's role may not write the topic. A folder exported for one
+// identity (make-certs.sh --export, one per container) holds that key and no other, and works.
+#include <algorithm>
+#include <vector>
+
 #include "dds_test_support.hpp"
 #include "security_fixture.hpp"
 #include "streak/dds/writer.hpp"
@@ -36,6 +40,7 @@ class SecurityTest : public ::testing::Test {
     }
     if (made) made = testing::make_certs(root / "pipeline", "", "misissued:robot");
     if (made) made = misissue_graph_permissions(root / "pipeline");
+    if (made) made = testing::make_certs(root / "pipeline", "--export " + exported().string());
     made_ = new Status(made);
   }
   // A permissions mistake made on purpose: identity "misissued" keeps its robot certificate
@@ -68,6 +73,7 @@ class SecurityTest : public ::testing::Test {
   void SetUp() override { ASSERT_TRUE(made_->ok()) << made_->error().message; }
 
   static std::filesystem::path pipeline() { return dir_->path() / "pipeline"; }
+  static std::filesystem::path exported() { return dir_->path() / "exported"; }
 
   static std::unique_ptr<dds::ServiceContext> secured(int domain, const std::string& identity) {
     auto ctx = testing::secured_context(domain, pipeline(), identity);
@@ -99,6 +105,29 @@ TEST_F(SecurityTest, PermittedPairExchangesEverySample) {
   for (std::uint32_t k = 0; k < kSamples; ++k) ASSERT_TRUE((*writer)->write(state(k)).ok());
   ASSERT_TRUE(wait_until([&] { return received.size() == kSamples; }, kWait));
   EXPECT_EQ(received.items().back().tick(), kSamples - 1);
+}
+
+TEST_F(SecurityTest, ExportedIdentityHoldsOnlyItsOwnKeyAndWorks) {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(exported() / "graph")) {
+    if (entry.is_regular_file()) {
+      files.push_back(std::filesystem::relative(entry.path(), exported() / "graph").string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"ca/ca.pem", "governance.p7s", "graph/cert.pem",
+                                             "graph/key.pem", "graph/permissions.p7s"}));
+
+  auto graph = testing::secured_context(175, exported() / "graph", "graph");
+  auto predict = testing::secured_context(175, exported() / "predict", "predict");
+  ASSERT_TRUE(graph.ok()) << graph.error().message;
+  ASSERT_TRUE(predict.ok()) << predict.error().message;
+  Collector<msg::GraphStatePubSubType> received(**predict, dds::topics::kGraphStates);
+  auto writer = dds::Writer<msg::GraphStatePubSubType>::create(**graph, dds::topics::kGraphStates);
+  ASSERT_TRUE(writer.ok()) << writer.error().message;
+  ASSERT_TRUE((*writer)->wait_for_readers(1, kWait));
+  for (std::uint32_t k = 0; k < kSamples; ++k) ASSERT_TRUE((*writer)->write(state(k)).ok());
+  EXPECT_TRUE(wait_until([&] { return received.size() == kSamples; }, kWait));
 }
 
 TEST_F(SecurityTest, RogueParticipantWithoutCertificatesGetsNothingEitherWay) {
