@@ -4,10 +4,6 @@
 
 namespace streak::services {
 
-std::uint64_t seq_of(const StreamItem& item) {
-  return std::visit([](const auto& message) { return message.seq(); }, item);
-}
-
 bool Sequencer::push(StreamItem item) {
   const std::uint64_t seq = seq_of(item);
   if (seq < next_seq_ || waiting_.count(seq) != 0) return false;

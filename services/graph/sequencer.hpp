@@ -8,16 +8,13 @@
 #include <cstdint>
 #include <map>
 #include <optional>
-#include <variant>
 
-#include <streak/msg/observation.h>
-#include <streak/msg/session.h>
+#include "streak/dds/stream_item.hpp"
 
 namespace streak::services {
 
-using StreamItem = std::variant<msg::Observation, msg::SessionEvent>;
-
-std::uint64_t seq_of(const StreamItem& item);
+using dds::seq_of;
+using dds::StreamItem;
 
 class Sequencer {
  public:

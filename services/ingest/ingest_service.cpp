@@ -328,18 +328,15 @@ Status IngestService::resend_to_restarted_graph() {
   const GraphPosition position = *graph_position();
   followed_run_ = position.run_id;
   spdlog::warn("ingest: streak-graph restarted at seq {}; resending from there", position.next_seq);
-  const auto seq_of = [](const auto& item) {
-    return std::visit([](const auto& message) { return message.seq(); }, item);
-  };
   if (position.next_seq <= seq_ &&
-      (unpersisted_.empty() || seq_of(unpersisted_.front()) > position.next_seq)) {
+      (unpersisted_.empty() || dds::seq_of(unpersisted_.front()) > position.next_seq)) {
     status_->reject(dds::topics::kObservations.name,
                     fmt::format("seqs {}..{}", position.next_seq, seq_),
                     "cannot resend to the restarted streak-graph: not kept (ingest restarted "
                     "since it sent them)");
   }
   for (const auto& item : unpersisted_) {
-    if (seq_of(item) < position.next_seq) continue;
+    if (dds::seq_of(item) < position.next_seq) continue;
     Status written = std::holds_alternative<msg::Observation>(item)
                          ? observations_->write(std::get<msg::Observation>(item))
                          : events_->write(std::get<msg::SessionEvent>(item));
@@ -352,8 +349,7 @@ Status IngestService::resend_to_restarted_graph() {
 void IngestService::forget_persisted() {
   const auto position = graph_position();
   if (!position || position->run_id != followed_run_) return;
-  while (!unpersisted_.empty() && std::visit([](const auto& m) { return m.seq(); },
-                                             unpersisted_.front()) < position->next_seq) {
+  while (!unpersisted_.empty() && dds::seq_of(unpersisted_.front()) < position->next_seq) {
     unpersisted_.pop_front();
   }
 }

@@ -18,13 +18,13 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "streak/dds/await_readers.hpp"
 #include "streak/dds/inbox.hpp"
 #include "streak/dds/reader.hpp"
 #include "streak/dds/status_reporter.hpp"
+#include "streak/dds/stream_item.hpp"
 #include "streak/dds/writer.hpp"
 #include "streak/scene/dataset.hpp"
 #include "streak/scene/day_assembler.hpp"
@@ -121,7 +121,7 @@ class IngestService {
   std::uint64_t n_skipped_ = 0;  // items the graph had already (resumed streams)
   std::uint64_t n_resent_ = 0;   // live mode: items sent again to a restarted graph
   // Live mode: what was sent and the graph has not persisted yet, in seq order.
-  std::deque<std::variant<msg::Observation, msg::SessionEvent>> unpersisted_;
+  std::deque<dds::StreamItem> unpersisted_;
 
   // The open session and day.
   std::string household_;
