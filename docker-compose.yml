@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # The STREAK pipeline as containers, one service per process, talking DDS over the compose
-# network (UDPv4 with initial peers: deploy/profiles/hosts.xml). Validate with
+# network: UDPv4 with unicast discovery to the other services by name (STREAK_PEERS; a name that
+# is not up yet is left out, and that service reaches the others when it starts). Validate with
 # `docker-compose config -q`. Point DATA_DIR at a dataset (e.g. your HOMER download).
 # Every service owns its state in a named volume (the buffer's SQLite database, the trainer's
 # checkpoints, the graph's and the predictor's state files), so a container restarted on failure
@@ -16,8 +17,7 @@
 # lambda come with it, so the two services cannot disagree.
 # Optional Discovery Server (unsecured: Fast DDS 2.9 cannot secure it), as a second file so that
 # compose implementations without `profiles:` support (podman-compose 1.0) do not start it:
-#   STREAK_SECURITY= STREAK_PROFILE=/etc/streak/profiles/discovery-client.xml \
-#     docker-compose -f docker-compose.yml -f deploy/compose.discovery.yml up
+#   STREAK_SECURITY= docker-compose -f docker-compose.yml -f deploy/compose.discovery.yml up
 # deploy/containers.sh builds the image and runs this file with podman (no registry needed).
 version: "3.8"
 
@@ -29,8 +29,8 @@ x-streak-service: &streak-service
   restart: on-failure
   environment:
     STREAK_DOMAIN_ID: "${STREAK_DOMAIN_ID:-0}"
-    STREAK_TRANSPORT: default
-    FASTRTPS_DEFAULT_PROFILES_FILE: "${STREAK_PROFILE:-/etc/streak/profiles/hosts.xml}"
+    STREAK_TRANSPORT: udp
+    STREAK_PEERS: "${STREAK_PEERS-ingest,graph,buffer,train,predict}"
     SKIP_DEFAULT_XML_FILE: "1"
     STREAK_SECURITY: "${STREAK_SECURITY-/var/lib/streak/security}"
   depends_on: &after-certs

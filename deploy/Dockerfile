@@ -32,6 +32,7 @@ COPY deploy/security/make-certs.sh /usr/local/bin/streak-make-certs
 COPY deploy/profiles/ /etc/streak/profiles/
 USER streak
 WORKDIR /var/lib/streak
+# Fast DDS's builtin transports unless the environment says otherwise (compose: STREAK_TRANSPORT,
+# STREAK_PEERS; or FASTRTPS_DEFAULT_PROFILES_FILE=/etc/streak/profiles/... for an XML profile).
 ENV STREAK_DOMAIN_ID=0 \
-    FASTRTPS_DEFAULT_PROFILES_FILE=/etc/streak/profiles/hosts.xml \
     SKIP_DEFAULT_XML_FILE=1

@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- SPDX-License-Identifier: Apache-2.0
      Several hosts or containers: UDPv4 with unicast discovery to the initial peers listed here
-     (edit the addresses: the compose service names resolve inside the compose network). -->
+     (edit the addresses). Fast DDS drops this whole profile if one name does not resolve when
+     the participant starts, so prefer IP addresses here, or STREAK_PEERS (or the peers flag), which leave
+     out a name that is not up yet (docker-compose.yml uses those). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>

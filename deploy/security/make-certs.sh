@@ -124,13 +124,17 @@ for entry in "${identities[@]}"; do
 done
 
 [ -n "$export_root" ] || exit 0
+# export_file MODE FROM TO: copies only what differs, so a second run never replaces a file a
+# running service may be reading.
+export_file() { cmp -s "$2" "$3" || install -m "$1" "$2" "$3"; }
 for entry in "${identities[@]}"; do
   name=${entry%%:*}
   out=$export_root/$name
   mkdir -p "$out/ca" "$out/$name"
-  install -m 644 "$ca/ca.pem" "$out/ca/ca.pem"
-  install -m 644 "$dir/governance.p7s" "$out/governance.p7s"
-  install -m 644 "$dir/$name/cert.pem" "$dir/$name/permissions.p7s" "$out/$name/"
-  install -m 600 "$dir/$name/key.pem" "$out/$name/key.pem"
+  export_file 644 "$ca/ca.pem" "$out/ca/ca.pem"
+  export_file 644 "$dir/governance.p7s" "$out/governance.p7s"
+  export_file 644 "$dir/$name/cert.pem" "$out/$name/cert.pem"
+  export_file 644 "$dir/$name/permissions.p7s" "$out/$name/permissions.p7s"
+  export_file 600 "$dir/$name/key.pem" "$out/$name/key.pem"
   echo "make-certs: exported identity $name to $out"
 done

@@ -73,6 +73,13 @@ void apply_transport(Transport transport, fdds::DomainParticipantQos& qos) {
 Status add_peers(const std::vector<std::string>& peers, fdds::DomainParticipantQos& qos) {
   for (const std::string& peer : peers) {
     auto locator = udp_locator(peer);
+    if (!locator && locator.error().code == ErrorCode::kValidation) {
+      // A peer started after this one has no name yet (compose, DNS of containers). Leaving it
+      // out is safe when the peers list each other: it reaches this participant when it starts.
+      spdlog::warn("peer '{}': {}; left out (it finds this participant if it lists it)", peer,
+                   locator.error().message);
+      continue;
+    }
     if (!locator) {
       return make_error(ErrorCode::kConfig, "peer '{}': {}", peer, locator.error().message);
     }
@@ -160,9 +167,8 @@ Result<rtps::Locator_t> udp_locator(const std::string& host_port) {
     // A name: the first IPv4 address it resolves to now (no /etc/hosts entry needed for an IP).
     const auto addresses = rtps::IPLocator::resolveNameDNS(host).first;
     if (addresses.empty()) {
-      return make_error(ErrorCode::kConfig,
-                        "'{}' is neither an IPv4 address nor a name that "
-                        "resolves to one",
+      return make_error(ErrorCode::kValidation,
+                        "'{}' is neither an IPv4 address nor a name that resolves to one now",
                         host);
     }
     host = *addresses.begin();

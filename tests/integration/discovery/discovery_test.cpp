@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // Peers and Discovery Server from the command line (--peers, --discovery-server): the lists and
-// addresses parse or are refused with the reason, a secured participant is refused a Discovery
-// Server, and two clients of a Discovery Server in this process (127.0.0.1, domain 180) match
-// and exchange a sample through it.
+// addresses parse or are refused with the reason, a name that does not resolve yet is left out of
+// the initial peers (compose starts containers one by one), a secured participant is refused a
+// Discovery Server, and two clients of a Discovery Server in this process (127.0.0.1, domain 180)
+// match and exchange a sample through it.
+#include <algorithm>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
@@ -57,6 +60,30 @@ TEST(UdpLocator, BadPortsAndEmptyHostAreRefusedWithTheReason) {
   auto no_host = dds::udp_locator(":7412");
   ASSERT_FALSE(no_host.ok());
   EXPECT_NE(no_host.error().message.find("no host"), std::string::npos);
+}
+
+TEST(UdpLocator, NameThatDoesNotResolveIsAValidationError) {
+  auto unknown = dds::udp_locator("streak-no-such-host.invalid:7412");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().code, ErrorCode::kValidation);
+  EXPECT_NE(unknown.error().message.find("resolves to one now"), std::string::npos)
+      << unknown.error().message;
+}
+
+TEST(ServiceContext, PeerWithoutANameYetIsLeftOutAndTheOthersKept) {
+  dds::DdsConfig config;
+  config.domain_id = kDomain;
+  config.transport = dds::Transport::kLoopback;
+  config.peers = {"streak-no-such-host.invalid", "127.0.0.1:7412"};
+  auto ctx = dds::ServiceContext::create(config);
+  ASSERT_TRUE(ctx.ok()) << ctx.error().message;
+  fdds::DomainParticipantQos qos;
+  ASSERT_EQ((*ctx)->participant()->get_qos(qos), ReturnCode_t::RETCODE_OK);
+  const auto& peers = qos.wire_protocol().builtin.initialPeersList;
+  const bool kept = std::any_of(peers.begin(), peers.end(), [](const rtps::Locator_t& locator) {
+    return locator.port == 7412 && rtps::IPLocator::ip_to_string(locator) == "127.0.0.1";
+  });
+  EXPECT_TRUE(kept);
 }
 
 TEST(ServiceContext, BadPeerIsRefusedNamingIt) {

@@ -43,6 +43,8 @@ struct DdsConfig {
   SecurityConfig security;  // DDS Security identity; off by default
   // Unicast discovery to these "host[:port]" (an IPv4 address or a name resolved now; no port:
   // the well-known ports of the first participants on that host), added to the initial peers.
+  // A name that does not resolve yet is left out with a warning (a peer that starts later
+  // reaches this participant if it lists it); a malformed entry is an error.
   std::vector<std::string> peers;
   // "host[:port]" (port 11811 by default) of a Fast DDS Discovery Server with server id 0, as
   // started by `fast-discovery-server -i 0`: set, the participant is its client.
@@ -54,7 +56,8 @@ Result<Transport> parse_transport(const std::string& text);
 // "a, b:7412" -> {"a", "b:7412"}: the comma-separated lists of --peers and STREAK_PEERS.
 std::vector<std::string> split_list(const std::string& text);
 
-// An UDPv4 locator of "host[:port]" (port 0 when not given), or why it is not one.
+// An UDPv4 locator of "host[:port]" (port 0 when not given), or why it is not one: kValidation
+// for a name that does not resolve now, kConfig for a malformed entry.
 Result<eprosima::fastrtps::rtps::Locator_t> udp_locator(const std::string& host_port);
 
 class ServiceContext {
