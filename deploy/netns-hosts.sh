@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # The pipeline spread over three "hosts": network namespaces A, B and C of this machine on a
-# bridge (10.77.0.1-3/24, addresses inside the namespaces only, no route out), UDP only (shared
-# memory would cross the namespaces and bypass the network):
+# bridge (10.77.0.1-3/24, addresses inside the namespaces only, no route out), over UDP only
+# (shared memory would cross the namespaces and bypass the network):
 #   A 10.77.0.1: streak-ingest, streak-graph (and the Discovery Server)
 #   B 10.77.0.2: streak-buffer, streak-train
 #   C 10.77.0.3: streak-predict, streak-echo of the graph states and of the predictions
-# Run 1 discovers by unicast to --peers, run 2 through a Discovery Server (--discovery-server);
-# --loss P drops P % of the UDP packets arriving on B and C (nftables) in both runs. Checks per
-# run: every state tick answered by one prediction, every test-day prediction of session k from
-# model version k + 1, the final model version, samples stored = samples published; across the
-# runs: the trainer's checkpoints identical. Everything made is removed at the end, also on
-# failure or interruption.
+# Run 1 has every process on A with the default transport (shared memory: one host), the
+# reference; run 2 discovers by unicast to --peers, run 3 through a Discovery Server
+# (--discovery-server); --loss P drops P % of the UDP packets arriving on B and C (nftables) in
+# runs 2 and 3. Checks per run: every state tick answered by one prediction, every test-day
+# prediction of session k from model version k + 1, the final model version, samples stored =
+# samples published; across the runs: the trainer's checkpoints of runs 2 and 3 identical to
+# run 1's. Everything made is removed at the end, also on failure or interruption.
 #
 # deploy/netns-hosts.sh --bin BUILD_DIR [--loss P] [--epochs N] [--households N] [--domain D]
 #                       [--keep DIR]   (DIR: keep the logs, data and checkpoints)
@@ -118,30 +119,31 @@ await() {
 # has_lines FILE N: FILE has at least N lines (evaluated at every poll of await).
 has_lines() { [ -f "$1" ] && [ "$(wc -l <"$1")" -ge "$2" ]; }
 
-# run NAME DDS_ARGS...: the five services and two echoes, discovering with DDS_ARGS.
+# run NAME HOST_A HOST_B HOST_C DDS_ARGS...: the five services and two echoes on the namespaces
+# standing for hosts A, B and C, discovering with DDS_ARGS.
 run() {
-  local name=$1
-  shift
+  local name=$1 host_a=$2 host_b=$3 host_c=$4
+  shift 4
   local out=$work/run-$name
   mkdir -p "$out"
-  local dds=(--domain "$domain" --transport udp "$@")
+  local dds=(--domain "$domain" "$@")
   local started=$SECONDS first=${#pids[@]}
-  on "$ns_b" "$out/buffer.log" "$bin/services/buffer/streak-buffer" --data "$work/data" \
+  on "$host_b" "$out/buffer.log" "$bin/services/buffer/streak-buffer" --data "$work/data" \
     --db "$out/buffer.db" "${dds[@]}"
-  on "$ns_b" "$out/train.log" "$bin/services/train/streak-train" --data "$work/data" \
+  on "$host_b" "$out/train.log" "$bin/services/train/streak-train" --data "$work/data" \
     --checkpoints "$out/checkpoints" --epochs "$epochs" "${dds[@]}"
-  ip netns exec "$ns_c" "$bin/tools/echo/streak-echo" streak/predict/relocations "${dds[@]}" \
+  ip netns exec "$host_c" "$bin/tools/echo/streak-echo" streak/predict/relocations "${dds[@]}" \
     >"$out/predictions.jsonl" 2>"$out/echo-predictions.log" &
   pids+=($!)
-  ip netns exec "$ns_c" "$bin/tools/echo/streak-echo" streak/graph/state "${dds[@]}" \
+  ip netns exec "$host_c" "$bin/tools/echo/streak-echo" streak/graph/state "${dds[@]}" \
     >"$out/states.jsonl" 2>"$out/echo-states.log" &
   pids+=($!)
-  on "$ns_c" "$out/predict.log" "$bin/services/predict/streak-predict" --data "$work/data" \
+  on "$host_c" "$out/predict.log" "$bin/services/predict/streak-predict" --data "$work/data" \
     --await-model --wait-prediction-readers 1 "${dds[@]}"
-  on "$ns_a" "$out/graph.log" "$bin/services/graph/streak-graph" --data "$work/data" \
+  on "$host_a" "$out/graph.log" "$bin/services/graph/streak-graph" --data "$work/data" \
     --exit-after-sessions "$households" --wait-state-readers 2 "${dds[@]}"
   local graph_pid=${pids[-1]}
-  on "$ns_a" "$out/ingest.log" "$bin/services/ingest/streak-ingest" --data "$work/data" \
+  on "$host_a" "$out/ingest.log" "$bin/services/ingest/streak-ingest" --data "$work/data" \
     --await-model --wait-readers 1 "${dds[@]}"
   wait "${pids[-1]}" || fail "$name: streak-ingest failed"
   wait "$graph_pid" || fail "$name: streak-graph failed"
@@ -174,7 +176,7 @@ log = lambda f: open(f"{out}/{f}").read()
 published = sum(int(n) for n in re.findall(r"graph: \d+ households, (\d+) samples published", log("graph.log")))
 stored = sum(int(n) for n in re.findall(r"buffer: (\d+) samples stored", log("buffer.log")))
 print(f"netns-hosts: {name}: {len(ticked)} predictions for {ticks} state ticks "
-      f"({len(states)} states seen on C), {len(test)} test-day predictions, {len(stale)} from "
+      f"({len(states)} states echoed), {len(test)} test-day predictions, {len(stale)} from "
       f"another model than their session's, newest model v{newest}, {stored} of {published} "
       f"samples stored, {seconds} s")
 problems = []
@@ -189,17 +191,23 @@ sys.exit(1 if problems else 0)
 EOF
 }
 
-run peers --peers 10.77.0.1,10.77.0.2,10.77.0.3
+run single-host "$ns_a" "$ns_a" "$ns_a" --transport default
+run peers "$ns_a" "$ns_b" "$ns_c" --transport udp --peers 10.77.0.1,10.77.0.2,10.77.0.3
 on "$ns_a" "$work/discovery-server.log" fast-discovery-server -i 0 -l 10.77.0.1 -p 11811
 server_pid=${pids[-1]}
-run discovery-server --discovery-server 10.77.0.1:11811
+run discovery-server "$ns_a" "$ns_b" "$ns_c" --transport udp \
+  --discovery-server 10.77.0.1:11811
 kill -TERM "$server_pid" 2>/dev/null || true
 
+# Training is deterministic: however the samples travelled, the weights must be the same bits.
 n_checkpoints=0
-for checkpoint in "$work"/run-peers/checkpoints/session_*.ckpt; do
+for checkpoint in "$work"/run-single-host/checkpoints/session_*.ckpt; do
   [ -f "$checkpoint" ] || continue
-  other=$work/run-discovery-server/checkpoints/$(basename "$checkpoint")
-  cmp -s "$checkpoint" "$other" || fail "checkpoint $(basename "$checkpoint") differs between runs"
+  session=$(basename "$checkpoint")
+  for name in peers discovery-server; do
+    cmp -s "$checkpoint" "$work/run-$name/checkpoints/$session" ||
+      fail "checkpoint $session of the $name run differs from the single-host run's"
+  done
   n_checkpoints=$((n_checkpoints + 1))
 done
 [ "$n_checkpoints" = "$households" ] || fail "$n_checkpoints checkpoints, expected $households"
@@ -211,5 +219,5 @@ if [ "$loss" != 0 ]; then
   done
   dropped=", UDP packets dropped on B and C:$dropped"
 fi
-echo "netns-hosts: ok ($n_checkpoints checkpoints identical in both runs; ${loss} % loss on B and" \
-  "C$dropped)"
+echo "netns-hosts: ok ($n_checkpoints checkpoints identical in the three runs; ${loss} % loss" \
+  "on B and C$dropped)"
