@@ -13,13 +13,17 @@
 # prediction of session k from model version k + 1, the final model version, samples stored =
 # samples published; across the runs: the trainer's checkpoints of runs 2 and 3 identical to
 # run 1's. Everything made is removed at the end, also on failure or interruption.
+# --latency runs instead streak-predict on C and bench_latency (graph states in, predictions
+# out) on A, over UDP with --peers, and prints the bench's row; BENCH_ARGS go to bench_latency,
+# --data DIR is the dataset of both (default: the synthetic households).
 #
 # deploy/netns-hosts.sh --bin BUILD_DIR [--loss P] [--epochs N] [--households N] [--domain D]
 #                       [--keep DIR]   (DIR: keep the logs, data and checkpoints)
+#                       [--latency [--data DIR] [-- BENCH_ARGS...]]
 # Needs root (CAP_NET_ADMIN) and `ip netns`; exits 77 (skipped) without them.
 set -euo pipefail
 
-bin="" loss=0 epochs=3 households=3 domain=190 keep=""
+bin="" loss=0 epochs=3 households=3 domain=190 keep="" latency=0 latency_data="" bench_args=()
 while [ $# -gt 0 ]; do
   case $1 in
     --bin) bin=$2; shift 2 ;;
@@ -28,11 +32,18 @@ while [ $# -gt 0 ]; do
     --households) households=$2; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
     --keep) keep=$2; shift 2 ;;
+    --latency) latency=1; shift ;;
+    --data) latency_data=$2; shift 2 ;;
+    --) shift; bench_args=("$@"); break ;;
     -h|--help) sed -n '3,/^set -euo/p' "$0" | sed -n 's/^# \{0,1\}//p'; exit 0 ;;
     *) echo "netns-hosts: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 [ -n "$bin" ] || { echo "netns-hosts: --bin BUILD_DIR is required" >&2; exit 2; }
+if [ -n "$latency_data" ] && [ "$latency" = 0 ]; then
+  echo "netns-hosts: --data needs --latency" >&2
+  exit 2
+fi
 bin=$(cd "$bin" && pwd)
 
 skip() { echo "netns-hosts: skipped: $*"; exit 77; }
@@ -119,6 +130,22 @@ await() {
 # has_lines FILE N: FILE has at least N lines (evaluated at every poll of await).
 has_lines() { [ -f "$1" ] && [ "$(wc -l <"$1")" -ge "$2" ]; }
 
+# latency: bench_latency on A against streak-predict on C, then exit.
+latency() {
+  local bench=$bin/bench/latency/bench_latency out=$work/run-latency
+  local data=${latency_data:-$work/data}
+  [ -x "$bench" ] || fail "$bench not built"
+  mkdir -p "$out"
+  local dds=(--domain "$domain" --transport udp --peers "10.77.0.1,10.77.0.3")
+  local label="udp, across namespaces"
+  [ "$loss" = 0 ] || label+=", $loss % loss on predict's host"
+  on "$ns_c" "$out/predict.log" "$bin/services/predict/streak-predict" --data "$data" "${dds[@]}"
+  ip netns exec "$ns_a" "$bench" --predict external --data "$data" --label "$label" \
+    "${dds[@]}" "${bench_args[@]}" >"$out/bench.log" 2>&1 || fail "bench_latency failed"
+  grep '^|' "$out/bench.log"
+  exit 0
+}
+
 # run NAME HOST_A HOST_B HOST_C DDS_ARGS...: the five services and two echoes on the namespaces
 # standing for hosts A, B and C, discovering with DDS_ARGS.
 run() {
@@ -190,6 +217,8 @@ for p in problems: print(f"netns-hosts: {name}: {p}", file=sys.stderr)
 sys.exit(1 if problems else 0)
 EOF
 }
+
+[ "$latency" = 0 ] || latency
 
 run single-host "$ns_a" "$ns_a" "$ns_a" --transport default
 run peers "$ns_a" "$ns_b" "$ns_c" --transport udp --peers 10.77.0.1,10.77.0.2,10.77.0.3
