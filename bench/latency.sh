@@ -5,23 +5,26 @@
 # shared memory and over UDP on 127.0.0.1 and, as root with `ip netns`, across two network
 # namespaces over UDP (deploy/netns-hosts.sh --latency; --loss P adds a row with P % of the
 # packets arriving on predict's namespace dropped). The vocabulary and the states are HOMER's
-# (108 nodes) when --data has it, else one synthetic household's. Prints the machine and the load
-# average: figures, never pass/fail.
-#   bash bench/latency.sh [--bin build] [--data ../shared/homer] [--rate 50] [--states 1000]
-#                         [--burst 2000] [--loss P] [--domain 167]   (D + 1 across namespaces)
+# (108 nodes) when --data has it, else one synthetic household's; the model a trainer checkpoint
+# of that vocabulary (--checkpoint) or a seeded GTM. Prints the machine and the load average:
+# figures, never pass/fail. DDS domain D (--domain), D + 1 across the namespaces.
+#   bash bench/latency.sh [--bin build] [--data ../shared/homer] [--checkpoint FILE] [--rate 20]
+#                         [--states 1000] [--burst 500] [--loss P] [--domain 167]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=$root/build data=$root/../shared/homer rate=50 states=1000 burst=2000 loss=0 domain=167
+bin=$root/build data=$root/../shared/homer rate=20 states=1000 burst=500 loss=0 domain=167
+bench_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --bin) bin=$2; shift 2 ;;
     --data) data=$2; shift 2 ;;
+    --checkpoint) bench_args+=(--checkpoint "$(realpath "$2")"); shift 2 ;;
     --rate) rate=$2; shift 2 ;;
     --states) states=$2; shift 2 ;;
     --burst) burst=$2; shift 2 ;;
     --loss) loss=$2; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
-    -h|--help) sed -n '3,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '3,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "latency.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -48,7 +51,7 @@ if [ ! -f "$data/union_nodes.csv" ]; then
 fi
 data=$(cd "$data" && pwd)
 
-bench_args=(--rate "$rate" --states "$states" --burst "$burst")
+bench_args+=(--rate "$rate" --states "$states" --burst "$burst")
 # bench LOG ARGS...: one row of the table (the bench's log shown if it fails).
 bench() {
   local log=$1
@@ -61,7 +64,8 @@ bench() {
 echo "# graph state -> prediction, $(date -u +%Y-%m-%dT%H:%MZ)"
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) CPUs;" \
   "build: $(grep -m1 'STREAK_ARCH:' "$bin/CMakeCache.txt" | cut -d= -f2 || echo '?');" \
-  "data: $data ($(($(wc -l <"$data/union_nodes.csv") - 1)) nodes); load before:" \
+  "data: $data ($(($(wc -l <"$data/union_nodes.csv") - 1)) nodes); ${bench_args[*]};" \
+  "load before:" \
   "$(cut -d' ' -f1-3 /proc/loadavg)"
 bench "$work/in-process.log" --transport loopback --label "in-process (no transport)"
 for transport in shm loopback; do

@@ -5,12 +5,15 @@
 // paced rate, and times each state from just before its write until its prediction arrives (both
 // ends in this process: one clock, whatever lies between). Then it writes --burst states back to
 // back and reports the predictions per second at full speed.
+// A trained model (--checkpoint) makes the rollout take its 12 steps, as in the pipeline; a seeded
+// GTM predicts every object to move within the first steps, which ends the rollout early (a
+// lower bound: here about a tenth of the cost).
 // The predictor runs in this process on a participant of its own (--predict in-process: Fast DDS
 // hands the samples over inside the process, no transport) or anywhere else (--predict external:
 // a streak-predict with the same --data, --domain and transport), so the figures include shared
 // memory or UDP. bench/latency.sh runs both on this host and, as root, across two network
 // namespaces (deploy/netns-hosts.sh --latency).
-//   build/bench/latency/bench_latency --data DIR [--rate 50] [--states 1000] [--burst 2000]
+//   build/bench/latency/bench_latency --data DIR [--checkpoint FILE] [--rate 20] [--states 1000]
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -41,9 +44,9 @@ struct LatencyConfig {
   std::string data_dir;
   std::string checkpoint;   // trainer checkpoint for the snapshot; empty: a GTM seeded with 1
   bool external = false;    // a streak-predict elsewhere instead of the service in this process
-  double rate_hz = 50.0;    // paced states per second
+  double rate_hz = 20.0;    // paced states per second
   int n_states = 1000;      // paced states timed
-  int n_burst = 2000;       // states written back to back for the throughput
+  int n_burst = 500;        // states written back to back for the throughput
   double timeout_s = 60.0;  // for the predictor to match and for each phase's predictions
   std::string label;        // first cell of the row; empty: transport and where predict runs
   bool header = true;
@@ -358,8 +361,10 @@ int main(int argc, char** argv) {
                  "the same --data, --domain and transport)")
       ->check(CLI::IsMember({"in-process", "external"}))
       ->capture_default_str();
-  app.add_option("--checkpoint", config.checkpoint,
-                 "trainer checkpoint (session_K.ckpt) for the model; none: a GTM seeded with 1");
+  app.add_option(
+      "--checkpoint", config.checkpoint,
+      "trainer checkpoint (session_K.ckpt) for the model; none: a GTM seeded with 1, whose "
+      "rollouts end early (every object moves)");
   app.add_option("--rate", config.rate_hz, "paced states per second")->capture_default_str();
   app.add_option("--states", config.n_states, "paced states timed")->capture_default_str();
   app.add_option("--burst", config.n_burst, "states written back to back for the throughput")
