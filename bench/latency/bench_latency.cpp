@@ -47,7 +47,7 @@ struct LatencyConfig {
   double rate_hz = 20.0;    // paced states per second
   int n_states = 1000;      // paced states timed
   int n_burst = 500;        // states written back to back for the throughput
-  double timeout_s = 60.0;  // for the predictor to match and for each phase's predictions
+  double timeout_s = 60.0;  // for the predictor to match, and for the next prediction
   std::string label;        // first cell of the row; empty: transport and where predict runs
   bool header = true;
 };
@@ -146,10 +146,15 @@ class Probe {
     return states_->write(state);
   }
 
-  // Predictions of ticks 0 .. n - 1 all arrived (the predictor answers in order).
+  // Until the predictions of ticks 0 .. n - 1 all arrived (the predictor answers in order);
+  // false once none arrived for `timeout`, so a long burst needs no longer timeout.
   bool wait_answered(std::uint32_t n, std::chrono::milliseconds timeout) {
     std::unique_lock lock(mutex_);
-    return answered_.wait_for(lock, timeout, [&] { return n_received_ >= n; });
+    while (n_received_ < n) {
+      const std::uint32_t before = n_received_;
+      if (!answered_.wait_for(lock, timeout, [&] { return n_received_ != before; })) return false;
+    }
+    return true;
   }
 
   std::uint32_t model_version_of(std::uint32_t tick) {
@@ -261,8 +266,7 @@ Result<Figures> measure(Probe& probe, const LatencyConfig& config) {
     if (auto written = probe.write_state(tick); !written) return written.error();
   }
   if (!probe.wait_answered(tick, timeout)) {
-    return make_error(ErrorCode::kState, "paced states not all answered within {} s",
-                      config.timeout_s);
+    return make_error(ErrorCode::kState, "paced states: no prediction for {} s", config.timeout_s);
   }
   std::vector<double> latencies_us;
   for (std::uint32_t t = first_paced; t < tick; ++t) {
@@ -276,8 +280,7 @@ Result<Figures> measure(Probe& probe, const LatencyConfig& config) {
     if (auto written = probe.write_state(tick); !written) return written.error();
   }
   if (!probe.wait_answered(tick, timeout)) {
-    return make_error(ErrorCode::kState, "burst states not all answered within {} s",
-                      config.timeout_s);
+    return make_error(ErrorCode::kState, "burst states: no prediction for {} s", config.timeout_s);
   }
   const double burst_s =
       std::chrono::duration<double>(probe.received(tick - 1) - probe.sent(first_burst)).count();
@@ -365,12 +368,15 @@ int main(int argc, char** argv) {
       "--checkpoint", config.checkpoint,
       "trainer checkpoint (session_K.ckpt) for the model; none: a GTM seeded with 1, whose "
       "rollouts end early (every object moves)");
-  app.add_option("--rate", config.rate_hz, "paced states per second")->capture_default_str();
+  app.add_option("--rate", config.rate_hz,
+                 "paced states per second (below the full-speed rate, or the latency is the "
+                 "queue's)")
+      ->capture_default_str();
   app.add_option("--states", config.n_states, "paced states timed")->capture_default_str();
   app.add_option("--burst", config.n_burst, "states written back to back for the throughput")
       ->capture_default_str();
   app.add_option("--timeout", config.timeout_s,
-                 "seconds for the predictor to match and for each phase's predictions")
+                 "seconds for the predictor to match, and at most between two predictions")
       ->capture_default_str();
   app.add_option("--label", config.label, "first cell of the row (default: transport and mode)");
   app.add_flag("!--no-header", config.header, "print the row only");
