@@ -161,11 +161,13 @@ podman logs "$observer" 2>/dev/null | grep '^{' >"$work/predictions.jsonl"
 
 # SIGTERM: the graph and the buffer log their totals as they stop.
 compose stop >/dev/null 2>&1
-published=$(log_of graph | sed -nE 's/.*graph: [0-9]+ households, ([0-9]+) samples published.*/\1/p')
-stored=$(log_of buffer | sed -nE 's/.*buffer: ([0-9]+) samples stored.*/\1/p')
+published=$(log_of graph | sed -nE 's/.*graph: [0-9]+ households, ([0-9]+) samples published.*/\1/p' |
+  awk '{ n += $1 } END { print n + 0 }')
+stored=$(log_of buffer | sed -nE 's/.*buffer: ([0-9]+) samples stored.*/\1/p' |
+  awk '{ n += $1 } END { print n + 0 }')
 python3 "$root/deploy/check-run.py" --name "containers" --predictions "$work/predictions.jsonl" \
-  --ticks "$ticks" --households "$sessions" --published "${published:-0}" \
-  --stored "${stored:-0}" --seconds "$run_seconds" || fail "checks"
+  --ticks "$ticks" --households "$sessions" --published "$published" \
+  --stored "$stored" --seconds "$run_seconds" || fail "checks"
 
 # The same data through the offline runner in the same image: the pipeline == offline contract.
 t=$(date +%s)

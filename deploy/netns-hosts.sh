@@ -189,33 +189,15 @@ run() {
   local seconds=$((SECONDS - started))
 
   # Session k is household k (ingest's order): its test days must come from model v(k+1).
-  python3 - "$out" "$ticks" "$households" "$name" "$seconds" <<'EOF' || fail "$name: checks"
-import json, re, sys
-out, ticks, households, name, seconds = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4], sys.argv[5]
-predictions = [json.loads(line) for line in open(f"{out}/predictions.jsonl") if line.strip()]
-states = [json.loads(line) for line in open(f"{out}/states.jsonl") if line.strip()]
-ticked = [p for p in predictions if p["request_id"] == 0]
-keys = {(p["household"], p["day"], p["tick"], p["split"]) for p in ticked}
-test = [p for p in ticked if p["split"] == 1]
-stale = [p for p in test if p["model_version"] != int(p["household"].removeprefix("household")) + 1]
-newest = max((p["model_version"] for p in ticked), default=0)
-log = lambda f: open(f"{out}/{f}").read()
-published = sum(int(n) for n in re.findall(r"graph: \d+ households, (\d+) samples published", log("graph.log")))
-stored = sum(int(n) for n in re.findall(r"buffer: (\d+) samples stored", log("buffer.log")))
-print(f"netns-hosts: {name}: {len(ticked)} predictions for {ticks} state ticks "
-      f"({len(states)} states echoed), {len(test)} test-day predictions, {len(stale)} from "
-      f"another model than their session's, newest model v{newest}, {stored} of {published} "
-      f"samples stored, {seconds} s")
-problems = []
-if len(ticked) != ticks or len(keys) != ticks: problems.append("not one prediction per tick")
-if len(states) != ticks: problems.append("the state echo did not see every tick")
-if not test: problems.append("no test-day predictions")
-if stale: problems.append(f"stale: {stale[0]['household']} day {stale[0]['day']} tick {stale[0]['tick']} from v{stale[0]['model_version']}")
-if newest != households: problems.append(f"newest model v{newest}, expected v{households}")
-if published == 0 or stored != published: problems.append("samples stored != published")
-for p in problems: print(f"netns-hosts: {name}: {p}", file=sys.stderr)
-sys.exit(1 if problems else 0)
-EOF
+  local published stored
+  published=$(sed -nE 's/.*graph: [0-9]+ households, ([0-9]+) samples published.*/\1/p' \
+    "$out/graph.log" | awk '{ n += $1 } END { print n + 0 }')
+  stored=$(sed -nE 's/.*buffer: ([0-9]+) samples stored.*/\1/p' "$out/buffer.log" |
+    awk '{ n += $1 } END { print n + 0 }')
+  python3 "$(dirname "$0")/check-run.py" --name "netns-hosts: $name" \
+    --predictions "$out/predictions.jsonl" --states "$out/states.jsonl" --ticks "$ticks" \
+    --households "$households" --published "$published" --stored "$stored" \
+    --seconds "$seconds" || fail "$name: checks"
 }
 
 [ "$latency" = 0 ] || latency
