@@ -250,6 +250,9 @@ Status GraphService::run(const std::atomic<bool>& stop) {
   sample_events_->wait_for_acknowledgments(std::chrono::seconds(30));
   states_->wait_for_acknowledgments(std::chrono::seconds(30));
   deltas_->wait_for_acknowledgments(std::chrono::seconds(30));
+  // Ingest ends once it reads that everything is persisted: the last position must reach it
+  // before this participant goes (it waited out its 30 s limit when it did not).
+  position_->wait_for_acknowledgments(std::chrono::seconds(30));
   std::uint64_t n_samples = 0;
   for (const auto& [name, counts] : counts_)
     n_samples += counts.n_train_samples + counts.n_test_samples;
