@@ -2,7 +2,7 @@
 # Generates C++ for the topic types with fastddsgen at build time (never committed) into the
 # build tree, as library streak_idl.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
-set(idl_names observation session graph sample model prediction status position)
+set(idl_names observation session graph sample model prediction status position score)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/streak/msg)
 file(MAKE_DIRECTORY ${gen_dir})
 
