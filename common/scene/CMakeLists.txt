@@ -14,6 +14,8 @@ streak_add_library(NAME scene
     src/household_nodes.cpp
     src/input_file.cpp
     src/json_scan.cpp
+    src/live_clock.cpp
+    src/live_days.cpp
     src/load_dataset.cpp
     src/node_row.cpp
     src/observation.cpp

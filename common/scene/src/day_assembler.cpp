@@ -2,6 +2,7 @@
 // The incremental grid sampler of day_assembler.hpp, with the per-row validation rules.
 #include "streak/scene/day_assembler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -20,6 +21,33 @@ Status check_day_time(const char* what, double minutes) {
 
 }  // namespace
 
+Result<Placement> resolve_placement(const Vocabulary& vocabulary, const HouseholdNodes& household,
+                                    const Observation& observation) {
+  const auto object = household.vocabulary_index_of(observation.object_id);
+  if (!object) {
+    return make_error(
+        ErrorCode::kValidation, "unknown object id {} (not a node of {})", observation.object_id,
+        vocabulary.index_of(observation.object_id) ? "this household" : "the vocabulary");
+  }
+  const auto location = household.vocabulary_index_of(observation.location_id);
+  if (!location) {
+    return make_error(
+        ErrorCode::kValidation, "unknown location id {} (not a node of {})",
+        observation.location_id,
+        vocabulary.index_of(observation.location_id) ? "this household" : "the vocabulary");
+  }
+  const Node& node = vocabulary.node(*object);
+  if (vocabulary.is_room(*object)) {
+    return make_error(ErrorCode::kValidation, "room {} ({}) given a parent", node.id,
+                      node.class_name);
+  }
+  if (*object == *location) {
+    return make_error(ErrorCode::kValidation, "node {} ({}) given itself as parent", node.id,
+                      node.class_name);
+  }
+  return Placement{*object, *location};
+}
+
 DayAssembler::DayAssembler(const Vocabulary& vocabulary, const HouseholdNodes& household,
                            double first_time_min, double dt_min)
     : vocabulary_(&vocabulary),
@@ -29,7 +57,8 @@ DayAssembler::DayAssembler(const Vocabulary& vocabulary, const HouseholdNodes& h
       grid_start_min_(std::floor(first_time_min / dt_min) * dt_min),
       state_(vocabulary.initial_state()),
       set_time_(static_cast<std::size_t>(vocabulary.size()), kNever),
-      last_row_time_(first_time_min) {
+      last_row_time_(first_time_min),
+      advanced_to_(first_time_min) {
   // Household nodes get their parents from the first rows; until then they have none.
   for (std::int32_t local = 0; local < household.size(); ++local) {
     state_[static_cast<std::size_t>(household.vocabulary_index(local))] = kNoParent;
@@ -51,30 +80,16 @@ Result<AssembledSteps> DayAssembler::add(const Observation& observation) {
     return make_error(ErrorCode::kValidation, "time goes backwards: {} after {}", time,
                       last_row_time_);
   }
-  const auto object = household_->vocabulary_index_of(observation.object_id);
-  if (!object) {
-    return make_error(
-        ErrorCode::kValidation, "unknown object id {} (not a node of {})", observation.object_id,
-        vocabulary_->index_of(observation.object_id) ? "this household" : "the vocabulary");
+  if (time < advanced_to_) {
+    return make_error(ErrorCode::kValidation,
+                      "time {} is before {}, up to which the day is already complete", time,
+                      advanced_to_);
   }
-  const auto location = household_->vocabulary_index_of(observation.location_id);
-  if (!location) {
-    return make_error(
-        ErrorCode::kValidation, "unknown location id {} (not a node of {})",
-        observation.location_id,
-        vocabulary_->index_of(observation.location_id) ? "this household" : "the vocabulary");
-  }
-  const Node& node = vocabulary_->node(*object);
-  if (vocabulary_->is_room(*object)) {
-    return make_error(ErrorCode::kValidation, "room {} ({}) given a parent", node.id,
-                      node.class_name);
-  }
-  if (*object == *location) {
-    return make_error(ErrorCode::kValidation, "node {} ({}) given itself as parent", node.id,
-                      node.class_name);
-  }
-  const auto slot = static_cast<std::size_t>(*object);
+  auto placement = resolve_placement(*vocabulary_, *household_, observation);
+  if (!placement) return placement.error();
+  const auto slot = static_cast<std::size_t>(placement->object);
   if (set_time_[slot] == time) {
+    const Node& node = vocabulary_->node(placement->object);
     return make_error(ErrorCode::kValidation, "node {} ({}) given two parents at time {}", node.id,
                       node.class_name, time);
   }
@@ -85,9 +100,28 @@ Result<AssembledSteps> DayAssembler::add(const Observation& observation) {
     ++n_moves_;
   }
   emit_until(time, out);
-  state_[slot] = *location;
+  state_[slot] = placement->location;
   set_time_[slot] = time;
   last_row_time_ = time;
+  return out;
+}
+
+Result<AssembledSteps> DayAssembler::advance(double time_min) {
+  if (finished_) return make_error(ErrorCode::kState, "advance after the end of the day");
+  if (Status valid = check_day_time("the day's first time", first_time_min_); !valid) {
+    return valid.error();
+  }
+  if (Status valid = check_day_time("advance time", time_min); !valid) return valid.error();
+  if (time_min < last_row_time_) {
+    return make_error(ErrorCode::kValidation, "advance to {}, before the last row at {}", time_min,
+                      last_row_time_);
+  }
+  AssembledSteps out;
+  if (time_min > first_time_min_) {
+    if (auto closed = close_first_rows(); !closed) return closed.error();
+  }
+  emit_until(time_min, out);
+  advanced_to_ = std::max(advanced_to_, time_min);
   return out;
 }
 

@@ -7,6 +7,7 @@ streak_add_gtest(NAME scene_tests
     delta_test.cpp
     event_log_test.cpp
     homer_counts_test.cpp
+    live_days_test.cpp
     raw_reader_test.cpp
     synthetic_test.cpp
     vocabulary_test.cpp

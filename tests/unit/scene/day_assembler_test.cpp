@@ -216,6 +216,38 @@ TEST_F(DayAssemblerTest, DayEndingBeforeItsLastRowFails) {
   EXPECT_THAT(sut.error().message, StartsWith("day.csv: end of day: day ends at 370"));
 }
 
+TEST_F(DayAssemblerTest, AdvanceMakesTheGridPointsBeforeItFinal) {
+  DayAssembler sut(vocabulary_, household_, 360.0);
+  auto rows = parse_event_log(
+      "day.csv", std::string(kEventLogHeader) + "\n" + testing::tiny_first_rows("360"));
+  ASSERT_TRUE(rows.ok());
+  for (const Observation& row : rows->observations) ASSERT_TRUE(sut.add(row).ok());
+  auto advanced = sut.advance(395.0);  // live mode: the robot's clock is at 06:35
+  ASSERT_TRUE(advanced.ok()) << advanced.error().message;
+  ASSERT_EQ(advanced->ticks.size(), 4U);  // 360, 370, 380, 390
+  EXPECT_DOUBLE_EQ(advanced->ticks.back().time_min, 390.0);
+  EXPECT_EQ(advanced->samples.size(), 3U);
+  // A row before that time is refused; one at it still belongs to the next grid point.
+  auto late = sut.add(Observation{394.0, 10, Relation::kOn, 2});
+  ASSERT_FALSE(late.ok());
+  EXPECT_THAT(late.error().message, ::testing::HasSubstr("already complete"));
+  auto on_time = sut.add(Observation{395.0, 10, Relation::kOn, 2});
+  ASSERT_TRUE(on_time.ok()) << on_time.error().message;
+  auto finished = sut.finish(405.0);
+  ASSERT_TRUE(finished.ok());
+  ASSERT_EQ(finished->samples.size(), 2U);  // 400 and 410 (< ceil(405) + 10)
+  EXPECT_EQ(finished->samples[0].after[kMug], kTable);
+}
+
+TEST_F(DayAssemblerTest, AdvanceBeforeTheLastRowIsRefused) {
+  DayAssembler sut(vocabulary_, household_, 360.0);
+  auto rows = parse_event_log("day.csv", std::string(kEventLogHeader) + "\n" +
+                                             testing::tiny_first_rows("360") + "380,10,ON,2\n");
+  ASSERT_TRUE(rows.ok());
+  for (const Observation& row : rows->observations) ASSERT_TRUE(sut.add(row).ok());
+  EXPECT_EQ(sut.advance(370.0).error().code, ErrorCode::kValidation);
+}
+
 TEST_F(DayAssemblerTest, CustomDtChangesTheGrid) {
   const auto log = log_of(testing::tiny_first_rows("360"), 360, 400);
   const auto sut = assemble_day(log, vocabulary_, household_, 30.0);

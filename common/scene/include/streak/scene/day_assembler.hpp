@@ -37,6 +37,16 @@ struct AssembledSteps {
   std::vector<Sample> samples;
 };
 
+// The vocabulary indices (object, location) of a row's placement in `household`; kValidation
+// (the reason only) for an id the household lacks, a room given a parent or a node given itself.
+// The rule every row of a day obeys, also applied to a live household's first survey.
+struct Placement {
+  NodeIndex object = kNoParent;
+  NodeIndex location = kNoParent;
+};
+Result<Placement> resolve_placement(const Vocabulary& vocabulary, const HouseholdNodes& household,
+                                    const Observation& observation);
+
 class DayAssembler {
  public:
   // vocabulary and household must outlive the assembler. first_time_min is the day's t0
@@ -50,6 +60,11 @@ class DayAssembler {
   // the first row after the first-time rows) a non-room household node left without a parent.
   // kState after finish().
   Result<AssembledSteps> add(const Observation& observation);
+
+  // Live mode: every row before time_min is in (the robot's clock passed it), so the grid points
+  // before it are final and returned; a later row before time_min is an error (kValidation).
+  // kValidation for a time before the last row or outside a day, kState after finish().
+  Result<AssembledSteps> advance(double time_min);
 
   // Closes the day at last_time_min (days.csv last_time_min, raw times[K-1]) and returns the
   // remaining grid points up to the end rule. kValidation if last_time_min is before the last
@@ -82,6 +97,7 @@ class DayAssembler {
   ParentVector first_state_;
   std::vector<double> set_time_;  // per node: time of its latest row (-inf: none yet)
   double last_row_time_;
+  double advanced_to_;  // advance()'s newest time: no row may come before it
   bool first_rows_closed_ = false;
   bool finished_ = false;
   std::int32_t n_moves_ = 0;
