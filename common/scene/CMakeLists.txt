@@ -16,6 +16,7 @@ streak_add_library(NAME scene
     src/json_scan.cpp
     src/live_clock.cpp
     src/live_days.cpp
+    src/live_recorder.cpp
     src/load_dataset.cpp
     src/node_row.cpp
     src/observation.cpp

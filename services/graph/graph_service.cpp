@@ -314,6 +314,15 @@ Status GraphService::on_event(const msg::SessionEvent& event) {
       day_.reset();
       return publish_sample_event(msg::DAY_END);
     }
+    case msg::TIME_ADVANCE: {  // live mode: the robot's clock made the ticks before it final
+      if (!day_) return ok_status();
+      auto steps = day_->advance(event.last_time_min());
+      if (!steps) {
+        status_->reject(dds::topics::kSessionEvents.name, source, steps.error().message);
+        return ok_status();
+      }
+      return publish(std::move(*steps));
+    }
     case msg::TRAIN_END:
       if (household_.empty()) return ok_status();
       return publish_sample_event(msg::TRAIN_END);

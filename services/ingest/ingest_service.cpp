@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Dataset streaming and live relay of observations (see ingest_service.hpp).
+// Dataset streaming and what both modes publish (see ingest_service.hpp; live mode's input in
+// ingest_live.cpp).
 #include "ingest_service.hpp"
 
 #include <chrono>
@@ -8,6 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "live_publisher.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/scene/event_log.hpp"
 
@@ -65,12 +67,7 @@ Result<std::unique_ptr<IngestService>> IngestService::create(dds::ServiceContext
   if (!positions) return positions.error();
   self->graph_positions_ = std::move(*positions);
   if (config.live) {
-    IngestService* raw_owner = self.get();
-    auto raw = dds::Reader<msg::ObservationPubSubType>::create(
-        ctx, dds::topics::kRawObservations,
-        [raw_owner](msg::Observation&& row) { raw_owner->raw_inbox_.push(std::move(row)); });
-    if (!raw) return raw.error();
-    self->raw_ = std::move(*raw);
+    if (Status opened = self->open_live(); !opened) return opened.error();
   }
   return self;
 }
@@ -86,8 +83,8 @@ Status IngestService::run(const std::atomic<bool>& stop) {
   events_->wait_for_acknowledgments(std::chrono::seconds(30));
   spdlog::info(
       "ingest: {} observations and events published, {} rejected, {} left out (the graph had "
-      "them), {} resent to a restarted graph",
-      n_published(), n_rejected(), n_skipped_, n_resent_);
+      "them)",
+      n_published(), n_rejected(), n_skipped_);
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
   return result;
 }
@@ -136,7 +133,7 @@ void IngestService::follow(const GraphPosition& position) {
   }
   followed_run_ = position.run_id;
   skip_below_ = position.next_seq;
-  seq_ = 0;
+  seq_ = seq_base_;
   session_ = -1;
   household_.clear();
   train_ended_ = false;
@@ -240,120 +237,6 @@ Status IngestService::stream_dataset(const std::atomic<bool>& stop) {
   return ok_status();
 }
 
-Status IngestService::run_live(const std::atomic<bool>& stop) {
-  spdlog::info("ingest: relaying {} -> {}", dds::topics::kRawObservations.name,
-               dds::topics::kObservations.name);
-  // Continue the graph's stream: its seqs, and the session it is in.
-  auto position = await_graph_position(stop);
-  if (!position) return position.error();
-  followed_run_ = position->run_id;
-  seq_ = position->next_seq - 1;
-  if (!position->household.empty()) {
-    auto nodes = source_->household_nodes(position->household);
-    if (nodes) {
-      household_ = position->household;
-      session_ = position->session;
-      nodes_ = std::move(*nodes);
-    }
-  } else {
-    session_ = position->session;
-  }
-  double last_input_s = wall_seconds();
-  while (!stop) {
-    if (auto resent = resend_to_restarted_graph(); !resent) return resent;
-    forget_persisted();
-    auto message = raw_inbox_.pop(std::chrono::milliseconds(100));
-    if (message) {
-      last_input_s = wall_seconds();
-      if (auto relayed = relay(*message); !relayed) return relayed;
-    } else if (validator_ && wall_seconds() - last_input_s > config_.live_idle_close_s) {
-      if (auto ended = end_day(last_row_time_); !ended) return ended;
-    }
-    status_->heartbeat(validator_ ? msg::STATE_BUSY : msg::STATE_IDLE, household_);
-  }
-  // What was already received still goes through before the stream is closed.
-  while (auto message = raw_inbox_.pop(std::chrono::milliseconds(0))) {
-    if (auto relayed = relay(*message); !relayed) return relayed;
-  }
-  if (validator_) {
-    if (auto ended = end_day(last_row_time_); !ended) return ended;
-  }
-  if (session_ >= 0) return end_session();
-  return ok_status();
-}
-
-Status IngestService::relay(const msg::Observation& message) {
-  status_->count_received();
-  const std::string source = fmt::format("{} {} day {} seq {}", message.household(),
-                                         message.split() == msg::SPLIT_TRAIN ? "train" : "test",
-                                         message.day(), message.seq());
-  auto row = dds::from_msg(message);
-  if (!row) {
-    status_->reject(dds::topics::kRawObservations.name, source, row.error().message);
-    return ok_status();
-  }
-  const scene::Split split = dds::from_msg(message.split());
-  if (message.household() != household_) {
-    auto nodes = source_->household_nodes(message.household());
-    if (!nodes) {
-      status_->reject(dds::topics::kRawObservations.name, source, nodes.error().message);
-      return ok_status();
-    }
-    if (validator_) {
-      if (auto ended = end_day(last_row_time_); !ended) return ended;
-    }
-    if (session_ >= 0) {
-      if (auto ended = end_session(); !ended) return ended;
-    }
-    nodes_ = std::move(*nodes);
-    if (auto begun = begin_session(message.household(), 0, 0); !begun) return begun;
-  }
-  if (split == scene::Split::kTest && !train_ended_) {
-    if (validator_) {
-      if (auto ended = end_day(last_row_time_); !ended) return ended;
-    }
-    if (auto ended = end_training(); !ended) return ended;
-  }
-  if (!validator_ || split != split_ || message.day() != day_) {
-    if (validator_) {
-      if (auto ended = end_day(last_row_time_); !ended) return ended;
-    }
-    if (auto begun = begin_day(split, message.day(), row->time_min); !begun) return begun;
-  }
-  return offer(*row, source);
-}
-
-Status IngestService::resend_to_restarted_graph() {
-  if (!graph_restarted()) return ok_status();
-  const GraphPosition position = *graph_position();
-  followed_run_ = position.run_id;
-  spdlog::warn("ingest: streak-graph restarted at seq {}; resending from there", position.next_seq);
-  if (position.next_seq <= seq_ &&
-      (unpersisted_.empty() || dds::seq_of(unpersisted_.front()) > position.next_seq)) {
-    status_->reject(dds::topics::kObservations.name,
-                    fmt::format("seqs {}..{}", position.next_seq, seq_),
-                    "cannot resend to the restarted streak-graph: not kept (ingest restarted "
-                    "since it sent them)");
-  }
-  for (const auto& item : unpersisted_) {
-    if (dds::seq_of(item) < position.next_seq) continue;
-    Status written = std::holds_alternative<msg::Observation>(item)
-                         ? observations_->write(std::get<msg::Observation>(item))
-                         : events_->write(std::get<msg::SessionEvent>(item));
-    if (!written) return written;
-    ++n_resent_;
-  }
-  return ok_status();
-}
-
-void IngestService::forget_persisted() {
-  const auto position = graph_position();
-  if (!position || position->run_id != followed_run_) return;
-  while (!unpersisted_.empty() && dds::seq_of(unpersisted_.front()) < position->next_seq) {
-    unpersisted_.pop_front();
-  }
-}
-
 Status IngestService::publish_event(msg::SessionEvent& event) {
   event.household(household_);
   event.session(session_);
@@ -363,7 +246,6 @@ Status IngestService::publish_event(msg::SessionEvent& event) {
     return ok_status();
   }
   if (auto written = events_->write(event); !written) return written;
-  if (config_.live) unpersisted_.emplace_back(event);
   status_->count_published();
   return ok_status();
 }
@@ -428,7 +310,10 @@ Status IngestService::end_session() {
 Status IngestService::begin_day(scene::Split split, std::int32_t day, double first_time_min) {
   split_ = split;
   day_ = day;
-  validator_ = std::make_unique<scene::DayAssembler>(source_->vocabulary(), nodes_, first_time_min);
+  if (!config_.live) {  // live rows were validated by LiveDays
+    validator_ =
+        std::make_unique<scene::DayAssembler>(source_->vocabulary(), nodes_, first_time_min);
+  }
   last_row_time_ = first_time_min;
   day_rows_ = 0;
   msg::SessionEvent event;
@@ -446,12 +331,13 @@ Status IngestService::offer(const scene::Observation& row, const std::string& so
   // The validator is the graph service's assembler run ahead: a row it refuses would break the
   // day there too, so it is stopped here, where its origin is known.
   if (auto checked = validator_->add(row); !checked) {
-    if (sends_next()) {
-      status_->reject(config_.live ? dds::topics::kRawObservations.name : config_.data_dir, source,
-                      checked.error().message);
-    }
+    if (sends_next()) status_->reject(config_.data_dir, source, checked.error().message);
     return ok_status();
   }
+  return publish_row(row);
+}
+
+Status IngestService::publish_row(const scene::Observation& row) {
   msg::Observation message;
   message.household(household_);
   message.seq(++seq_);
@@ -465,7 +351,6 @@ Status IngestService::offer(const scene::Observation& row, const std::string& so
     ++n_skipped_;
   } else {
     if (auto written = observations_->write(message); !written) return written;
-    if (config_.live) unpersisted_.emplace_back(message);
     status_->count_published();
   }
   last_row_time_ = row.time_min;
@@ -473,12 +358,24 @@ Status IngestService::offer(const scene::Observation& row, const std::string& so
   return ok_status();
 }
 
+Status IngestService::advance_day(double time_min) {
+  msg::SessionEvent event;
+  event.kind(msg::TIME_ADVANCE);
+  event.split(dds::split_octet(split_));
+  event.day(day_);
+  event.last_time_min(time_min);
+  event.last_seq(seq_);
+  return publish_event(event);
+}
+
 Status IngestService::end_day(double last_time_min) {
-  if (auto closed = validator_->finish(last_time_min); !closed && sends_next()) {
-    status_->reject(config_.data_dir, fmt::format("{} day {} end", household_, day_),
-                    closed.error().message);
+  if (validator_) {
+    if (auto closed = validator_->finish(last_time_min); !closed && sends_next()) {
+      status_->reject(config_.data_dir, fmt::format("{} day {} end", household_, day_),
+                      closed.error().message);
+    }
+    validator_.reset();
   }
-  validator_.reset();
   msg::SessionEvent event;
   event.kind(msg::DAY_END);
   event.split(dds::split_octet(split_));

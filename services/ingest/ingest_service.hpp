@@ -1,45 +1,51 @@
 // SPDX-License-Identifier: Apache-2.0
-// IngestService: the pipeline's entrance. Streams a dataset directory (either form) or relays live
-// robot observations (streak/observations/raw), validates every row with the scene layer's
-// DayAssembler, and publishes the valid ones on streak/observations with session and day events on
-// streak/session. A bad row is skipped, counted, logged and published on streak/rejects; the rest
-// goes through.
+// IngestService: the pipeline's entrance. Streams a dataset directory (either form), or in live
+// mode turns a robot's observations (streak/observations/raw, stamped by its clock, labelled
+// with nothing but the household) and its clock (streak/clock) into days and learning sessions
+// (scene::LiveDays: days cut at a local hour, sessions of N days or per household, every day
+// learned from after it was predicted). Every row is validated with the scene layer's
+// DayAssembler; the valid ones go out on streak/observations with session, day and time-advance
+// events on streak/session. A bad row is skipped, counted, logged and published on
+// streak/rejects; the rest goes through.
 // Crash safety: ingest streams from where streak-graph stands (streak/graph/position, persisted
 // by the graph service): at its own start (a restart resumes there), and again whenever the graph
-// service restarted (its run id changed). The dataset is streamed again from the start with every
-// item below that seq left out, so seqs stay those of the first pass; in live mode the items the
-// graph has not persisted yet are kept and resent. Dataset mode ends once the graph service
+// service restarted (its run id changed). The input is streamed again from the start with every
+// item below that seq left out, so seqs stay those of the first pass: the dataset, or in live mode
+// the robot's input as logged (RobotInputLog, --state). Dataset mode ends once the graph service
 // persisted the whole stream.
 #pragma once
 
 #include <atomic>
-#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "robot_input_log.hpp"
 #include "streak/dds/await_readers.hpp"
 #include "streak/dds/inbox.hpp"
 #include "streak/dds/reader.hpp"
 #include "streak/dds/status_reporter.hpp"
-#include "streak/dds/stream_item.hpp"
 #include "streak/dds/writer.hpp"
 #include "streak/scene/dataset.hpp"
 #include "streak/scene/day_assembler.hpp"
+#include "streak/scene/live_days.hpp"
 
 namespace streak::services {
 
 struct IngestConfig {
   std::string data_dir;  // dataset (both modes: vocabulary, nodes)
   scene::DatasetForm form = scene::DatasetForm::kAuto;
-  bool live = false;                    // relay streak/observations/raw instead
+  bool live = false;                // take a robot's observations instead (live mode)
+  scene::LiveOptions live_options;  // live: day cut, reorder bound, days per session
+  // Live: the robot's input log (empty: in memory, so a restarted ingest starts from nothing).
+  std::string state_path;
   std::vector<std::string> households;  // empty: all, in order (session k = k-th)
   bool include_test = true;             // also stream the test days
   double realtime_factor = 0.0;         // 0: full speed; F: F x real time
   dds::ReaderWait readers{1, 30.0};     // readers of observations to wait for (streak-graph)
-  double live_idle_close_s = 2.0;       // live: close a day after this much silence
   // Before a household's test days, wait for the model trained on it (version session + 1), so
   // the predictions on those days come from a model that has seen the household.
   bool await_model = false;
@@ -51,13 +57,15 @@ class IngestService {
   static Result<std::unique_ptr<IngestService>> create(dds::ServiceContext& ctx,
                                                        const IngestConfig& config);
   // A listener waiting for room in the inbox is released before the readers go.
-  ~IngestService() { raw_inbox_.close(); }
+  ~IngestService();
 
-  // Dataset mode: streams everything and returns (or returns early on stop). Live mode: relays
-  // until stop.
+  // Dataset mode: streams everything and returns (or returns early on stop). Live mode: turns the
+  // robot's input into the stream until stop; what is open then (a day, a session) stays open
+  // for the restart.
   Status run(const std::atomic<bool>& stop);
 
   std::uint64_t n_published() const { return status_->n_published(); }
+  std::uint64_t n_received() const { return status_->n_received(); }
   std::uint64_t n_rejected() const { return status_->n_rejected(); }
   // Live mode: writers of raw observations (the robot) matched right now.
   int n_raw_writers() const { return raw_ ? raw_->matched() : 0; }
@@ -66,8 +74,12 @@ class IngestService {
   IngestService(dds::ServiceContext& ctx, const IngestConfig& config);
   Status run_dataset(const std::atomic<bool>& stop);
   Status run_live(const std::atomic<bool>& stop);
-  // Live mode: one robot observation, opening sessions and days as the stream moves on.
-  Status relay(const msg::Observation& message);
+  class LivePublisher;
+  // Live mode: the input log and the readers of the robot's topics.
+  Status open_live();
+  using RobotInput = std::variant<msg::RobotObservation, msg::RobotClock>;
+  // Live mode: one input from the robot, logged and then fed to live_days_.
+  Status take(const RobotInput& input);
   Status wait_for_readers(const std::atomic<bool>& stop);
 
   // Where streak-graph stands; the stream follows one graph run at a time.
@@ -81,14 +93,13 @@ class IngestService {
   Result<GraphPosition> await_graph_position(const std::atomic<bool>& stop);
   // The graph service restarted since the stream began following it.
   bool graph_restarted() const;
+  // Live mode: (re)starts following the graph and replays the logged input up to now.
+  Status follow_live(const GraphPosition& position);
   // Dataset mode: (re)starts the stream's state and leaves out everything below position.next_seq.
   void follow(const GraphPosition& position);
   Status stream_dataset(const std::atomic<bool>& stop);
   // Dataset mode: returns once the graph service persisted every seq sent (or restarted).
   Status await_graph_persisted(const std::atomic<bool>& stop);
-  // Live mode: resend what a restarted graph service lacks, forget what it persisted.
-  Status resend_to_restarted_graph();
-  void forget_persisted();
   // Items below skip_below_ were processed by the graph already: counted, not sent.
   bool sends_next() const { return seq_ + 1 >= skip_below_; }
 
@@ -101,6 +112,10 @@ class IngestService {
   Status begin_day(scene::Split split, std::int32_t day, double first_time_min);
   // Validates and publishes one row; a bad row is rejected (source names its place).
   Status offer(const scene::Observation& row, const std::string& source);
+  // Publishes one valid row of the open day.
+  Status publish_row(const scene::Observation& row);
+  // Live mode: the open day has every row before time_min.
+  Status advance_day(double time_min);
   Status end_day(double last_time_min);
   void pace(double time_min, const std::atomic<bool>& stop);
   Status publish_event(msg::SessionEvent& event);
@@ -111,17 +126,19 @@ class IngestService {
   std::unique_ptr<dds::Writer<msg::ObservationPubSubType>> observations_;
   std::unique_ptr<dds::Writer<msg::SessionEventPubSubType>> events_;
   std::unique_ptr<dds::StatusReporter> status_;
-  dds::Inbox<msg::Observation> raw_inbox_;
+  dds::Inbox<RobotInput> raw_inbox_;
   std::atomic<std::uint32_t> newest_model_{0};
   bool train_ended_ = false;
   mutable std::mutex position_mutex_;
   std::optional<GraphPosition> graph_position_;  // newest from streak/graph/position
   std::uint64_t followed_run_ = 0;               // the graph run the stream follows
   std::uint64_t skip_below_ = 1;
+  std::uint64_t seq_base_ = 0;   // live mode without a log: the graph's stream continues here
   std::uint64_t n_skipped_ = 0;  // items the graph had already (resumed streams)
-  std::uint64_t n_resent_ = 0;   // live mode: items sent again to a restarted graph
-  // Live mode: what was sent and the graph has not persisted yet, in seq order.
-  std::deque<dds::StreamItem> unpersisted_;
+  // Live mode: the robot's input so far, and the stream it makes.
+  std::unique_ptr<RobotInputLog> input_log_;
+  std::unique_ptr<LivePublisher> live_publisher_;
+  std::unique_ptr<scene::LiveDays> live_days_;
 
   // The open session and day.
   std::string household_;
@@ -137,7 +154,8 @@ class IngestService {
   std::uint32_t day_rows_ = 0;
   std::uint64_t seq_ = 0;  // last seq used (observations and events share it)
   // Last, so they are destroyed first: their callbacks use the members above.
-  std::unique_ptr<dds::Reader<msg::ObservationPubSubType>> raw_;
+  std::unique_ptr<dds::Reader<msg::RobotObservationPubSubType>> raw_;
+  std::unique_ptr<dds::Reader<msg::RobotClockPubSubType>> clock_;
   std::unique_ptr<dds::Reader<msg::ModelSnapshotPubSubType>> snapshots_;
   std::unique_ptr<dds::Reader<msg::StreamPositionPubSubType>> graph_positions_;
 };

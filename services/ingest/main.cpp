@@ -12,7 +12,25 @@ int main(int argc, char** argv) {
   streak::dds::add_common_options(app, common, "ingest");
   app.add_option("--data", config.data_dir, "dataset directory (compact or raw form)")->required();
   app.add_option("--form", form, "auto, compact or raw")->capture_default_str();
-  app.add_flag("--live", config.live, "relay streak/observations/raw instead of reading days");
+  app.add_flag("--live", config.live,
+               "live mode: days and learning sessions from a robot's streak/observations/raw "
+               "and streak/clock instead of a dataset's days");
+  std::string day_start = "04:00";
+  app.add_option("--day-start", day_start, "live: local time the robot's days begin, HH:MM")
+      ->capture_default_str();
+  app.add_option("--utc-offset", config.live_options.utc_offset_min,
+                 "live: local time minus UTC, minutes")
+      ->capture_default_str();
+  app.add_option("--reorder", config.live_options.reorder_s,
+                 "live: seconds an observation may come late and still be put in order")
+      ->capture_default_str();
+  app.add_option("--days-per-session", config.live_options.days_per_session,
+                 "live: days of a household per learning session (another household also closes "
+                 "one)")
+      ->capture_default_str();
+  app.add_option("--state", config.state_path,
+                 "live: the robot's input log (SQLite), replayed after a restart; without it a "
+                 "restart forgets the days so far");
   app.add_option("--households", config.households, "households in session order (default all)");
   app.add_flag("!--no-test", config.include_test, "stream the training days only");
   app.add_option("--realtime", config.realtime_factor, "0 full speed, F = F x real time")
@@ -25,6 +43,9 @@ int main(int argc, char** argv) {
     auto parsed = streak::scene::parse_form(form);
     if (!parsed) return parsed.error();
     config.form = *parsed;
+    auto start = streak::scene::parse_clock_time(day_start);
+    if (!start) return start.error();
+    config.live_options.day_start_min = *start;
     return streak::dds::run_service<streak::services::IngestService>(common, config);
   });
 }

@@ -38,12 +38,26 @@ Result<scene::ParentVector> from_wire(const std::vector<std::int16_t>& parent, s
 
 namespace {
 
-// The fields every message of a household's day carries (an observation has no session).
-Status check_day_place(const std::string& household, std::uint32_t split, std::int32_t day) {
+Status check_household_name(const std::string& household) {
   if (household.empty() || household.size() > scene::kMaxNameLength) {
     return make_error(ErrorCode::kValidation, "household name of {} characters, expected 1..{}",
                       household.size(), scene::kMaxNameLength);
   }
+  return ok_status();
+}
+
+Result<scene::Relation> relation_of(msg::Relation relation) {
+  switch (relation) {
+    case msg::RELATION_INSIDE: return scene::Relation::kInside;
+    case msg::RELATION_ON: return scene::Relation::kOn;
+  }
+  return make_error(ErrorCode::kValidation, "unknown relation value {}",
+                    static_cast<int>(relation));
+}
+
+// The fields every message of a household's day carries (an observation has no session).
+Status check_day_place(const std::string& household, std::uint32_t split, std::int32_t day) {
+  if (Status name = check_household_name(household); !name) return name;
   if (split > 1) {
     return make_error(ErrorCode::kValidation, "split {} is neither 0 (train) nor 1 (test)", split);
   }
@@ -67,8 +81,8 @@ Status check_place(const std::string& household, std::int32_t session, std::uint
 }  // namespace
 
 Result<scene::Observation> from_msg(const msg::Observation& message) {
-  // The ingest opens a day from a live observation's split, day and time, and looks its
-  // household up by name: none of them may be out of range.
+  // The graph service places a row by its household, split, day and time: none of them may be
+  // out of range.
   if (Status place = check_day_place(message.household(), message.split(), message.day()); !place) {
     return place.error();
   }
@@ -80,14 +94,18 @@ Result<scene::Observation> from_msg(const msg::Observation& message) {
   row.time_min = message.time_min();
   row.object_id = message.object_id();
   row.location_id = message.location_id();
-  switch (message.relation()) {
-    case msg::RELATION_INSIDE: row.relation = scene::Relation::kInside; break;
-    case msg::RELATION_ON: row.relation = scene::Relation::kOn; break;
-    default:
-      return make_error(ErrorCode::kValidation, "unknown relation value {}",
-                        static_cast<int>(message.relation()));
-  }
+  auto relation = relation_of(message.relation());
+  if (!relation) return relation.error();
+  row.relation = *relation;
   return row;
+}
+
+Result<scene::RobotReport> from_msg(const msg::RobotObservation& message) {
+  if (Status name = check_household_name(message.household()); !name) return name.error();
+  auto relation = relation_of(message.relation());
+  if (!relation) return relation.error();
+  return scene::RobotReport{message.household(), message.stamp_s(), message.object_id(), *relation,
+                            message.location_id()};
 }
 
 Status check_session_event(const msg::SessionEvent& event) {
@@ -95,7 +113,7 @@ Status check_session_event(const msg::SessionEvent& event) {
       !place) {
     return place;
   }
-  if (event.kind() > msg::TRAIN_END) {
+  if (event.kind() > msg::TIME_ADVANCE) {
     return make_error(ErrorCode::kValidation, "unknown event kind {}",
                       static_cast<int>(event.kind()));
   }
@@ -109,7 +127,8 @@ Status check_session_event(const msg::SessionEvent& event) {
     return make_error(ErrorCode::kValidation, "first time {} outside a day's [0, {}] minutes",
                       event.first_time_min(), scene::kMaxDayMinutes);
   }
-  if (event.kind() == msg::DAY_END && !scene::is_day_time(event.last_time_min())) {
+  if ((event.kind() == msg::DAY_END || event.kind() == msg::TIME_ADVANCE) &&
+      !scene::is_day_time(event.last_time_min())) {
     return make_error(ErrorCode::kValidation, "last time {} outside a day's [0, {}] minutes",
                       event.last_time_min(), scene::kMaxDayMinutes);
   }

@@ -3,9 +3,22 @@
 #include "streak/scene/live_clock.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace streak::scene {
+
+Result<double> parse_clock_time(const std::string& text) {
+  int hours = 0;
+  int minutes = 0;
+  char colon = 0;
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%2d%c%2d%c", &hours, &colon, &minutes, &rest) != 3 ||
+      colon != ':' || hours < 0 || hours > 23 || minutes < 0 || minutes > 59) {
+    return make_error(ErrorCode::kConfig, "time of day '{}' is not HH:MM (00:00 .. 23:59)", text);
+  }
+  return hours * 60.0 + minutes;
+}
 
 Result<LiveCalendar> LiveCalendar::create(double day_start_min, double utc_offset_min) {
   if (!std::isfinite(day_start_min) || day_start_min < 0.0 || day_start_min >= kMinutesPerDay) {

@@ -12,6 +12,7 @@
 #include <streak/msg/session.h>
 
 #include "streak/core/result.hpp"
+#include "streak/scene/live_clock.hpp"
 #include "streak/scene/observation.hpp"
 #include "streak/scene/types.hpp"
 
@@ -28,6 +29,11 @@ Result<scene::ParentVector> from_wire(const std::vector<std::int16_t>& parent, s
 // Observation message -> scene row; kValidation for a household name, split, day or time out of
 // range (scene/limits.hpp) or a relation outside the enum. Ids are the DayAssembler's to check.
 Result<scene::Observation> from_msg(const msg::Observation& message);
+
+// A robot's observation -> RobotReport; kValidation for a household name out of range
+// (scene/limits.hpp) or a relation outside the enum. Its stamp is the reorder window's to check,
+// its ids the household's.
+Result<scene::RobotReport> from_msg(const msg::RobotObservation& message);
 
 // A TrainingSample message -> scene Sample, checking its key and time against scene/limits.hpp
 // (session, day and index in range, split 0 or 1, a household name, a finite day time) and both

@@ -18,6 +18,9 @@ namespace streak::scene {
 
 inline constexpr double kMinutesPerDay = 1440.0;
 
+// "HH:MM" (00:00 .. 23:59) as minutes since midnight; kConfig naming the text otherwise.
+Result<double> parse_clock_time(const std::string& text);
+
 // A moment of robot time on the live calendar.
 struct LiveTime {
   std::int64_t day = 0;  // live days since the one that began on 1970-01-01 (local time)

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: Apache-2.0
+// Live mode of IngestService: the robot's observations and clock, logged, become the stream
+// through scene::LiveDays (see ingest_service.hpp).
+#include <cmath>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "ingest_service.hpp"
+#include "live_publisher.hpp"
+#include "streak/dds/wire.hpp"
+
+namespace streak::services {
+
+IngestService::~IngestService() { raw_inbox_.close(); }
+
+Status IngestService::open_live() {
+  if (Status valid = scene::validate_live_options(config_.live_options); !valid) return valid;
+  auto log = RobotInputLog::open(config_.state_path.empty() ? ":memory:" : config_.state_path);
+  if (!log) return log.error();
+  input_log_ = std::move(*log);
+  auto raw = dds::Reader<msg::RobotObservationPubSubType>::create(
+      ctx_, dds::topics::kRawObservations,
+      [this](msg::RobotObservation&& report) { raw_inbox_.push(RobotInput{std::move(report)}); });
+  if (!raw) return raw.error();
+  raw_ = std::move(*raw);
+  auto clock = dds::Reader<msg::RobotClockPubSubType>::create(
+      ctx_, dds::topics::kClock,
+      [this](msg::RobotClock&& tick) { raw_inbox_.push(RobotInput{std::move(tick)}); });
+  if (!clock) return clock.error();
+  clock_ = std::move(*clock);
+  return ok_status();
+}
+
+Status IngestService::run_live(const std::atomic<bool>& stop) {
+  const scene::LiveOptions& live = config_.live_options;
+  spdlog::info(
+      "ingest: live: {} and {} -> {}; days begin at {:02}:{:02} local time (UTC{:+} min), "
+      "reorder bound {} s, {} day(s) per learning session, input log {}",
+      dds::topics::kRawObservations.name, dds::topics::kClock.name, dds::topics::kObservations.name,
+      static_cast<int>(live.day_start_min) / 60, static_cast<int>(live.day_start_min) % 60,
+      live.utc_offset_min, live.reorder_s, live.days_per_session,
+      config_.state_path.empty() ? "in memory" : config_.state_path);
+  auto position = await_graph_position(stop);
+  if (!position) return position.error();
+  if (stop) return ok_status();
+  if (input_log_->n_entries() == 0 && position->next_seq > 1) {
+    // Nothing to replay, though the graph has a stream: continue its seqs from here.
+    spdlog::warn(
+        "ingest: no logged input (no --state?): continuing streak-graph's stream at seq {}",
+        position->next_seq);
+    seq_base_ = position->next_seq - 1;
+  }
+  if (Status followed = follow_live(*position); !followed) return followed;
+  while (!stop) {
+    if (graph_restarted()) {
+      if (Status followed = follow_live(*graph_position()); !followed) return followed;
+    }
+    if (auto input = raw_inbox_.pop(std::chrono::milliseconds(100))) {
+      if (Status taken = take(*input); !taken) return taken;
+    }
+    status_->heartbeat(live_days_->day_open() ? msg::STATE_BUSY : msg::STATE_IDLE,
+                       fmt::format("{} day {}, {} live days, {} reports held", household_, day_,
+                                   live_days_->n_days(), live_days_->n_waiting()));
+  }
+  // What was already received still goes in; the open day and session stay open for a restart.
+  while (auto input = raw_inbox_.pop(std::chrono::milliseconds(0))) {
+    if (Status taken = take(*input); !taken) return taken;
+  }
+  return ok_status();
+}
+
+Status IngestService::follow_live(const GraphPosition& position) {
+  follow(position);
+  live_publisher_ = std::make_unique<LivePublisher>(*this);
+  auto live_days = scene::LiveDays::create(
+      source_->vocabulary(),
+      [this](const std::string& household) { return source_->household_nodes(household); },
+      config_.live_options, *live_publisher_);
+  if (!live_days) return live_days.error();
+  live_days_ = std::move(*live_days);
+  Status replayed = input_log_->replay(
+      [this](const scene::RobotReport& report) { return live_days_->offer(report); },
+      [this](double stamp_s) { return live_days_->clock(stamp_s); });
+  if (!replayed) return replayed;
+  if (input_log_->n_entries() > 0) {
+    spdlog::info(
+        "ingest: replayed {} logged inputs of the robot up to seq {} ({} left out: the "
+        "graph had them)",
+        input_log_->n_entries(), seq_, n_skipped_);
+  }
+  return ok_status();
+}
+
+Status IngestService::take(const RobotInput& input) {
+  status_->count_received();
+  if (const auto* clock = std::get_if<msg::RobotClock>(&input)) {
+    if (!std::isfinite(clock->stamp_s())) {
+      status_->reject(dds::topics::kClock.name, "clock", "stamp is not a finite time");
+      return ok_status();
+    }
+    // Logged before it is used: a crash in between replays it, never loses it.
+    if (Status logged = input_log_->append_clock(clock->stamp_s()); !logged) return logged;
+    return live_days_->clock(clock->stamp_s());
+  }
+  const auto& message = std::get<msg::RobotObservation>(input);
+  auto report = dds::from_msg(message);
+  if (!report) {
+    status_->reject(dds::topics::kRawObservations.name,
+                    fmt::format("{} stamp {:.3f} object {}", message.household(), message.stamp_s(),
+                                message.object_id()),
+                    report.error().message);
+    return ok_status();
+  }
+  if (Status logged = input_log_->append(*report); !logged) return logged;
+  return live_days_->offer(*report);
+}
+
+}  // namespace streak::services

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: Apache-2.0
+// RobotInputLog: what the robot sent a live ingest, in arrival order, in SQLite: each report, and
+// between reports the newest robot time its clock gave (only that one matters to LiveDays, so a
+// run of clock messages is one row). A restarted ingest replays it through LiveDays and gets the
+// same stream, seq for seq, as before the restart (live_days.hpp), so the graph service misses
+// nothing a crash took from ingest's memory.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "streak/core/result.hpp"
+#include "streak/scene/live_clock.hpp"
+#include "streak/store/sqlite.hpp"
+
+namespace streak::services {
+
+class RobotInputLog {
+ public:
+  // Opens (creating) the log; ":memory:" keeps it for the process only.
+  static Result<std::unique_ptr<RobotInputLog>> open(const std::filesystem::path& path);
+
+  Status append(const scene::RobotReport& report);
+  // The robot's clock said stamp_s (merged into the clock row after the last report).
+  Status append_clock(double stamp_s);
+
+  // Every entry in arrival order.
+  Status replay(const std::function<Status(const scene::RobotReport&)>& on_report,
+                const std::function<Status(double stamp_s)>& on_clock) const;
+  std::int64_t n_entries() const { return n_entries_; }
+
+ private:
+  explicit RobotInputLog(std::unique_ptr<store::Database> db) : db_(std::move(db)) {}
+  std::unique_ptr<store::Database> db_;
+  std::int64_t n_entries_ = 0;
+  std::optional<std::int64_t> clock_row_;  // the last entry, if it is a clock row
+  double clock_stamp_s_ = 0.0;
+};
+
+}  // namespace streak::services
