@@ -47,6 +47,7 @@ const char* enum_name(msg::SessionEventKind value) {
     case msg::DAY_END: return "DAY_END";
     case msg::SESSION_END: return "SESSION_END";
     case msg::TRAIN_END: return "TRAIN_END";
+    case msg::TIME_ADVANCE: return "TIME_ADVANCE";
   }
   return nullptr;
 }
@@ -72,6 +73,16 @@ json to_json(const msg::Observation& m) {
           {"relation", enum_json(m.relation())},
           {"location_id", m.location_id()}};
 }
+
+json to_json(const msg::RobotObservation& m) {
+  return {{"household", m.household()},
+          {"stamp_s", m.stamp_s()},
+          {"object_id", m.object_id()},
+          {"relation", enum_json(m.relation())},
+          {"location_id", m.location_id()}};
+}
+
+json to_json(const msg::RobotClock& m) { return {{"stamp_s", m.stamp_s()}}; }
 
 json to_json(const msg::SessionEvent& m) {
   return {{"household", m.household()},

@@ -24,6 +24,8 @@ const char* enum_name(msg::SessionEventKind value);
 const char* enum_name(msg::ServiceState value);
 
 nlohmann::json to_json(const msg::Observation& message);
+nlohmann::json to_json(const msg::RobotObservation& message);
+nlohmann::json to_json(const msg::RobotClock& message);
 nlohmann::json to_json(const msg::SessionEvent& message);
 nlohmann::json to_json(const msg::NodeChange& message);
 nlohmann::json to_json(const msg::GraphDelta& message);

@@ -16,6 +16,10 @@ scene::Split from_msg(msg::Split split) {
 
 std::uint8_t split_octet(scene::Split split) { return split == scene::Split::kTrain ? 0 : 1; }
 
+msg::Relation to_msg(scene::Relation relation) {
+  return relation == scene::Relation::kInside ? msg::RELATION_INSIDE : msg::RELATION_ON;
+}
+
 std::vector<std::int16_t> to_wire(const scene::ParentVector& parent) {
   return std::vector<std::int16_t>(parent.begin(), parent.end());
 }

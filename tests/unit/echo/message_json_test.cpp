@@ -43,6 +43,23 @@ TEST(MessageJsonTest, ObservationHasEveryFieldAndEnumNames) {
   EXPECT_EQ(sut["location_id"], 207);
 }
 
+TEST(MessageJsonTest, RobotObservationAndClockHaveEveryField) {
+  msg::RobotObservation m;
+  m.household("household1");
+  m.stamp_s(1798959600.5);
+  m.object_id(1001);
+  m.relation(msg::RELATION_INSIDE);
+  m.location_id(207);
+  const json sut = to_json(m);
+  EXPECT_EQ(keys_of(sut), (std::set<std::string>{"household", "stamp_s", "object_id", "relation",
+                                                 "location_id"}));
+  EXPECT_EQ(sut["stamp_s"], 1798959600.5);
+  EXPECT_EQ(sut["relation"], "RELATION_INSIDE");
+  msg::RobotClock clock;
+  clock.stamp_s(1798959660.0);
+  EXPECT_EQ(to_json(clock), (json{{"stamp_s", 1798959660.0}}));
+}
+
 TEST(MessageJsonTest, EnumValueOutsideTheIdlStaysItsNumber) {
   msg::Observation m;
   m.relation(static_cast<msg::Relation>(7));
@@ -204,8 +221,8 @@ TEST(EchoTopicTableTest, NamesEveryTopicWithItsTypeAndProfile) {
   }
   EXPECT_EQ(names.size(), sut.size());
   for (const char* name :
-       {"streak/observations/raw", "streak/observations", "streak/session", "streak/graph/delta",
-        "streak/graph/state", "streak/samples", "streak/samples/session",
+       {"streak/observations/raw", "streak/clock", "streak/observations", "streak/session",
+        "streak/graph/delta", "streak/graph/state", "streak/samples", "streak/samples/session",
         "streak/buffer/training_set", "streak/model/snapshot", "streak/model/features",
         "streak/train/progress", "streak/predict/request", "streak/predict/relocations",
         "streak/status", "streak/rejects"}) {

@@ -44,10 +44,10 @@ TEST(SecurityDocumentsTest, EchoSubscribesToEveryTopicAndPublishesNone) {
   EXPECT_NE(sut.find("<default>DENY</default>"), std::string::npos);
 }
 
-TEST(SecurityDocumentsTest, RobotPublishesObservationsAndRequestsAndReadsPredictions) {
+TEST(SecurityDocumentsTest, RobotPublishesObservationsClockAndRequestsAndReadsPredictions) {
   const std::string sut = permissions_of(dds::Role::kRobot);
   EXPECT_EQ(topics_in(sut, "publish"),
-            (std::set<std::string>{dds::topics::kRawObservations.name,
+            (std::set<std::string>{dds::topics::kRawObservations.name, dds::topics::kClock.name,
                                    dds::topics::kPredictionRequests.name}));
   EXPECT_EQ(topics_in(sut, "subscribe"), std::set<std::string>{dds::topics::kPredictions.name});
 }

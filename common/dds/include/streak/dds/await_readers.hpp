@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <string>
 
 #include <spdlog/spdlog.h>
@@ -22,16 +23,17 @@ struct ReaderWait {
 };
 
 // Returns once wait.n_readers readers matched `writer` (at once for 0) or stop was requested;
-// kDds when wait.timeout_s passed first. Heartbeats `status` meanwhile; `hint` ends the error.
+// kDds when wait.timeout_s passed first. Calls `while_waiting` every 100 ms meanwhile; `hint`
+// ends the error.
 template <class WriterT>
 Status await_readers(const WriterT& writer, const ReaderWait& wait, const std::atomic<bool>& stop,
-                     StatusReporter& status, const std::string& hint) {
+                     const std::function<void()>& while_waiting, const std::string& hint) {
   if (wait.n_readers <= 0) return ok_status();
   spdlog::info("waiting for {} reader(s) of {}", wait.n_readers, writer.topic_name());
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::milliseconds(static_cast<std::int64_t>(wait.timeout_s * 1000));
   while (!stop && !writer.wait_for_readers(wait.n_readers, std::chrono::milliseconds(100))) {
-    status.heartbeat(msg::STATE_IDLE, std::string("waiting for readers of ") + writer.topic_name());
+    while_waiting();
     if (std::chrono::steady_clock::now() > deadline) {
       return make_error(ErrorCode::kDds, "{} of {} reader(s) of {} after {} s ({})",
                         writer.matched(), wait.n_readers, writer.topic_name(), wait.timeout_s,
@@ -39,6 +41,16 @@ Status await_readers(const WriterT& writer, const ReaderWait& wait, const std::a
     }
   }
   return ok_status();
+}
+
+// The same for a service: heartbeats `status` while it waits.
+template <class WriterT>
+Status await_readers(const WriterT& writer, const ReaderWait& wait, const std::atomic<bool>& stop,
+                     StatusReporter& status, const std::string& hint) {
+  const auto heartbeat = [&] {
+    status.heartbeat(msg::STATE_IDLE, std::string("waiting for readers of ") + writer.topic_name());
+  };
+  return await_readers(writer, wait, stop, heartbeat, hint);
 }
 
 }  // namespace streak::dds

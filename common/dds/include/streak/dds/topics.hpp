@@ -37,10 +37,18 @@ struct TopicDef {
 
 namespace topics {
 using R = Role;
-inline constexpr TopicDef<msg::ObservationPubSubType> kRawObservations{
+inline constexpr TopicDef<msg::RobotObservationPubSubType> kRawObservations{
     .name = "streak/observations/raw",
     .qos = QosProfile::kStream,
-    .summary = "unvalidated observations from a robot",
+    .summary = "unvalidated observations from a robot, stamped by its clock",
+    .writers = {R::kRobot},
+    .readers = {R::kIngest, R::kEcho}};
+// Loss-free like the observations it interleaves with (not kStatus's best effort): ingest closes a
+// day when the clock passes its cut, so a dropped tick could leave a day open until the next one.
+inline constexpr TopicDef<msg::RobotClockPubSubType> kClock{
+    .name = "streak/clock",
+    .qos = QosProfile::kStream,
+    .summary = "the robot's clock, between and before its observations",
     .writers = {R::kRobot},
     .readers = {R::kIngest, R::kEcho}};
 inline constexpr TopicDef<msg::ObservationPubSubType> kObservations{
@@ -171,12 +179,16 @@ constexpr TopicAccess access_of(const TopicDef<TypeSupportT>& def) {
 
 // Every topic, in the order above.
 inline constexpr std::tuple kAllTopics{
-    topics::kRawObservations, topics::kObservations,     topics::kSessionEvents,
-    topics::kGraphDeltas,     topics::kGraphStates,      topics::kSamples,
-    topics::kSampleEvents,    topics::kGraphPosition,    topics::kBufferPosition,
-    topics::kPredictPosition, topics::kTrainingSets,     topics::kModelSnapshots,
-    topics::kSampleFeatures,  topics::kTrainingProgress, topics::kPredictionRequests,
-    topics::kPredictions,     topics::kStatus,           topics::kRejects,
+    topics::kRawObservations,  topics::kClock,
+    topics::kObservations,     topics::kSessionEvents,
+    topics::kGraphDeltas,      topics::kGraphStates,
+    topics::kSamples,          topics::kSampleEvents,
+    topics::kGraphPosition,    topics::kBufferPosition,
+    topics::kPredictPosition,  topics::kTrainingSets,
+    topics::kModelSnapshots,   topics::kSampleFeatures,
+    topics::kTrainingProgress, topics::kPredictionRequests,
+    topics::kPredictions,      topics::kStatus,
+    topics::kRejects,
 };
 
 // make(def...) over every topic of kAllTopics: each call site builds its own table from the one

@@ -20,6 +20,7 @@ namespace streak::dds {
 msg::Split to_msg(scene::Split split);
 scene::Split from_msg(msg::Split split);
 std::uint8_t split_octet(scene::Split split);
+msg::Relation to_msg(scene::Relation relation);
 
 // Parent vector <-> sequence<short>; from_wire checks the size n and every index in [-1, n).
 std::vector<std::int16_t> to_wire(const scene::ParentVector& parent);
