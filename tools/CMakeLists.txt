@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-foreach(tool dataset experiment echo launch security)
+foreach(tool dataset experiment echo launch security robot_sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
     add_subdirectory(${tool})
   endif()
