@@ -82,10 +82,6 @@ Status RobotSimulator::run(const std::atomic<bool>& stop) {
   const std::vector<RobotEvent> closing = script.finish();
   if (auto closed = publish(closing, stop); !closed) return closed;
   summary_.stopped = stop;
-  if (!stop && !closing.empty()) {
-    summary_.n_clock_ticks += static_cast<std::int64_t>(closing.size());
-    summary_.last_stamp_s = closing.back().stamp_s;
-  }
   for (const bool acknowledged : {observations_->wait_for_acknowledgments(std::chrono::seconds(30)),
                                   clock_->wait_for_acknowledgments(std::chrono::seconds(30))}) {
     if (!acknowledged) spdlog::warn("robot-sim: not every reader acknowledged the last samples");
@@ -103,13 +99,8 @@ Status RobotSimulator::play_household(const std::string& household, RobotScript&
     if (stop) return ok_status();
     auto day = script.play(household, log);
     if (!day) return day.error();
-    if (summary_.n_days == 0) summary_.first_stamp_s = day->first_stamp_s;
     if (auto published = publish(day->events, stop); !published || stop) return published;
     ++summary_.n_days;
-    summary_.n_snapshot_reports += day->n_snapshot_reports;
-    summary_.n_move_reports += day->n_move_reports;
-    summary_.n_clock_ticks += day->n_clock_ticks;
-    summary_.last_stamp_s = day->end_stamp_s;
     spdlog::info(
         "robot-sim: {} {} day {} as robot day {} ({} to {}): {} observations ({} at the "
         "first time, {} moves), {} clock ticks",
@@ -127,11 +118,17 @@ Status RobotSimulator::publish(const std::vector<RobotEvent>& events,
     if (stop) return ok_status();
     if (event.observation) {
       if (auto written = observations_->write(*event.observation); !written) return written;
+      ++summary_.n_observations;
     } else {
       msg::RobotClock tick;
       tick.stamp_s(event.stamp_s);
       if (auto written = clock_->write(tick); !written) return written;
+      ++summary_.n_clock_ticks;
     }
+    if (summary_.n_observations + summary_.n_clock_ticks == 1) {
+      summary_.first_stamp_s = event.stamp_s;
+    }
+    summary_.last_stamp_s = event.stamp_s;
   }
   return ok_status();
 }
@@ -154,10 +151,9 @@ void RobotSimulator::wait_until_due(double stamp_s, const std::atomic<bool>& sto
 void RobotSimulator::log_summary() const {
   const RobotSimSummary& s = summary_;
   spdlog::info(
-      "robot-sim: {}{} households, {} days, {} observations ({} at days' first times, {} "
-      "moves), {} clock ticks, robot time {} to {}",
-      s.stopped ? "stopped after " : "", s.n_households, s.n_days,
-      s.n_snapshot_reports + s.n_move_reports, s.n_snapshot_reports, s.n_move_reports,
+      "robot-sim: {}{} households, {} whole days, {} observations, {} clock ticks, robot "
+      "time {} to {}",
+      s.stopped ? "stopped after " : "", s.n_households, s.n_days, s.n_observations,
       s.n_clock_ticks, calendar_.local_time(s.first_stamp_s), calendar_.local_time(s.last_stamp_s));
 }
 

@@ -33,16 +33,15 @@ struct RobotSimConfig {
   dds::ReaderWait readers{1, 60.0};
 };
 
-// What a run published.
+// What a run published (up to a stop request, which may end it within a day).
 struct RobotSimSummary {
-  std::int32_t n_households = 0;
-  std::int32_t n_days = 0;
-  std::int64_t n_snapshot_reports = 0;  // at days' first times (surveys and overnight changes)
-  std::int64_t n_move_reports = 0;
+  std::int32_t n_households = 0;  // begun
+  std::int32_t n_days = 0;        // published whole
+  std::int64_t n_observations = 0;
   std::int64_t n_clock_ticks = 0;
-  double first_stamp_s = 0.0;
+  double first_stamp_s = 0.0;  // of the first and the last sample written
   double last_stamp_s = 0.0;
-  bool stopped = false;  // a stop request ended the run early
+  bool stopped = false;
 };
 
 class RobotSimulator {

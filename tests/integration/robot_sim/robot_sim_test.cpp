@@ -78,9 +78,10 @@ TEST(RobotSimulatorTest, ReaderReceivesEveryObservationInOrderAndEveryClockTick)
   const RobotSimSummary& summary = (*sut)->summary();
   EXPECT_EQ(summary.n_households, 3);
   EXPECT_EQ(summary.n_days, 9);
-  EXPECT_EQ(summary.n_snapshot_reports + summary.n_move_reports,
-            static_cast<std::int64_t>(expected_observations.size()));
+  EXPECT_EQ(summary.n_observations, static_cast<std::int64_t>(expected_observations.size()));
   EXPECT_EQ(summary.n_clock_ticks, static_cast<std::int64_t>(expected_ticks.size()));
+  EXPECT_EQ(summary.first_stamp_s, expected_ticks.front());
+  EXPECT_EQ(summary.last_stamp_s, expected_ticks.back());
   EXPECT_FALSE(summary.stopped);
 }
 
