@@ -256,8 +256,9 @@ TEST(RobotScriptHomerTest, ReplayedObservationsGiveEveryHomerStateAtEveryRowTime
   if (!std::filesystem::exists(homer / "union_nodes.csv")) GTEST_SKIP() << "no " << homer;
   const RobotCalendar calendar = *RobotCalendar::create("2027-01-04", 0);
   const testing::RobotRun run = testing::play_robot_run(
-      homer, {"household0", "household3"}, DaySelection::kAll, 0, calendar, kClockPeriodS);
-  ASSERT_EQ(run.days.size(), 120u);
+      homer, {"household0", "household1", "household2", "household3", "household4"},
+      DaySelection::kAll, 0, calendar, kClockPeriodS);
+  ASSERT_EQ(run.days.size(), 300u);  // no day overlaps the next on the clock either
   expect_replay_gives_every_state(run, calendar);
 }
 
