@@ -13,25 +13,31 @@
 namespace streak::robot_sim {
 namespace {
 
-void write_households(const std::filesystem::path& dir, std::int32_t n_households) {
-  scene::SyntheticConfig config;
-  config.n_households = n_households;
-  config.n_train_days = 2;
-  config.n_test_days = 1;
-  ASSERT_TRUE(scene::write_synthetic_dataset(dir, config).ok());
-}
+class RobotSimulatorTest : public ::testing::Test {
+ protected:
+  // A config playing a synthetic dataset of n households with 2 training days and 1 test day.
+  RobotSimConfig config_of(std::int32_t n_households) {
+    scene::SyntheticConfig synthetic;
+    synthetic.n_households = n_households;
+    synthetic.n_train_days = 2;
+    synthetic.n_test_days = 1;
+    EXPECT_TRUE(scene::write_synthetic_dataset(dir_.path(), synthetic).ok());
+    RobotSimConfig config;
+    config.data_dir = dir_.path().string();
+    return config;
+  }
 
-TEST(RobotSimulatorTest, ReaderReceivesEveryObservationInOrderAndEveryClockTick) {
-  testing::TempDir dir;
-  write_households(dir.path(), 3);
+  testing::TempDir dir_;
+};
+
+TEST_F(RobotSimulatorTest, ReaderReceivesEveryObservationInOrderAndEveryClockTick) {
+  RobotSimConfig config = config_of(3);
   auto robot_ctx = testing::loopback_context(178, "test-robot");
   auto reader_ctx = testing::loopback_context(178, "test-reader");
   ASSERT_TRUE(robot_ctx && reader_ctx);
   testing::Collector<msg::RobotObservationPubSubType> observations(*reader_ctx,
                                                                    dds::topics::kRawObservations);
   testing::Collector<msg::RobotClockPubSubType> clock(*reader_ctx, dds::topics::kClock);
-  RobotSimConfig config;
-  config.data_dir = dir.path().string();
   config.households = {"household1", "household0", "household2"};
   config.factor = 0.0;
   config.readers = {1, 30.0};
@@ -46,7 +52,7 @@ TEST(RobotSimulatorTest, ReaderReceivesEveryObservationInOrderAndEveryClockTick)
   ASSERT_TRUE(ran.ok()) << ran.error().message;
 
   const testing::RobotRun expected =
-      testing::play_robot_run(dir.path(), config.households, DaySelection::kAll, 0,
+      testing::play_robot_run(dir_.path(), config.households, DaySelection::kAll, 0,
                               *RobotCalendar::create(config.start_date, 0), config.clock_period_s);
   std::vector<msg::RobotObservation> expected_observations;
   std::vector<double> expected_ticks;
@@ -85,13 +91,10 @@ TEST(RobotSimulatorTest, ReaderReceivesEveryObservationInOrderAndEveryClockTick)
   EXPECT_FALSE(summary.stopped);
 }
 
-TEST(RobotSimulatorTest, WithoutReadersItFailsNamingTheTopic) {
-  testing::TempDir dir;
-  write_households(dir.path(), 1);
+TEST_F(RobotSimulatorTest, WithoutReadersItFailsNamingTheTopic) {
+  RobotSimConfig config = config_of(1);
   auto robot_ctx = testing::loopback_context(179, "test-robot");
   ASSERT_TRUE(robot_ctx);
-  RobotSimConfig config;
-  config.data_dir = dir.path().string();
   config.readers = {1, 0.2};
   auto sut = RobotSimulator::create(*robot_ctx, config);
   ASSERT_TRUE(sut.ok()) << sut.error().message;
@@ -104,13 +107,10 @@ TEST(RobotSimulatorTest, WithoutReadersItFailsNamingTheTopic) {
   EXPECT_EQ((*sut)->summary().n_days, 0);
 }
 
-TEST(RobotSimulatorTest, UnknownHouseholdOrBadFlagIsAConfigError) {
-  testing::TempDir dir;
-  write_households(dir.path(), 1);
+TEST_F(RobotSimulatorTest, UnknownHouseholdOrBadFlagIsAConfigError) {
+  RobotSimConfig config = config_of(1);
   auto robot_ctx = testing::loopback_context(179, "test-robot");
   ASSERT_TRUE(robot_ctx);
-  RobotSimConfig config;
-  config.data_dir = dir.path().string();
   config.households = {"household7"};
   auto unknown = RobotSimulator::create(*robot_ctx, config);
   ASSERT_FALSE(unknown.ok());
