@@ -2,6 +2,7 @@
 // The robot simulator's DDS side: pacing and writing what RobotScript plays.
 #include "robot_simulator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -46,22 +47,23 @@ Result<std::unique_ptr<RobotSimulator>> RobotSimulator::create(dds::ServiceConte
   if (auto checked = check_config(config, *source); !checked) return checked.error();
   auto calendar = RobotCalendar::create(config.start_date, config.utc_offset_min);
   if (!calendar) return calendar.error();
-  std::unique_ptr<RobotSimulator> sut(
+  std::unique_ptr<RobotSimulator> simulator(
       new RobotSimulator(config, std::move(*source), std::move(*calendar)));
-  if (sut->config_.households.empty()) sut->config_.households = sut->source_.household_names();
   auto observations =
       dds::Writer<msg::RobotObservationPubSubType>::create(ctx, dds::topics::kRawObservations);
   if (!observations) return observations.error();
-  sut->observations_ = std::move(*observations);
+  simulator->observations_ = std::move(*observations);
   auto clock = dds::Writer<msg::RobotClockPubSubType>::create(ctx, dds::topics::kClock);
   if (!clock) return clock.error();
-  sut->clock_ = std::move(*clock);
-  return sut;
+  simulator->clock_ = std::move(*clock);
+  return simulator;
 }
 
 RobotSimulator::RobotSimulator(const RobotSimConfig& config, scene::DatasetSource source,
                                RobotCalendar calendar)
-    : config_(config), source_(std::move(source)), calendar_(calendar) {}
+    : config_(config), source_(std::move(source)), calendar_(calendar) {
+  if (config_.households.empty()) config_.households = source_.household_names();
+}
 
 Status RobotSimulator::run(const std::atomic<bool>& stop) {
   // Both topics are volatile: a reader matched late would miss the first days or ticks.
