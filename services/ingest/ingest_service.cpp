@@ -20,10 +20,6 @@ double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-msg::Relation relation_msg(scene::Relation relation) {
-  return relation == scene::Relation::kInside ? msg::RELATION_INSIDE : msg::RELATION_ON;
-}
-
 }  // namespace
 
 Result<std::unique_ptr<IngestService>> IngestService::create(dds::ServiceContext& ctx,
@@ -345,7 +341,7 @@ Status IngestService::publish_row(const scene::Observation& row) {
   message.day(day_);
   message.time_min(row.time_min);
   message.object_id(row.object_id);
-  message.relation(relation_msg(row.relation));
+  message.relation(dds::to_msg(row.relation));
   message.location_id(row.location_id);
   if (message.seq() < skip_below_) {
     ++n_skipped_;

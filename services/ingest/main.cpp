@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   app.add_flag("--live", config.live,
                "live mode: days and learning sessions from a robot's streak/observations/raw "
                "and streak/clock instead of a dataset's days");
-  std::string day_start = "04:00";
+  std::string day_start = "05:00";
   app.add_option("--day-start", day_start, "live: local time the robot's days begin, HH:MM")
       ->capture_default_str();
   app.add_option("--utc-offset", config.live_options.utc_offset_min,

@@ -43,8 +43,7 @@ msg::RobotObservation to_msg(const scene::RobotReport& report) {
   message.household(report.household);
   message.stamp_s(report.stamp_s);
   message.object_id(report.object_id);
-  message.relation(report.relation == scene::Relation::kOn ? msg::RELATION_ON
-                                                           : msg::RELATION_INSIDE);
+  message.relation(dds::to_msg(report.relation));
   message.location_id(report.location_id);
   return message;
 }

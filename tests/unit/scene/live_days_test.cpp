@@ -119,6 +119,7 @@ class LiveDaysTest : public ::testing::Test {
  protected:
   std::unique_ptr<LiveDays> make(RecordingSink& sink, LiveOptions options = {}) {
     options.reorder_s = reorder_s_;
+    options.day_start_min = 240.0;  // the cases below cut days at 04:00
     auto made = LiveDays::create(
         vocabulary_,
         [this](const std::string& name) -> Result<HouseholdNodes> {

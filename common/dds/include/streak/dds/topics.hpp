@@ -40,15 +40,15 @@ using R = Role;
 inline constexpr TopicDef<msg::RobotObservationPubSubType> kRawObservations{
     .name = "streak/observations/raw",
     .qos = QosProfile::kStream,
-    .summary = "what a robot saw, stamped by its clock",
+    .summary = "unvalidated observations from a robot, stamped by its clock",
     .writers = {R::kRobot},
     .readers = {R::kIngest, R::kEcho}};
-// Loss-free, unlike a status: ingest cuts days and advances ticks on it, so one lost at a day's
-// cut would hold the day open until the next.
+// Loss-free like the observations it interleaves with (not kStatus's best effort): ingest closes a
+// day when the clock passes its cut, so a dropped tick could leave a day open until the next one.
 inline constexpr TopicDef<msg::RobotClockPubSubType> kClock{
     .name = "streak/clock",
     .qos = QosProfile::kStream,
-    .summary = "the robot's clock (live mode)",
+    .summary = "the robot's clock, between and before its observations",
     .writers = {R::kRobot},
     .readers = {R::kIngest, R::kEcho}};
 inline constexpr TopicDef<msg::ObservationPubSubType> kObservations{
