@@ -18,7 +18,7 @@
 
 namespace streak::services {
 
-// Per household: what the samples of its sessions added up to (logged at SESSION_END).
+// Per household: what the samples of its latest session added up to (logged at SESSION_END).
 struct HouseholdCounts {
   std::int32_t session = -1;
   std::uint32_t n_train_days = 0;

@@ -287,6 +287,9 @@ Status GraphService::on_event(const msg::SessionEvent& event) {
       nodes_ = std::move(*nodes);
       home_.clear();
       HouseholdCounts& counts = counts_[household_];
+      // A live household has a session every few days: each counts its own samples (TRAIN_END's
+      // n_items, which the buffer waits for).
+      if (counts.session != session_) counts = HouseholdCounts{};
       counts.session = session_;
       counts.n_train_days = event.n_train_days();
       counts.n_test_days = event.n_test_days();

@@ -2,6 +2,8 @@
 // Keys and views of a household's training samples (see session_sample.hpp).
 #include "streak/learn/session_sample.hpp"
 
+#include <algorithm>
+
 #include "streak/core/check.hpp"
 
 namespace streak::learn {
@@ -15,19 +17,19 @@ std::vector<SessionSample> session_samples(const scene::Household& household,
   for (std::size_t d = 0; d < household.train.size(); ++d) {
     const scene::Day& day = household.train[d];
     for (std::size_t i = 0; i < day.samples.size(); ++i) {
-      samples.push_back(SessionSample{
-          SampleKey{session, static_cast<std::int32_t>(d), static_cast<std::int32_t>(i)},
-          &day.samples[i]});
+      samples.push_back(SessionSample{SampleKey{session, day.index, static_cast<std::int32_t>(i)},
+                                      &day.samples[i]});
     }
   }
   return samples;
 }
 
 const scene::Sample* find_sample(const scene::Household& household, const SampleKey& key) {
-  if (key.day < 0 || static_cast<std::size_t>(key.day) >= household.train.size()) return nullptr;
-  const scene::Day& day = household.train[static_cast<std::size_t>(key.day)];
-  if (key.index < 0 || static_cast<std::size_t>(key.index) >= day.samples.size()) return nullptr;
-  return &day.samples[static_cast<std::size_t>(key.index)];
+  const auto day = std::find_if(household.train.begin(), household.train.end(),
+                                [&key](const scene::Day& d) { return d.index == key.day; });
+  if (day == household.train.end()) return nullptr;
+  if (key.index < 0 || static_cast<std::size_t>(key.index) >= day->samples.size()) return nullptr;
+  return &day->samples[static_cast<std::size_t>(key.index)];
 }
 
 }  // namespace streak::learn

@@ -14,6 +14,7 @@
 #include "predict_service.hpp"
 #include "robot_script.hpp"
 #include "robot_simulator.hpp"
+#include "streak/dds/wire.hpp"
 #include "streak/scene/dataset.hpp"
 #include "streak/scene/live_recorder.hpp"
 #include "synthetic_fixture.hpp"
@@ -51,8 +52,8 @@ class LivePipelineTest : public ::testing::Test {
     ASSERT_TRUE(calendar.ok());
     robot_sim::RobotScript script(*calendar, robot_.clock_period_s);
     auto live = scene::LiveDays::create(
-        dataset_.vocabulary,
-        [&](const std::string& name) { return source->household_nodes(name); }, live_, recorder);
+        dataset_.vocabulary, [&](const std::string& name) { return source->household_nodes(name); },
+        live_, recorder);
     ASSERT_TRUE(live.ok());
     auto feed = [&](const std::vector<robot_sim::RobotEvent>& events) {
       for (const auto& event : events) {
@@ -88,7 +89,9 @@ TEST_F(LivePipelineTest, FiveServicesLearnTheLiveDaysAsTheOfflineCoreDoes) {
   scene::LiveRecorder recorder;
   record_offline(recorder);
   if (HasFatalFailure()) return;
-  // Two households of four days, two days a session: four sessions close (the fifth is open).
+  // Two households of four days, two days a session: household0's two sessions, then its fifth
+  // day (from 05:00 until the robot reports from household1 at its first time) closed by the
+  // new context, then household1's two; household1's fifth day is open.
   std::vector<scene::Household> sessions;
   for (const auto& live_session : recorder.sessions()) {
     if (!live_session.closed) continue;
@@ -102,7 +105,8 @@ TEST_F(LivePipelineTest, FiveServicesLearnTheLiveDaysAsTheOfflineCoreDoes) {
     }
     sessions.push_back(std::move(household));
   }
-  ASSERT_EQ(sessions.size(), 4U);
+  ASSERT_EQ(sessions.size(), 5U);
+  EXPECT_EQ(sessions[2].train.size(), 1U);
   EXPECT_TRUE(recorder.rejects().empty());
 
   auto probe = testing::loopback_context(kDomain, "echo");
@@ -160,25 +164,25 @@ TEST_F(LivePipelineTest, FiveServicesLearnTheLiveDaysAsTheOfflineCoreDoes) {
   testing::Background robot_thread(**robot);
   ASSERT_TRUE(wait_until([&] { return robot_thread.finished(); }, std::chrono::seconds(120)));
   ASSERT_TRUE(robot_thread.ok());
-  ASSERT_TRUE(wait_until([&] { return snapshots.size() >= 4; }, std::chrono::seconds(300)));
+  ASSERT_TRUE(wait_until([&] { return snapshots.size() >= 5; }, std::chrono::seconds(120)));
   ASSERT_TRUE(wait_until([&] {
     auto log = (*buffer)->store().memory_log();
-    return log.ok() && !log->empty() && log->back().after_session == 3;
+    return log.ok() && !log->empty() && log->back().after_session == 4;
   }));
   EXPECT_EQ(rejects.size(), 0U);
   EXPECT_GT(predictions.size(), 0U);
 
   // The offline core on the same live days, seed and settings.
   testing::OfflineLearning offline;
-  offline.runner = std::make_unique<learn::StrategyRunner>(
-      learn::model_mask(dataset_.vocabulary), config_, offline.memory);
+  offline.runner = std::make_unique<learn::StrategyRunner>(learn::model_mask(dataset_.vocabulary),
+                                                           config_, offline.memory);
   std::vector<std::vector<learn::SessionSample>> samples;
   for (std::size_t k = 0; k < sessions.size(); ++k) {
     samples.push_back(learn::session_samples(sessions[k], static_cast<std::int32_t>(k)));
     ASSERT_TRUE(offline.runner->run_session(samples).ok()) << "session " << k;
   }
   const auto models = snapshots.items();
-  ASSERT_EQ(models.size(), 4U);
+  ASSERT_EQ(models.size(), 5U);
   const Eigen::VectorXf& expected = offline.runner->model().params();
   const auto& pipeline = models.back().parameters();
   ASSERT_EQ(static_cast<Eigen::Index>(pipeline.size()), expected.size());

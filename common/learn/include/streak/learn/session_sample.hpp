@@ -18,7 +18,7 @@ namespace streak::learn {
 
 struct SampleKey {
   std::int32_t session = 0;  // learning session j (index into the run's household order)
-  std::int32_t day = 0;      // position of the day in Household::train (0-based)
+  std::int32_t day = 0;      // Day::index (the day file's number; a live day's in its household)
   std::int32_t index = 0;    // position of the sample in Day::samples (0-based)
 
   // (session, day, index): stream order.

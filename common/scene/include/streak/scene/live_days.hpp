@@ -39,7 +39,7 @@
 namespace streak::scene {
 
 struct LiveOptions {
-  double day_start_min = 300.0;  // days begin at 05:00 local time (HOMER's end by 04:46)
+  double day_start_min = 300.0;       // days begin at 05:00 local time (HOMER's end by 04:46)
   double utc_offset_min = 0.0;        // local time = UTC + this
   double reorder_s = 300.0;           // reports up to this late are put in order; later: refused
   std::int32_t days_per_session = 1;  // a learning session closes after this many days
