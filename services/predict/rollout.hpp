@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "streak/core/result.hpp"
+#include "streak/eval/first_move.hpp"
 #include "streak/model/gtm.hpp"
 #include "streak/scene/time_grid.hpp"
 #include "streak/scene/types.hpp"
@@ -28,14 +29,7 @@ struct RolloutOptions {
 // kConfig unless 1 <= n_steps <= scene::kMaxLookahead, dt_min > 0 and 0 <= threshold < 1.
 Status validate_rollout_options(const RolloutOptions& options);
 
-// One predicted relocation: node moves from `from` (its parent in G) to `to` first at `step`.
-struct PredictedMove {
-  scene::NodeIndex node = 0;
-  scene::NodeIndex from = scene::kNoParent;
-  scene::NodeIndex to = scene::kNoParent;
-  float probability = 0.0F;  // the model's p(parent = to) at that step
-  std::int32_t step = 0;     // 0 = within dt; minutes ahead = (step + 1) dt
-};
+using eval::PredictedMove;
 
 // The predicted moves of the evaluated nodes for state (size N = model.n_nodes(), entries in
 // [-1, N), validated by the caller) at tick time time_min, ordered by step then node. Runs at

@@ -14,24 +14,6 @@
 namespace streak::eval {
 namespace {
 
-// First changes of one evaluated node within one rollout; step == n_lookahead means "none".
-struct FirstChanges {
-  std::int32_t predicted_step = 0;
-  scene::NodeIndex predicted_location = -1;
-  std::int32_t true_step = 0;
-  scene::NodeIndex true_location = -1;
-  scene::ChangeType true_change = scene::ChangeType::kNone;
-};
-
-std::vector<scene::NodeIndex> evaluated_rows(const Eigen::MatrixXf& dynamic_mask) {
-  std::vector<scene::NodeIndex> rows;
-  for (Eigen::Index i = 0; i < dynamic_mask.rows(); ++i) {
-    if ((dynamic_mask.row(i).array() != 0.0f).any())
-      rows.push_back(static_cast<scene::NodeIndex>(i));
-  }
-  return rows;
-}
-
 void check_state(const scene::ParentVector& state, Eigen::Index n) {
   STREAK_CHECK(static_cast<Eigen::Index>(state.size()) == n,
                "evaluate: a test state does not have the mask's size N");
@@ -43,22 +25,11 @@ void add_outcomes(const std::vector<FirstChanges>& changes, bool with_breakdown,
   const auto n_lookahead = static_cast<std::int32_t>(result.by_lookahead.size());
   for (const FirstChanges& c : changes) {
     for (std::int32_t k = 0; k < n_lookahead; ++k) {
-      const bool predicted = c.predicted_step <= k;
-      const bool truth = c.true_step <= k;
-      OutcomeCounts delta;
-      if (predicted && truth) {
-        (c.predicted_location == c.true_location ? delta.n_moved_correct : delta.n_moved_wrong) = 1;
-      } else if (truth) {
-        delta.n_moved_missed = 1;
-      } else if (predicted) {
-        delta.n_unmoved_wrong = 1;
-      } else {
-        delta.n_unmoved_correct = 1;
-      }
+      const OutcomeCounts delta = outcome_at(c, k);
       const auto kk = static_cast<std::size_t>(k);
       result.by_lookahead[kk] += delta;
       if (with_breakdown) {
-        const auto type = truth ? c.true_change : scene::ChangeType::kNone;
+        const auto type = c.true_step <= k ? c.true_change : scene::ChangeType::kNone;
         result.by_change_type[kk][static_cast<std::size_t>(type)] += delta;
       }
     }
@@ -66,6 +37,31 @@ void add_outcomes(const std::vector<FirstChanges>& changes, bool with_breakdown,
 }
 
 }  // namespace
+
+std::vector<scene::NodeIndex> evaluated_rows(const Eigen::MatrixXf& dynamic_mask) {
+  std::vector<scene::NodeIndex> rows;
+  for (Eigen::Index i = 0; i < dynamic_mask.rows(); ++i) {
+    if ((dynamic_mask.row(i).array() != 0.0f).any())
+      rows.push_back(static_cast<scene::NodeIndex>(i));
+  }
+  return rows;
+}
+
+OutcomeCounts outcome_at(const FirstChanges& c, std::int32_t lookahead) {
+  const bool predicted = c.predicted_step <= lookahead;
+  const bool truth = c.true_step <= lookahead;
+  OutcomeCounts outcome;
+  if (predicted && truth) {
+    (c.predicted_location == c.true_location ? outcome.n_moved_correct : outcome.n_moved_wrong) = 1;
+  } else if (truth) {
+    outcome.n_moved_missed = 1;
+  } else if (predicted) {
+    outcome.n_unmoved_wrong = 1;
+  } else {
+    outcome.n_unmoved_correct = 1;
+  }
+  return outcome;
+}
 
 OutcomeCounts& OutcomeCounts::operator+=(const OutcomeCounts& o) {
   n_moved_correct += o.n_moved_correct;

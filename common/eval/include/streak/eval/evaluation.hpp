@@ -56,6 +56,24 @@ struct OutcomeCounts {
   }
 };
 
+// The evaluated nodes: the rows of the dynamic mask (N x N) with a nonzero entry, ascending.
+std::vector<scene::NodeIndex> evaluated_rows(const Eigen::MatrixXf& dynamic_mask);
+
+// The first changes of one evaluated node within one rollout of n_lookahead steps (a step of
+// n_lookahead means none): the prediction's and the truth's, each the first step whose location
+// differs from the node's location at the rollout's start, and where it goes.
+struct FirstChanges {
+  std::int32_t predicted_step = 0;
+  scene::NodeIndex predicted_location = -1;
+  std::int32_t true_step = 0;
+  scene::NodeIndex true_location = -1;
+  scene::ChangeType true_change = scene::ChangeType::kNone;  // of the true first change
+};
+
+// The node's outcome at lookahead k: one of the five counts is 1. A change "moved" the node by
+// lookahead k if its step is <= k.
+OutcomeCounts outcome_at(const FirstChanges& changes, std::int32_t lookahead);
+
 // Breakdown index = scene::ChangeType of the true first change (kNone for nodes the truth does
 // not move by that lookahead, which hold all the unmoved outcomes).
 inline constexpr std::size_t kNumChangeTypes = 4;

@@ -27,6 +27,17 @@ struct FirstMove {
   float probability = 0.0F;  // of that location at that step
 };
 
+// A rollout's first move of one node, as the predict service publishes it and the online scorer
+// (prequential_scorer.hpp) scores it: node moves from `from` (its parent at the rollout's start)
+// to `to` first at `step`.
+struct PredictedMove {
+  scene::NodeIndex node = 0;
+  scene::NodeIndex from = scene::kNoParent;
+  scene::NodeIndex to = scene::kNoParent;
+  float probability = 0.0F;  // the predictor's p(parent = to) at that step
+  std::int32_t step = 0;     // 0 = within dt; minutes ahead = (step + 1) dt
+};
+
 class FirstMoveScorer {
  public:
   // rows: the evaluated nodes, ascending; threshold as validate_threshold accepts.
