@@ -4,6 +4,8 @@
 
 #include <array>
 
+#include "streak/store/service_database.hpp"
+
 namespace streak::store {
 namespace {
 
@@ -32,6 +34,13 @@ CREATE TABLE IF NOT EXISTS memory_log(
   n_source INTEGER NOT NULL, PRIMARY KEY(after_session, session));
 )sql";
 
+constexpr DatabaseKind kBufferDatabase{.name = "buffer",
+                                       .flag = "--db",
+                                       .empty_hint = "pass --create",
+                                       .schema = kSchema,
+                                       .own_table = "samples",
+                                       .version = kSchemaVersion};
+
 constexpr std::array<const char*, 4> kStateNames = {"receiving", "complete", "set_published",
                                                     "curated"};
 
@@ -55,70 +64,9 @@ const char* session_state_name(SessionState state) {
 Result<std::unique_ptr<BufferStore>> BufferStore::open(const std::filesystem::path& path,
                                                        std::int32_t n_nodes,
                                                        bool initialise_empty_file) {
-  std::error_code ec;
-  const std::filesystem::file_status file = std::filesystem::status(path, ec);
-  const bool exists = std::filesystem::exists(file);
-  if (exists && !std::filesystem::is_regular_file(file)) {
-    return make_error(ErrorCode::kStorage, "{}: not a regular file", path.string());
-  }
-  const bool empty = exists && std::filesystem::file_size(path, ec) == 0 && !ec;
-  if (empty && !initialise_empty_file) {
-    return make_error(ErrorCode::kStorage,
-                      "{}: the file is empty (0 bytes), not a buffer database; if it is a "
-                      "truncated database restore it, if it is meant to be a new one pass --create",
-                      path.string());
-  }
-  auto db = Database::open(path);
+  auto db = open_service_database(path, kBufferDatabase, initialise_empty_file);
   if (!db) return db.error();
-  std::unique_ptr<BufferStore> self(new BufferStore(std::move(*db), n_nodes));
-  if (exists && !empty) {
-    if (auto sound = self->check_existing(); !sound) return sound.error();
-  }
-  if (auto created = self->create_schema(); !created) return created.error();
-  return self;
-}
-
-Status BufferStore::check_existing() {
-  auto check = db_->prepare("PRAGMA quick_check");
-  if (!check) return check.error();
-  auto row = check->step();
-  if (!row) return row.error();
-  if (!*row || check->column_text(0) != "ok") {
-    return make_error(ErrorCode::kStorage,
-                      "{}: the database is damaged (PRAGMA quick_check: {}); restore it from a "
-                      "copy, the service does not run on it",
-                      db_->path(), *row ? check->column_text(0) : std::string("no answer"));
-  }
-  auto schema = db_->prepare(
-      "SELECT COUNT(*) FROM sqlite_schema WHERE type = 'table' AND name = 'schema_info'");
-  if (!schema) return schema.error();
-  auto counted = schema->step();
-  if (!counted) return counted.error();
-  if (schema->column_int(0) == 0) {
-    return make_error(ErrorCode::kStorage,
-                      "{}: an SQLite database, but not a buffer database (no schema_info table); "
-                      "give --db a path of its own",
-                      db_->path());
-  }
-  return ok_status();
-}
-
-Status BufferStore::create_schema() {
-  if (auto made = db_->exec(kSchema); !made) return made;
-  auto version = db_->prepare("SELECT version FROM schema_info");
-  if (!version) return version.error();
-  auto row = version->step();
-  if (!row) return row.error();
-  if (!*row) {
-    auto insert = db_->prepare("INSERT INTO schema_info(version) VALUES (?)");
-    if (!insert) return insert.error();
-    return insert->bind(1, kSchemaVersion).run();
-  }
-  if (version->column_int(0) != kSchemaVersion) {
-    return make_error(ErrorCode::kStorage, "{}: schema version {}, this build reads {}",
-                      db_->path(), version->column_int(0), kSchemaVersion);
-  }
-  return ok_status();
+  return std::unique_ptr<BufferStore>(new BufferStore(std::move(*db), n_nodes));
 }
 
 Status BufferStore::upsert_session(std::int32_t session, const std::string& household) {

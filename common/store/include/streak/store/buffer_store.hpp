@@ -105,9 +105,6 @@ class BufferStore final : public learn::MemoryStore {
  private:
   BufferStore(std::unique_ptr<Database> db, std::int32_t n_nodes)
       : db_(std::move(db)), n_nodes_(n_nodes) {}
-  Status create_schema();
-  // quick_check and the schema table, on a file that held something before open().
-  Status check_existing();
   Result<scene::ParentVector> parents_of(const std::vector<std::byte>& blob) const;
 
   std::unique_ptr<Database> db_;
