@@ -308,7 +308,7 @@ Status GraphService::on_event(const msg::SessionEvent& event) {
       auto steps = day_->finish(event.last_time_min());
       if (!steps) {
         status_->reject(dds::topics::kSessionEvents.name, source, steps.error().message);
-      } else if (auto published = publish(std::move(*steps)); !published) {
+      } else if (auto published = publish(std::move(*steps), /*ends_day=*/true); !published) {
         return published;
       }
       day_.reset();
@@ -328,6 +328,8 @@ Status GraphService::on_event(const msg::SessionEvent& event) {
       ++n_sessions_ended_;
       return publish_sample_event(msg::SESSION_END);
     }
+    case msg::TIME_ADVANCE:  // live mode's: check_session_event refuses it until it is handled
+      break;
   }
   return ok_status();
 }
@@ -351,7 +353,7 @@ Status GraphService::on_observation(const msg::Observation& observation) {
   return publish(std::move(*steps));
 }
 
-Status GraphService::publish(scene::AssembledSteps&& steps) {
+Status GraphService::publish(scene::AssembledSteps&& steps, bool ends_day) {
   // The home locations are the first graph of the first training day (algorithm.md section 2).
   if (home_.empty() && split_ == scene::Split::kTrain && !day_->first_state().empty()) {
     home_ = day_->first_state();
@@ -370,6 +372,7 @@ Status GraphService::publish(scene::AssembledSteps&& steps) {
     await_consumer(state_seq_ + 1, config_.state_window, predict_next_seq_, "streak-predict");
     state.seq(++state_seq_);
     state.parent(dds::to_wire(tick.state));
+    state.day_end(ends_day && &tick == &steps.ticks.back());
     if (auto written = states_->write(state); !written) return written;
 
     msg::GraphDelta delta;

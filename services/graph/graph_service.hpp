@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // GraphService: keeps each household's graph state from the validated observations and publishes,
-// for every dt grid tick, the graph state and its delta, and every sample (G_t-dt, G_t, t) with
-// day and session boundaries (streak/samples/session). The samples come from the same
-// DayAssembler as the batch loader, so they equal the library's samples exactly.
-// Crash safety: after every session event that leaves no day open the service checkpoints
+// for every dt grid tick, the graph state (the day's last one marked day_end) and its delta, and
+// every sample (G_t-dt, G_t, t) with day and session boundaries (streak/samples/session). The
+// samples come from the same DayAssembler as the batch loader, so they equal the library's samples
+// exactly. Crash safety: after every session event that leaves no day open the service checkpoints
 // (graph_checkpoint.hpp) and publishes on streak/graph/position where a restart would continue;
 // ingest resends from there. The sample stream stays within sample_window seqs of what the
 // buffer committed (streak/buffer/position) and the state stream within state_window seqs of
@@ -67,7 +67,8 @@ class GraphService {
   Status handle(const StreamItem& item);
   Status on_event(const msg::SessionEvent& event);
   Status on_observation(const msg::Observation& observation);
-  Status publish(scene::AssembledSteps&& steps);
+  // ends_day: the steps finish() returned; their last tick is marked day_end.
+  Status publish(scene::AssembledSteps&& steps, bool ends_day = false);
   Status publish_sample_event(msg::SessionEventKind kind);
   // Before seq `seq` of a stream goes out: waits while it lies `window` beyond the consumer's
   // position `done` (`who` names the consumer in the status).

@@ -2,7 +2,8 @@
 // streak-ingest and streak-graph in one test process, each on its own participant, over loopback
 // on a private domain, fed synthetic households: every sample that arrives over DDS must equal the
 // one the scene library computes directly (none lost, none reordered, day and session boundaries
-// intact), and bad rows mixed into the input are rejected and reported while the rest arrives.
+// intact, each day's last state marked as its end), and bad rows mixed into the input are rejected
+// and reported while the rest arrives.
 #include <fstream>
 #include <sstream>
 
@@ -99,6 +100,7 @@ TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
   Collector<msg::TrainingSamplePubSubType> samples(*probe_ctx, dds::topics::kSamples);
   Collector<msg::SessionEventPubSubType> events(*probe_ctx, dds::topics::kSampleEvents);
   Collector<msg::RejectPubSubType> rejects(*probe_ctx, dds::topics::kRejects);
+  Collector<msg::GraphStatePubSubType> states(*probe_ctx, dds::topics::kGraphStates);
 
   services::GraphConfig graph_config;
   graph_config.data_dir = dirty_.path();
@@ -190,6 +192,22 @@ TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
     }
   }
   EXPECT_EQ(day_counts, expected_counts);
+
+  // One state per tick, a day's samples + 1, and exactly each day's last one marks its end.
+  std::size_t n_ticks = 0;
+  for (const std::uint32_t n : expected_counts) n_ticks += n + 1;
+  ASSERT_TRUE(wait_until([&] { return states.size() >= n_ticks; }));
+  std::vector<std::uint32_t> ticks_to_day_end;
+  std::uint32_t n_open = 0;
+  for (const auto& state : states.items()) {
+    ++n_open;
+    if (state.day_end()) {
+      ticks_to_day_end.push_back(n_open - 1);
+      n_open = 0;
+    }
+  }
+  EXPECT_EQ(n_open, 0u) << "ticks after the last day's end";
+  EXPECT_EQ(ticks_to_day_end, expected_counts);
   graph_thread.stop();
   EXPECT_TRUE(graph_thread.ok());
 }
