@@ -4,8 +4,8 @@
 # is not up yet is left out, and that service reaches the others when it starts). Validate with
 # `docker-compose config -q`. Point DATA_DIR at a dataset (e.g. your HOMER download).
 # Every service owns its state in a named volume (the buffer's SQLite database, the trainer's
-# checkpoints, the graph's and the predictor's state files), so a container restarted on failure
-# (`restart: on-failure`) resumes where it stopped (README, Crash safety).
+# checkpoints, the graph's and the predictor's state files, the predictor's score database), so a
+# container restarted on failure (`restart: on-failure`) resumes where it stopped (README, Crash safety).
 # Secured by default (DDS Security): the one-shot `certs` service makes the CA, the identities
 # and their permissions into the `security` volume on the first run (kept afterwards, never in
 # the image or the repository) and exports each identity into a volume of its own
@@ -77,7 +77,8 @@ services:
     <<: *streak-service
     hostname: predict
     command: ["streak-predict", "--data", "/data", "--await-model",
-              "--state", "/var/lib/streak/state/predict.json"]
+              "--state", "/var/lib/streak/state/predict.json",
+              "--scores", "/var/lib/streak/state/predict-scores.db"]
     volumes:
       - "${DATA_DIR:-./data}:/data:ro"
       - identity-predict:/var/lib/streak/security:ro

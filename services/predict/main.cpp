@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   app.add_option("--state", config.state_path,
                  "file keeping the last state answered per household: a restart answers what "
                  "it missed, nothing twice (none: not kept)");
+  app.add_option("--scores", config.scores_path,
+                 "SQLite file of the online scores per day and model version, with the open "
+                 "day's pending predictions: a restart continues the day (none: published only)");
   app.add_option("--threshold", config.threshold,
                  "a move counts only if its probability exceeds this")
       ->capture_default_str();

@@ -35,6 +35,7 @@ Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceConte
   if (!source) return source.error();
   std::unique_ptr<PredictService> self(new PredictService(ctx, config, source->vocabulary()));
   if (auto loaded = self->load_state(); !loaded) return loaded.error();
+  if (auto loaded = self->load_scores(); !loaded) return loaded.error();
 
   auto predictions =
       dds::Writer<msg::RelocationPredictionPubSubType>::create(ctx, dds::topics::kPredictions);
@@ -44,6 +45,9 @@ Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceConte
       dds::Writer<msg::StreamPositionPubSubType>::create(ctx, dds::topics::kPredictPosition);
   if (!position) return position.error();
   self->position_ = std::move(*position);
+  auto day_scores = dds::Writer<msg::DayScorePubSubType>::create(ctx, dds::topics::kDayScores);
+  if (!day_scores) return day_scores.error();
+  self->day_scores_ = std::move(*day_scores);
   auto status = dds::StatusReporter::create(ctx, "predict");
   if (!status) return status.error();
   self->status_ = std::move(*status);
@@ -76,7 +80,8 @@ PredictService::PredictService(dds::ServiceContext& ctx, const PredictConfig& co
       config_(config),
       vocabulary_(std::move(vocabulary)),
       mask_(learn::model_mask(vocabulary_)),
-      n_params_(model::ParamLayout(vocabulary_.size()).n_params()) {}
+      n_params_(model::ParamLayout(vocabulary_.size()).n_params()),
+      scorer_(mask_.evaluated_rows(), vocabulary_.size(), config.n_steps) {}
 
 namespace {
 constexpr const char* kStateFormat = "streak-predict-state";
@@ -96,6 +101,28 @@ Status PredictService::load_state() {
   }
   admitted_seq_ = answered_seq_;
   spdlog::info("predict: states answered up to seq {}; continuing after it", answered_seq_);
+  return ok_status();
+}
+
+Status PredictService::load_scores() {
+  if (config_.scores_path.empty()) return ok_status();
+  auto store = store::ScoreStore::open(config_.scores_path, vocabulary_.size());
+  if (!store) return store.error();
+  score_store_ = std::move(*store);
+  auto next_seq = score_store_->next_seq();
+  if (!next_seq) return next_seq.error();
+  scored_next_seq_ = *next_seq;
+  auto open = score_store_->open_day();
+  if (!open) return open.error();
+  const std::size_t n_pending = open->pending.size();
+  if (auto restored = scorer_.restore(std::move(*open)); !restored) {
+    return make_error(ErrorCode::kStorage, "{}: the open day: {}", config_.scores_path,
+                      restored.error().message);
+  }
+  if (n_pending > 0) {
+    spdlog::info("predict: scores in {}: states scored up to seq {}, {} predictions pending",
+                 config_.scores_path, scored_next_seq_ - 1, n_pending);
+  }
   return ok_status();
 }
 
@@ -207,12 +234,15 @@ Status PredictService::run(const std::atomic<bool>& stop) {
                  held_.front().session() + 1);
   }
   predictions_->wait_for_acknowledgments(std::chrono::seconds(10));
+  day_scores_->wait_for_acknowledgments(std::chrono::seconds(10));
   const PredictCounts counts = this->counts();
   spdlog::info(
       "predict: {} states and {} requests answered, {} relocations predicted, {} models "
-      "adopted (newest v{}), {} rejected, {} states answered before, {} ticks missed",
+      "adopted (newest v{}), {} rejected, {} states answered before, {} ticks missed, {} day "
+      "scores",
       counts.n_states, counts.n_requests, counts.n_relocations, counts.n_models,
-      model_version_.load(), status_->n_rejected(), counts.n_repeated, counts.n_missed);
+      model_version_.load(), status_->n_rejected(), counts.n_repeated, counts.n_missed,
+      counts.n_day_scores);
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
   return ok_status();
 }
@@ -351,8 +381,74 @@ Status PredictService::on_state(const msg::GraphState& state) {
   prediction.day(state.day());
   prediction.tick(state.tick());
   prediction.time_min(state.time_min());
-  if (auto predicted = predict(parent, config_.n_steps, prediction); !predicted) return predicted;
+  auto moves = predict(parent, config_.n_steps, prediction);
+  if (!moves) return moves.error();
+  if (auto scored = score(state, std::move(parent), std::move(*moves), prediction.model_version());
+      !scored) {
+    return scored;
+  }
   return mark_answered(state);
+}
+
+Status PredictService::score(const msg::GraphState& state, scene::ParentVector parent,
+                             std::vector<PredictedMove> moves, std::uint32_t model_version) {
+  if (state.seq() < scored_next_seq_) return ok_status();  // scored before a restart
+  eval::ScoredTick tick;
+  tick.day = {state.household(), state.session(),
+              is_test_day(state) ? scene::Split::kTest : scene::Split::kTrain, state.day()};
+  tick.tick = state.tick();
+  tick.time_min = state.time_min();
+  tick.day_end = state.day_end();
+  tick.state = std::move(parent);
+  tick.moves = std::move(moves);
+  tick.model_version = model_version;
+  const std::uint64_t n_dropped = scorer_.n_dropped();
+  const std::vector<eval::DayScore> closed = scorer_.add(std::move(tick));
+  if (scorer_.n_dropped() > n_dropped) {
+    spdlog::warn(
+        "predict: {} day {} tick {}: {} predictions before it not scored (a tick "
+        "between was rejected or lost)",
+        state.household(), state.day(), state.tick(), scorer_.n_dropped() - n_dropped);
+  }
+  for (const eval::DayScore& day : closed) {
+    if (auto published = publish_day_score(day); !published) return published;
+  }
+  scored_next_seq_ = state.seq() + 1;
+  if (!score_store_) return ok_status();
+  return score_store_->commit(closed, scorer_.open_day(), scored_next_seq_);
+}
+
+Status PredictService::publish_day_score(const eval::DayScore& score) {
+  msg::DayScore message;
+  message.household(score.day.household);
+  message.session(score.day.session);
+  message.split(dds::split_octet(score.day.split));
+  message.day(score.day.day);
+  message.model_version(score.model_version);
+  message.n_ticks(static_cast<std::uint32_t>(score.n_ticks));
+  for (const eval::OutcomeCounts& c : score.by_lookahead) {
+    msg::OutcomeCounts counts;
+    counts.n_moved_correct(static_cast<std::uint64_t>(c.n_moved_correct));
+    counts.n_moved_wrong(static_cast<std::uint64_t>(c.n_moved_wrong));
+    counts.n_moved_missed(static_cast<std::uint64_t>(c.n_moved_missed));
+    counts.n_unmoved_wrong(static_cast<std::uint64_t>(c.n_unmoved_wrong));
+    counts.n_unmoved_correct(static_cast<std::uint64_t>(c.n_unmoved_correct));
+    message.by_lookahead().push_back(counts);
+  }
+  if (auto written = day_scores_->write(message); !written) return written;
+  status_->count_published();
+  {
+    std::lock_guard lock(counts_mutex_);
+    ++counts_.n_day_scores;
+  }
+  const eval::OutcomeCounts& first = score.by_lookahead.front();
+  spdlog::info(
+      "predict: score {} {} day {} model v{}: {} ticks, Moved Correct {:.1f} % at {:g} min ({} of "
+      "{} moves), Unmoved Correct {:.1f} %",
+      score.day.household, score.day.split == scene::Split::kTest ? "test" : "train", score.day.day,
+      score.model_version, score.n_ticks, first.moved_correct_percent(), config_.dt_min,
+      first.n_moved_correct, first.n_moved(), first.unmoved_correct_percent());
+  return ok_status();
 }
 
 Status PredictService::on_request(const msg::PredictionRequest& request) {
@@ -377,16 +473,20 @@ Status PredictService::on_request(const msg::PredictionRequest& request) {
   prediction.request_id(request.request_id());
   prediction.time_min(request.time_min());
   const auto n_steps = static_cast<std::int32_t>(request.n_steps());
-  return predict(parent, n_steps, prediction);
+  auto predicted = predict(parent, n_steps, prediction);
+  if (!predicted) return predicted.error();
+  return ok_status();
 }
 
-Status PredictService::predict(const scene::ParentVector& state, std::int32_t n_steps,
-                               msg::RelocationPrediction& prediction) {
+Result<std::vector<PredictedMove>> PredictService::predict(const scene::ParentVector& state,
+                                                           std::int32_t n_steps,
+                                                           msg::RelocationPrediction& prediction) {
   prediction.model_version(model_ ? model_version_.load() : 0U);
+  std::vector<PredictedMove> moves;
   if (model_) {
     const RolloutOptions options{n_steps, config_.dt_min, config_.threshold};
-    for (const PredictedMove& move :
-         rollout_moves(*model_, state, prediction.time_min(), options)) {
+    moves = rollout_moves(*model_, state, prediction.time_min(), options);
+    for (const PredictedMove& move : moves) {
       msg::ObjectRelocation relocation;
       relocation.node(move.node);
       relocation.object_id(vocabulary_.node(move.node).id);
@@ -398,7 +498,7 @@ Status PredictService::predict(const scene::ParentVector& state, std::int32_t n_
       prediction.relocations().push_back(relocation);
     }
   }
-  if (auto written = predictions_->write(prediction); !written) return written;
+  if (auto written = predictions_->write(prediction); !written) return written.error();
   status_->count_published();
   {
     std::lock_guard lock(counts_mutex_);
@@ -407,7 +507,7 @@ Status PredictService::predict(const scene::ParentVector& state, std::int32_t n_
   }
   ++n_predictions_;  // after the counts, so a test that sees it also sees them
   if (spdlog::should_log(spdlog::level::debug)) log_prediction(prediction);
-  return ok_status();
+  return moves;
 }
 
 // One line per relocation: "household0 07:30 mug: table -> sink in 20 min (p=0.61)".

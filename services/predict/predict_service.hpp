@@ -20,6 +20,13 @@
 // ticks for a predictor that comes back, and a restarted graph service regenerates them. A state
 // already answered (redelivered or regenerated) is not answered again, and a gap in the seqs is
 // counted and reported.
+// Online scoring: every state-tick prediction (not a request) is scored against the ticks that
+// follow it in its day, as the offline evaluation scores a test day (eval::PrequentialScorer,
+// L = n_steps); when a day closes (its day_end tick, or a tick of another day) the service logs
+// and publishes one DayScore per model version that answered it (streak/predict/scores) and, with
+// --scores FILE, stores it (store::ScoreStore). The open day's pending predictions and counts go
+// into that file after every tick, with the state seq scored, so a restart continues the day
+// without losing or doubling a count.
 #pragma once
 
 #include <atomic>
@@ -39,8 +46,10 @@
 #include "streak/dds/reader.hpp"
 #include "streak/dds/status_reporter.hpp"
 #include "streak/dds/writer.hpp"
+#include "streak/eval/prequential_scorer.hpp"
 #include "streak/model/gtm.hpp"
 #include "streak/scene/vocabulary.hpp"
+#include "streak/store/score_store.hpp"
 
 namespace streak::services {
 
@@ -62,6 +71,9 @@ struct PredictConfig {
   // as ingest's wait for the model: never answered by another model, never held forever.
   double await_timeout_s = 3600.0;
   std::string state_path;  // the last state seq answered (empty: not persisted)
+  // SQLite file of the online scores and the open day's pending predictions (empty: scores are
+  // published only, and a restart begins the open day's scoring anew).
+  std::string scores_path;
 };
 
 // What the service did, for the exit summary and tests.
@@ -73,6 +85,7 @@ struct PredictCounts {
   std::uint64_t n_held = 0;         // states waiting for their session's model now (await_model)
   std::uint64_t n_repeated = 0;     // states answered before (redelivered or regenerated)
   std::uint64_t n_missed = 0;       // state ticks that never arrived (gaps in a household's seq)
+  std::uint64_t n_day_scores = 0;   // DayScores published
 };
 
 class PredictService {
@@ -125,9 +138,16 @@ class PredictService {
   Status release_held_states();
   Status on_state(const msg::GraphState& state);
   Status on_request(const msg::PredictionRequest& request);
-  // Rolls out `state` (validated) and publishes the prediction filled in so far.
-  Status predict(const scene::ParentVector& state, std::int32_t n_steps,
-                 msg::RelocationPrediction& prediction);
+  // Rolls out `state` (validated) and publishes the prediction filled in so far; returns its
+  // moves.
+  Result<std::vector<PredictedMove>> predict(const scene::ParentVector& state, std::int32_t n_steps,
+                                             msg::RelocationPrediction& prediction);
+  Status load_scores();
+  // Scores the prediction made on `state` (unless scored before a restart); publishes, logs and
+  // stores the scores of a day it closes, and stores the open day.
+  Status score(const msg::GraphState& state, scene::ParentVector parent,
+               std::vector<PredictedMove> moves, std::uint32_t model_version);
+  Status publish_day_score(const eval::DayScore& score);
   // Empty if the parent vector is usable; else the reason.
   std::optional<std::string> check_state(const std::vector<std::int16_t>& parent,
                                          scene::ParentVector& out) const;
@@ -140,6 +160,7 @@ class PredictService {
   Eigen::Index n_params_ = 0;  // n_params for the vocabulary's N
   std::unique_ptr<dds::Writer<msg::RelocationPredictionPubSubType>> predictions_;
   std::unique_ptr<dds::Writer<msg::StreamPositionPubSubType>> position_;
+  std::unique_ptr<dds::Writer<msg::DayScorePubSubType>> day_scores_;
   std::unique_ptr<dds::StatusReporter> status_;
   dds::Inbox<Item> inbox_;
 
@@ -151,8 +172,11 @@ class PredictService {
   std::deque<msg::GraphState> held_;          // service thread only (await_model)
   // Since when held_.front() waits for its model.
   std::optional<std::chrono::steady_clock::time_point> front_blocked_since_;
-  std::uint64_t answered_seq_ = 0;  // last state seq answered
-  std::uint64_t admitted_seq_ = 0;  // last state seq taken in (answered or held)
+  std::uint64_t answered_seq_ = 0;                  // last state seq answered
+  std::uint64_t admitted_seq_ = 0;                  // last state seq taken in (answered or held)
+  eval::PrequentialScorer scorer_;                  // service thread only
+  std::unique_ptr<store::ScoreStore> score_store_;  // null without scores_path
+  std::uint64_t scored_next_seq_ = 1;               // every state seq below it is scored
   std::atomic<std::uint32_t> model_version_{0};
   std::atomic<std::uint64_t> n_predictions_{0};
   mutable std::mutex counts_mutex_;

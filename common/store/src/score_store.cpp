@@ -9,22 +9,20 @@
 namespace streak::store {
 namespace {
 
-constexpr const char* kSchema = R"sql(
+// A table of day scores: closed days (day_scores) or the open day's so far (open_day_scores).
+constexpr const char* kScoreColumns =
+    "household TEXT NOT NULL, split INTEGER NOT NULL, day INTEGER NOT NULL, "
+    "model_version INTEGER NOT NULL, lookahead INTEGER NOT NULL, session INTEGER NOT NULL, "
+    "n_ticks INTEGER NOT NULL, n_moved_correct INTEGER NOT NULL, n_moved_wrong INTEGER NOT NULL, "
+    "n_moved_missed INTEGER NOT NULL, n_unmoved_wrong INTEGER NOT NULL, "
+    "n_unmoved_correct INTEGER NOT NULL, "
+    "PRIMARY KEY(household, split, day, model_version, lookahead)";
+
+const DatabaseKind& score_database() {
+  static const std::string schema = fmt::format(R"sql(
 CREATE TABLE IF NOT EXISTS schema_info(version INTEGER NOT NULL);
-CREATE TABLE IF NOT EXISTS day_scores(
-  household TEXT NOT NULL, split INTEGER NOT NULL, day INTEGER NOT NULL,
-  model_version INTEGER NOT NULL, lookahead INTEGER NOT NULL, session INTEGER NOT NULL,
-  n_ticks INTEGER NOT NULL, n_moved_correct INTEGER NOT NULL, n_moved_wrong INTEGER NOT NULL,
-  n_moved_missed INTEGER NOT NULL, n_unmoved_wrong INTEGER NOT NULL,
-  n_unmoved_correct INTEGER NOT NULL,
-  PRIMARY KEY(household, split, day, model_version, lookahead));
-CREATE TABLE IF NOT EXISTS open_day_scores(
-  household TEXT NOT NULL, split INTEGER NOT NULL, day INTEGER NOT NULL,
-  model_version INTEGER NOT NULL, lookahead INTEGER NOT NULL, session INTEGER NOT NULL,
-  n_ticks INTEGER NOT NULL, n_moved_correct INTEGER NOT NULL, n_moved_wrong INTEGER NOT NULL,
-  n_moved_missed INTEGER NOT NULL, n_unmoved_wrong INTEGER NOT NULL,
-  n_unmoved_correct INTEGER NOT NULL,
-  PRIMARY KEY(household, split, day, model_version, lookahead));
+CREATE TABLE IF NOT EXISTS day_scores({0});
+CREATE TABLE IF NOT EXISTS open_day_scores({0});
 CREATE TABLE IF NOT EXISTS pending_ticks(
   household TEXT NOT NULL, session INTEGER NOT NULL, split INTEGER NOT NULL,
   day INTEGER NOT NULL, tick INTEGER NOT NULL, time_min REAL NOT NULL,
@@ -32,14 +30,16 @@ CREATE TABLE IF NOT EXISTS pending_ticks(
   PRIMARY KEY(household, split, day, tick));
 CREATE TABLE IF NOT EXISTS score_position(
   id INTEGER PRIMARY KEY CHECK (id = 0), next_seq INTEGER NOT NULL);
-)sql";
-
-constexpr DatabaseKind kScoreDatabase{.name = "score",
-                                      .flag = "--scores",
-                                      .empty_hint = "delete it",
-                                      .schema = kSchema,
-                                      .own_table = "day_scores",
-                                      .version = 1};
+)sql",
+                                                kScoreColumns);
+  static const DatabaseKind kind{.name = "score",
+                                 .flag = "--scores",
+                                 .empty_hint = "delete it",
+                                 .schema = schema.c_str(),
+                                 .own_table = "day_scores",
+                                 .version = 1};
+  return kind;
+}
 
 // A PredictedMove's integer fields, as stored.
 constexpr std::size_t kMoveFields = 4;
@@ -58,7 +58,7 @@ Result<scene::Split> split_of(const Database& db, std::int64_t number) {
 
 Result<std::unique_ptr<ScoreStore>> ScoreStore::open(const std::filesystem::path& path,
                                                      std::int32_t n_nodes) {
-  auto db = open_service_database(path, kScoreDatabase);
+  auto db = open_service_database(path, score_database());
   if (!db) return db.error();
   return std::unique_ptr<ScoreStore>(new ScoreStore(std::move(*db), n_nodes));
 }

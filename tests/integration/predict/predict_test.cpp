@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-predict in a test process over loopback, each test on its own domain (150-155, 159-163,
-// 181, 182), fed synthetic graph states: one prediction per state tick (model version 0 and no
-// relocations before any model), the newest snapshot used as soon as it arrived, the relocations
-// equal to a rollout written here from algorithm.md with the model library (and to a hand-built
-// model whose one move is certain), requests answered with their id and n_steps, and bad states,
-// requests and snapshots rejected and counted while the service keeps answering, and forged
-// snapshots (an older or equal version, weights beyond the bound) never adopted.
+// 176, 177, 181, 182), fed synthetic graph states: one prediction per state tick (model version 0
+// and no relocations before any model), the newest snapshot used as soon as it arrived, the
+// relocations equal to a rollout written here from algorithm.md with the model library (and to a
+// hand-built model whose one move is certain), requests answered with their id and n_steps, and
+// bad states, requests and snapshots rejected and counted while the service keeps answering, and
+// forged snapshots (an older or equal version, weights beyond the bound) never adopted. A day's
+// online score equals the offline evaluation of that day, also across a restart in its middle.
 #include <algorithm>
 #include <set>
 
@@ -14,9 +15,12 @@
 #include "dds_test_support.hpp"
 #include "predict_service.hpp"
 #include "streak/dds/wire.hpp"
+#include "streak/eval/evaluation.hpp"
+#include "streak/learn/gtm_predictor.hpp"
 #include "streak/learn/model_mask.hpp"
 #include "streak/model/edges.hpp"
 #include "streak/scene/dataset.hpp"
+#include "streak/store/score_store.hpp"
 #include "synthetic_fixture.hpp"
 
 namespace streak {
@@ -67,7 +71,8 @@ class PredictServiceTest : public ::testing::Test {
     auto dataset = testing::write_synthetic(data_.path(), 1, 1, 0);
     ASSERT_TRUE(dataset.ok()) << dataset.error().message;
     vocabulary_ = dataset->vocabulary;
-    for (const scene::Sample& sample : dataset->households.front().train.front().samples) {
+    day_ = dataset->households.front().train.front();
+    for (const scene::Sample& sample : day_.samples) {
       states_.push_back(sample.before);
       times_.push_back(sample.time_min - kDt);  // the tick time of the input state
     }
@@ -84,6 +89,8 @@ class PredictServiceTest : public ::testing::Test {
         *probe_ctx_, dds::topics::kPredictions);
     rejects_ =
         std::make_unique<Collector<msg::RejectPubSubType>>(*probe_ctx_, dds::topics::kRejects);
+    day_scores_ =
+        std::make_unique<Collector<msg::DayScorePubSubType>>(*probe_ctx_, dds::topics::kDayScores);
     ensure_snapshot_writer();
     auto states =
         dds::Writer<msg::GraphStatePubSubType>::create(*probe_ctx_, dds::topics::kGraphStates);
@@ -177,6 +184,58 @@ class PredictServiceTest : public ::testing::Test {
     ASSERT_TRUE(states_writer_->write(state).ok());
   }
 
+  // Tick k of the fixture's day as streak-graph publishes it on a test day of session 0: tick k's
+  // state is sample k's before-state; the last tick, the last sample's after-state, ends the day.
+  void publish_day_tick(std::size_t k) {
+    const std::size_t n_samples = day_.samples.size();
+    msg::GraphState state;
+    state.household("household0");
+    state.session(0);
+    state.split(dds::split_octet(scene::Split::kTest));
+    state.day(3);
+    state.tick(static_cast<std::uint32_t>(k));
+    state.time_min(k < n_samples ? times_[k] : day_.samples.back().time_min);
+    state.seq(k + 1);
+    state.parent(dds::to_wire(k < n_samples ? states_[k] : day_.samples.back().after));
+    state.day_end(k == n_samples);
+    ASSERT_TRUE(states_writer_->write(state).ok());
+  }
+
+  // The offline evaluation of `gtm` on the fixture's day, per lookahead.
+  std::vector<eval::OutcomeCounts> offline_counts(model::Gtm<float>& gtm) const {
+    learn::GtmPredictor predictor(gtm, "streak");
+    return eval::evaluate(predictor, std::span(&day_, 1), vocabulary_.dynamic_mask(), {})
+        .by_lookahead;
+  }
+
+  static std::vector<eval::OutcomeCounts> counts_of(const msg::DayScore& score) {
+    std::vector<eval::OutcomeCounts> counts;
+    for (const msg::OutcomeCounts& c : score.by_lookahead()) {
+      counts.push_back({static_cast<std::int64_t>(c.n_moved_correct()),
+                        static_cast<std::int64_t>(c.n_moved_wrong()),
+                        static_cast<std::int64_t>(c.n_moved_missed()),
+                        static_cast<std::int64_t>(c.n_unmoved_wrong()),
+                        static_cast<std::int64_t>(c.n_unmoved_correct())});
+    }
+    return counts;
+  }
+
+  void restart_service(const services::PredictConfig& config) {
+    services::PredictConfig restarted_config = config;
+    restarted_config.data_dir = data_.path();
+    auto restarted = services::PredictService::create(*service_ctx_, restarted_config);
+    ASSERT_TRUE(restarted.ok()) << restarted.error().message;
+    sut_ = std::move(*restarted);
+    background_ = std::make_unique<testing::Background<services::PredictService>>(*sut_);
+  }
+
+  void stop_service() {
+    background_->stop();
+    ASSERT_TRUE(background_->ok());
+    background_.reset();
+    sut_.reset();
+  }
+
   void publish_request(std::uint64_t id, std::uint32_t n_steps, std::size_t k,
                        std::vector<std::int16_t> parent = {}) {
     msg::PredictionRequest request;
@@ -225,6 +284,7 @@ class PredictServiceTest : public ::testing::Test {
 
   testing::TempDir data_;
   scene::Vocabulary vocabulary_;
+  scene::Day day_;  // the first training day of the synthetic household
   std::unique_ptr<model::DynamicMask> mask_;
   std::vector<scene::ParentVector> states_;
   std::vector<double> times_;
@@ -232,6 +292,7 @@ class PredictServiceTest : public ::testing::Test {
   std::unique_ptr<dds::ServiceContext> probe_ctx_;
   std::unique_ptr<Collector<msg::RelocationPredictionPubSubType>> predictions_;
   std::unique_ptr<Collector<msg::RejectPubSubType>> rejects_;
+  std::unique_ptr<Collector<msg::DayScorePubSubType>> day_scores_;
   std::unique_ptr<dds::ServiceContext> first_probe_ctx_;  // declared before the writer on it
   std::unique_ptr<dds::Writer<msg::ModelSnapshotPubSubType>> snapshots_;
   std::unique_ptr<dds::Writer<msg::GraphStatePubSubType>> states_writer_;
@@ -581,6 +642,69 @@ TEST_F(PredictServiceTest, ARestartedPredictorAnswersTheTicksItMissedAndNothingT
   EXPECT_EQ(ticks, (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 6}));
   EXPECT_NE(rejects_->items()[0].reason().find("1 ticks never arrived"), std::string::npos)
       << rejects_->items()[0].reason();
+}
+
+TEST_F(PredictServiceTest, ADaysScoreEqualsTheOfflineEvaluationAndIsStored) {
+  services::PredictConfig config;
+  config.await_model = true;  // every tick of the test day by model v1
+  config.scores_path = (data_.path() / "scores.db").string();
+  start(176, config);
+  model::Gtm<float> reference = sticky_model(3);
+  publish_model(1, reference.params());
+  for (std::size_t k = 0; k <= day_.samples.size(); ++k) publish_day_tick(k);
+  ASSERT_TRUE(wait_until([&] { return day_scores_->size() == 1; }, kWait));
+
+  const msg::DayScore score = day_scores_->items().front();
+  EXPECT_EQ(score.household(), "household0");
+  EXPECT_EQ(score.split(), dds::split_octet(scene::Split::kTest));
+  EXPECT_EQ(score.day(), 3);
+  EXPECT_EQ(score.model_version(), 1u);
+  EXPECT_EQ(score.n_ticks(), day_.samples.size());  // the last tick has no sample after it
+  const std::vector<eval::OutcomeCounts> expected = offline_counts(reference);
+  EXPECT_EQ(counts_of(score), expected);
+  EXPECT_GT(expected[0].n_moved(), 0);  // the day has moves to score, and predictions
+  EXPECT_GT(expected.back().n_moved_correct + expected.back().n_moved_wrong +
+                expected.back().n_unmoved_wrong,
+            0);
+
+  stop_service();  // the store is written once the score is published
+  auto store = store::ScoreStore::open(config.scores_path, vocabulary_.size());
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  auto stored = (*store)->day_scores();
+  ASSERT_TRUE(stored.ok()) << stored.error().message;
+  ASSERT_EQ(stored->size(), 1u);
+  EXPECT_EQ(stored->front().by_lookahead, expected);
+  EXPECT_TRUE((*store)->open_day()->pending.empty());
+}
+
+TEST_F(PredictServiceTest, ARestartInTheMiddleOfADayLosesNoScore) {
+  services::PredictConfig config;
+  config.await_model = true;
+  config.state_path = (data_.path() / "predict-state.json").string();
+  config.scores_path = (data_.path() / "scores.db").string();
+  start(177, config);
+  model::Gtm<float> reference = sticky_model(3);
+  publish_model(1, reference.params());
+  const std::size_t n_ticks = day_.samples.size() + 1;
+  const std::size_t n_before = n_ticks / 2;
+  for (std::size_t k = 0; k < n_before; ++k) publish_day_tick(k);
+  ASSERT_TRUE(wait_predictions(n_before));
+  stop_service();
+  {
+    auto store = store::ScoreStore::open(config.scores_path, vocabulary_.size());
+    ASSERT_TRUE(store.ok()) << store.error().message;
+    EXPECT_FALSE((*store)->open_day()->pending.empty());  // stopped with predictions pending
+  }
+
+  publish_day_tick(n_before);  // while it is down
+  restart_service(config);
+  for (std::size_t k = n_before + 1; k < n_ticks; ++k) publish_day_tick(k);
+  ASSERT_TRUE(wait_until([&] { return day_scores_->size() == 1; }, kWait));
+  const msg::DayScore score = day_scores_->items().front();
+  EXPECT_EQ(score.model_version(), 1u);
+  EXPECT_EQ(score.n_ticks(), day_.samples.size());
+  EXPECT_EQ(counts_of(score), offline_counts(reference));
+  EXPECT_EQ(sut_->counts().n_day_scores, 1u);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <streak/msg/positionPubSubTypes.h>
 #include <streak/msg/predictionPubSubTypes.h>
 #include <streak/msg/samplePubSubTypes.h>
+#include <streak/msg/scorePubSubTypes.h>
 #include <streak/msg/sessionPubSubTypes.h>
 #include <streak/msg/statusPubSubTypes.h>
 
@@ -142,6 +143,13 @@ inline constexpr TopicDef<msg::RelocationPredictionPubSubType> kPredictions{
     .summary = "predicted relocations per state",
     .writers = {R::kPredict},
     .readers = {R::kRobot, R::kEcho}};
+// Control: a consumer that joins late (a restarted watcher) still gets every closed day's score.
+inline constexpr TopicDef<msg::DayScorePubSubType> kDayScores{
+    .name = "streak/predict/scores",
+    .qos = QosProfile::kControl,
+    .summary = "online score of a closed day per model version",
+    .writers = {R::kPredict},
+    .readers = {R::kRobot, R::kEcho}};
 // Written by every service's StatusReporter.
 inline constexpr TopicDef<msg::ServiceStatusPubSubType> kStatus{
     .name = "streak/status",
@@ -176,7 +184,8 @@ inline constexpr std::tuple kAllTopics{
     topics::kSampleEvents,    topics::kGraphPosition,    topics::kBufferPosition,
     topics::kPredictPosition, topics::kTrainingSets,     topics::kModelSnapshots,
     topics::kSampleFeatures,  topics::kTrainingProgress, topics::kPredictionRequests,
-    topics::kPredictions,     topics::kStatus,           topics::kRejects,
+    topics::kPredictions,     topics::kDayScores,        topics::kStatus,
+    topics::kRejects,
 };
 
 // make(def...) over every topic of kAllTopics: each call site builds its own table from the one
