@@ -47,6 +47,7 @@ const char* enum_name(msg::SessionEventKind value) {
     case msg::DAY_END: return "DAY_END";
     case msg::SESSION_END: return "SESSION_END";
     case msg::TRAIN_END: return "TRAIN_END";
+    case msg::TIME_ADVANCE: return "TIME_ADVANCE";
   }
   return nullptr;
 }
@@ -114,7 +115,8 @@ json to_json(const msg::GraphState& m) {
           {"tick", m.tick()},
           {"time_min", m.time_min()},
           {"seq", m.seq()},
-          {"parent", m.parent()}};
+          {"parent", m.parent()},
+          {"day_end", m.day_end()}};
 }
 
 json to_json(const msg::TrainingSample& m) {
@@ -209,6 +211,24 @@ json to_json(const msg::RelocationPrediction& m) {
           {"time_min", m.time_min()},
           {"model_version", m.model_version()},
           {"relocations", array_of(m.relocations())}};
+}
+
+json to_json(const msg::OutcomeCounts& m) {
+  return {{"n_moved_correct", m.n_moved_correct()},
+          {"n_moved_wrong", m.n_moved_wrong()},
+          {"n_moved_missed", m.n_moved_missed()},
+          {"n_unmoved_wrong", m.n_unmoved_wrong()},
+          {"n_unmoved_correct", m.n_unmoved_correct()}};
+}
+
+json to_json(const msg::DayScore& m) {
+  return {{"household", m.household()},
+          {"session", m.session()},
+          {"split", m.split()},
+          {"day", m.day()},
+          {"model_version", m.model_version()},
+          {"n_ticks", m.n_ticks()},
+          {"by_lookahead", array_of(m.by_lookahead())}};
 }
 
 json to_json(const msg::ServiceStatus& m) {

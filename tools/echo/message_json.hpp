@@ -12,6 +12,7 @@
 #include <streak/msg/position.h>
 #include <streak/msg/prediction.h>
 #include <streak/msg/sample.h>
+#include <streak/msg/score.h>
 #include <streak/msg/session.h>
 #include <streak/msg/status.h>
 
@@ -38,6 +39,8 @@ nlohmann::json to_json(const msg::TrainingProgress& message);
 nlohmann::json to_json(const msg::PredictionRequest& message);
 nlohmann::json to_json(const msg::ObjectRelocation& message);
 nlohmann::json to_json(const msg::RelocationPrediction& message);
+nlohmann::json to_json(const msg::OutcomeCounts& message);
+nlohmann::json to_json(const msg::DayScore& message);
 nlohmann::json to_json(const msg::ServiceStatus& message);
 nlohmann::json to_json(const msg::Reject& message);
 nlohmann::json to_json(const msg::StreamPosition& message);

@@ -66,11 +66,13 @@ TEST(MessageJsonTest, GraphStateAndDeltaCarryArrays) {
   msg::GraphState state;
   state.parent({-1, 0, 0, 2});
   state.tick(5);
+  state.day_end(true);
   const json sut = to_json(state);
   EXPECT_EQ(sut["parent"], json::array({-1, 0, 0, 2}));
   EXPECT_EQ(sut["tick"], 5);
+  EXPECT_EQ(sut["day_end"], true);
   EXPECT_EQ(keys_of(sut), (std::set<std::string>{"household", "session", "split", "day", "tick",
-                                                 "time_min", "seq", "parent"}));
+                                                 "time_min", "seq", "parent", "day_end"}));
 
   msg::GraphDelta delta;
   msg::NodeChange change;
@@ -177,6 +179,34 @@ TEST(MessageJsonTest, PredictionsNestTheirRelocations) {
                                          {"minutes_ahead", 20.0}}));
 }
 
+TEST(MessageJsonTest, DayScoresCarryTheirCountsPerLookahead) {
+  msg::OutcomeCounts ten_minutes;
+  ten_minutes.n_moved_correct(3);
+  ten_minutes.n_moved_wrong(1);
+  ten_minutes.n_moved_missed(5);
+  ten_minutes.n_unmoved_wrong(2);
+  ten_minutes.n_unmoved_correct(900);
+  msg::DayScore score;
+  score.household("household2");
+  score.session(2);
+  score.split(1);
+  score.day(4);
+  score.model_version(3);
+  score.n_ticks(140);
+  score.by_lookahead({ten_minutes, msg::OutcomeCounts{}});
+  const json sut = to_json(score);
+  EXPECT_EQ(keys_of(sut), (std::set<std::string>{"household", "session", "split", "day",
+                                                 "model_version", "n_ticks", "by_lookahead"}));
+  EXPECT_EQ(sut["model_version"], 3);
+  EXPECT_EQ(sut["n_ticks"], 140);
+  ASSERT_EQ(sut["by_lookahead"].size(), 2u);
+  EXPECT_EQ(sut["by_lookahead"][0], (json{{"n_moved_correct", 3},
+                                          {"n_moved_wrong", 1},
+                                          {"n_moved_missed", 5},
+                                          {"n_unmoved_wrong", 2},
+                                          {"n_unmoved_correct", 900}}));
+}
+
 TEST(MessageJsonTest, StatusAndRejectHaveEveryField) {
   msg::ServiceStatus status;
   status.service("predict");
@@ -208,7 +238,7 @@ TEST(EchoTopicTableTest, NamesEveryTopicWithItsTypeAndProfile) {
         "streak/graph/state", "streak/samples", "streak/samples/session",
         "streak/buffer/training_set", "streak/model/snapshot", "streak/model/features",
         "streak/train/progress", "streak/predict/request", "streak/predict/relocations",
-        "streak/status", "streak/rejects"}) {
+        "streak/predict/scores", "streak/status", "streak/rejects"}) {
     EXPECT_EQ(names.count(name), 1u) << name;
   }
   const EchoTopic* snapshot = find_echo_topic("streak/model/snapshot");
