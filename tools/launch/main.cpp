@@ -113,7 +113,8 @@ Status launch_pipeline(LaunchOptions& options) {
   if (auto applied = sdds::apply_common_options(options.common); !applied) return applied;
   fs::remove_all(options.out_dir / "checkpoints");
   for (const char* owned :
-       {"buffer.db", "buffer.db-wal", "buffer.db-shm", "graph-state.json", "predict-state.json"}) {
+       {"buffer.db", "buffer.db-wal", "buffer.db-shm", "graph-state.json", "predict-state.json",
+        "predict-scores.db", "predict-scores.db-wal", "predict-scores.db-shm"}) {
     fs::remove(options.out_dir / owned);
   }
   fs::create_directories(options.out_dir / "logs");
@@ -143,6 +144,7 @@ Status launch_pipeline(LaunchOptions& options) {
   settings.checkpoint_dir = (options.out_dir / "checkpoints").string();
   settings.graph_state = (options.out_dir / "graph-state.json").string();
   settings.predict_state = (options.out_dir / "predict-state.json").string();
+  settings.predict_scores = (options.out_dir / "predict-scores.db").string();
   launch::Supervisor supervisor(options.max_restarts);
   std::vector<std::string> names;
   for (const launch::ServiceCommand& service : launch::service_commands(settings)) {
@@ -208,6 +210,11 @@ Status launch_pipeline(LaunchOptions& options) {
       watcher.n_states(), watcher.n_rejects(), watcher.n_test_predictions(),
       watcher.n_test_by_another_model());
 
+  std::printf("\n## Online scores per day (streak/predict/scores, %s)\n\n%s",
+              settings.predict_scores.c_str(), watcher.scores().table().c_str());
+  if (watcher.scores().write_plot(options.out_dir / "plots")) {
+    std::printf("\nplot: %s\n", (options.out_dir / "plots" / "day_scores.png").c_str());
+  }
   std::printf("\n## Memory buffer per session (SQLite %s)\n\n", db.c_str());
   std::fflush(stdout);
   if (auto shown = run_foreground(

@@ -18,8 +18,14 @@ std::vector<ServiceCommand> service_commands(const PipelineSettings& s) {
   // The graph service holds its stream until the predictor and the launcher's watcher matched,
   // and the predictor until the watcher did, so the start does not depend on the recent history
   // those topics keep for readers that join late (a restarted service's).
-  std::vector<std::string> predict{"--data",  s.data_dir,      "--await-model",
-                                   "--state", s.predict_state, "--wait-prediction-readers",
+  std::vector<std::string> predict{"--data",
+                                   s.data_dir,
+                                   "--await-model",
+                                   "--state",
+                                   s.predict_state,
+                                   "--scores",
+                                   s.predict_scores,
+                                   "--wait-prediction-readers",
                                    "1"};
   std::vector<std::string> graph{"--data",
                                  s.data_dir,

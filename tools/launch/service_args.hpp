@@ -21,6 +21,7 @@ struct PipelineSettings {
   std::string checkpoint_dir;
   std::string graph_state;              // the graph service's checkpoint log
   std::string predict_state;            // the predictor's answered-tick marks
+  std::string predict_scores;           // the predictor's online scores (SQLite)
   std::vector<std::string> households;  // session order
   std::string strategy = "streak";
   int epochs = 50;

@@ -42,6 +42,13 @@ Status Watcher::open(dds::ServiceContext& ctx) {
       ctx, dds::topics::kStatus, [this](msg::ServiceStatus&& s) { on_status(s); });
   if (!status) return status.error();
   status_ = std::move(*status);
+  auto day_scores = dds::Reader<msg::DayScorePubSubType>::create(ctx, dds::topics::kDayScores,
+                                                                 [this](msg::DayScore&& score) {
+                                                                   progressed();
+                                                                   scores_.add(score);
+                                                                 });
+  if (!day_scores) return day_scores.error();
+  day_scores_ = std::move(*day_scores);
   auto rejects = dds::Reader<msg::RejectPubSubType>::create(
       ctx, dds::topics::kRejects, [this](msg::Reject&& r) {
         ++n_rejects_;

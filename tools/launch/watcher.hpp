@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Watcher: what the launcher shows while the pipeline runs, read over DDS like any subscriber:
 // finished session streams, training progress, new model versions, rejects, and a few of the
-// relocation predictions the robot would act on after each new model. Counts are of distinct
+// relocation predictions the robot would act on after each new model, and the online score of
+// every day (ScoreReport). Counts are of distinct
 // items: a restarted service regenerates some (same keys), and they are not counted twice.
 #pragma once
 
@@ -14,6 +15,7 @@
 #include <string>
 #include <tuple>
 
+#include "score_report.hpp"
 #include "streak/dds/reader.hpp"
 #include "streak/scene/vocabulary.hpp"
 
@@ -39,6 +41,8 @@ class Watcher {
   // prediction), and what each service last said it was doing: what a stall waits on.
   std::chrono::steady_clock::duration idle_for() const;
   std::string service_report() const;
+  // The days scored so far (streak/predict/scores).
+  const ScoreReport& scores() const { return scores_; }
 
  private:
   void on_sample_event(const msg::SessionEvent& event);
@@ -67,6 +71,7 @@ class Watcher {
   std::map<std::string, std::int32_t> session_of_;     // household -> its learning session
   std::atomic<std::int64_t> last_progress_ns_{
       std::chrono::steady_clock::now().time_since_epoch().count()};
+  ScoreReport scores_;
   std::mutex print_mutex_;
   std::uint32_t printed_for_model_ = 0;
   int n_printed_ = 0;
@@ -78,6 +83,7 @@ class Watcher {
   std::unique_ptr<dds::Reader<msg::RejectPubSubType>> rejects_;
   std::unique_ptr<dds::Reader<msg::GraphStatePubSubType>> states_;
   std::unique_ptr<dds::Reader<msg::ServiceStatusPubSubType>> status_;
+  std::unique_ptr<dds::Reader<msg::DayScorePubSubType>> day_scores_;
 };
 
 }  // namespace streak::launch

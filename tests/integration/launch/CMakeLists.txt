@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # Multi-process: the launcher runs the five services as processes on a tiny synthetic dataset,
-# must exit 0, print the predictions and the tables, and leave no service running; secured by
+# must exit 0, print the predictions, the tables and every day's online score (with its plot), and
+# leave no service running; secured by
 # default, it makes its certificates into the output folder first.
 add_test(NAME launcher_tiny_dataset
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launcher_tiny_dataset.sh ${CMAKE_BINARY_DIR}

@@ -20,6 +20,11 @@ echo "$line" | grep -q " 0 not by their session's model" || fail "test-day ticks
 grep -q "model version 2" "$work/launch.log" || fail "no second model version"
 grep -q "## After learning session 1" "$work/launch.log" || fail "no final tables"
 grep -q "| household1 |" "$work/launch.log" || fail "no table row of household1"
+# The online scores: every day of both households (2 training days and 1 test day each) closed.
+grep -q "## Online scores per day" "$work/launch.log" || fail "no online score table"
+days=$(grep -cE '^\| (train|test) [0-9]+ \| household[01] \| v' "$work/launch.log" || true)
+[ "$days" = 6 ] || fail "$days days scored online, expected 6"
+[ -s "$work/out/plots/day_scores.png" ] || fail "no plot of the online scores"
 grep -Eq "^ +1 +1 +[0-9]+ +[0-9]+" "$work/launch.log" || fail "no memory row after session 1"
 for service in ingest graph buffer train predict; do
   if pgrep -f "$work/out.*streak-$service|streak-$service.*$work" >/dev/null; then

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // What streak-launch tells its services: the learning flags reach buffer and train, the
-// households reach ingest in session order, and numbers arrive exactly (lambda = 1e-7 and
+// households reach ingest in session order, predict its state and score files, and numbers arrive
+// exactly (lambda = 1e-7 and
 // --realtime 1e-7, which std::to_string would send as 0.000000).
 #include "service_args.hpp"
 
@@ -17,6 +18,8 @@ PipelineSettings settings() {
   s.data_dir = "data";
   s.db_path = "buffer.db";
   s.checkpoint_dir = "checkpoints";
+  s.predict_state = "out/predict-state.json";
+  s.predict_scores = "out/predict-scores.db";
   s.households = {"h2", "h0"};
   s.learning.lambda = 1e-7;
   s.realtime = 1e-7;
@@ -68,6 +71,13 @@ TEST(ServiceArgsTest, IngestStreamsTheHouseholdsInSessionOrderAndGraphCountsThem
   EXPECT_EQ(std::vector<std::string>(first, ingest.end()),
             (std::vector<std::string>{"--households", "h2", "--households", "h0"}));
   EXPECT_EQ(value_of(command_of(commands, "graph"), "--exit-after-sessions"), "2");
+}
+
+TEST(ServiceArgsTest, PredictKeepsItsStateAndItsScores) {
+  const auto commands = service_commands(settings());
+  const auto& predict = command_of(commands, "predict");
+  EXPECT_EQ(value_of(predict, "--state"), "out/predict-state.json");
+  EXPECT_EQ(value_of(predict, "--scores"), "out/predict-scores.db");
 }
 
 TEST(ServiceArgsTest, AnUnsetLearningFlagLeavesThePresetsValue) {

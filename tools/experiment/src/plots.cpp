@@ -3,18 +3,18 @@
 // (Moved Correct per household after the last session, every strategy side by side, and per
 // session; with several seeds as mean with ± sd error bars), Figure 4 (STREAK's training samples
 // per session under both buffer rules, forecast to 20 sessions at the mean |D|, beside the
-// paper's values). Without gnuplot the data and script
-// are still written and the plots are skipped with a warning.
-#include <cstdlib>
+// paper's values). Without gnuplot the data and script are still written and the plots are
+// skipped with a warning (render_gnuplot).
+#include <array>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <spdlog/spdlog.h>
 
 #include "io.hpp"
 #include "paper.hpp"
 #include "report_data.hpp"
 #include "stats.hpp"
+#include "streak/core/gnuplot.hpp"
 #include "streak/learn/buffer_quota.hpp"
 
 namespace streak::experiment {
@@ -180,32 +180,13 @@ std::string gnuplot_script(const ReportData& data) {
 }  // namespace
 
 bool write_plots(const fs::path& out_dir, const ReportData& data) {
-  const fs::path dir = out_dir / "plots";
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  const std::array<std::pair<const char*, std::string>, 4> files = {{
+  const std::array<NamedText, 4> files = {{
       {"fig3.dat", fig3_data(data)},
       {"fig3_sessions.dat", fig3_sessions_data(data)},
       {"fig4.dat", fig4_data(data)},
       {"plots.gp", gnuplot_script(data)},
   }};
-  for (const auto& [name, text] : files) {
-    if (Status status = write_file_atomically(dir / name, text); !status) {
-      spdlog::warn("plots skipped: {}", status.error().message);
-      return false;
-    }
-  }
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
-    spdlog::warn("gnuplot not found: plots skipped (data and script are in {})", dir.string());
-    return false;
-  }
-  const std::string command =
-      fmt::format("cd '{}' && gnuplot plots.gp > gnuplot.log 2>&1", dir.string());
-  if (std::system(command.c_str()) != 0) {
-    spdlog::warn("gnuplot failed: see {}", (dir / "gnuplot.log").string());
-    return false;
-  }
-  return true;
+  return render_gnuplot(out_dir / "plots", files, "plots.gp");
 }
 
 }  // namespace streak::experiment
