@@ -3,8 +3,9 @@
 // --chaos SEED, SIGKILLs each of them once at a moment drawn from the seed; its supervisor
 // restarts them. The run must end as an uninterrupted one does: the final weights and the memory
 // equal the offline learning core's bit for bit, every sample stored exactly once, every state
-// tick answered, each test-day tick by the model trained on its household. STREAK_CHAOS_SEED
-// replays a failing seed.
+// tick answered, each test-day tick by the model trained on its household, every day scored
+// online once and each test day's score equal to the offline evaluation of its session's model.
+// STREAK_CHAOS_SEED replays a failing seed.
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -15,9 +16,13 @@
 #include "dds_test_support.hpp"
 #include "offline_learning.hpp"
 #include "streak/dds/wire.hpp"
+#include "streak/eval/evaluation.hpp"
+#include "streak/learn/gtm_predictor.hpp"
+#include "streak/learn/model_mask.hpp"
 #include "streak/learn/strategy.hpp"
 #include "streak/learn/strategy_checkpoint.hpp"
 #include "streak/store/buffer_store.hpp"
+#include "streak/store/score_store.hpp"
 #include "synthetic_fixture.hpp"
 
 namespace streak {
@@ -153,6 +158,43 @@ TEST(ChaosTest, EveryServiceKilledOnceAndRestartedEndsAsTheUninterruptedRun) {
   }
   EXPECT_EQ(answered.size(), ticks.size()) << "ticks never answered";
   EXPECT_GT(ticks.size(), 0u);
+
+  // Every day scored online once (its samples' ticks, over the model versions that answered it),
+  // and a test day as the offline evaluation of its session's model scores it.
+  auto scores = store::ScoreStore::open(out / "predict-scores.db", dataset->vocabulary.size());
+  ASSERT_TRUE(scores.ok()) << scores.error().message;
+  auto day_scores = (*scores)->day_scores();
+  ASSERT_TRUE(day_scores.ok()) << day_scores.error().message;
+  std::map<std::tuple<std::string, scene::Split, std::int32_t>, std::int64_t> scored_ticks;
+  std::map<std::string, std::vector<eval::OutcomeCounts>> test_counts;  // per household
+  for (const eval::DayScore& score : *day_scores) {
+    scored_ticks[{score.day.household, score.day.split, score.day.day}] += score.n_ticks;
+    if (score.day.split != scene::Split::kTest) continue;
+    std::vector<eval::OutcomeCounts>& sum = test_counts[score.day.household];
+    sum.resize(score.by_lookahead.size());
+    for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += score.by_lookahead[k];
+  }
+  const Eigen::MatrixXf eval_mask = dataset->vocabulary.dynamic_mask();
+  for (std::size_t k = 0; k < dataset->households.size(); ++k) {
+    const scene::Household& household = dataset->households[k];
+    for (const auto split : {scene::Split::kTrain, scene::Split::kTest}) {
+      for (const auto& day : split == scene::Split::kTrain ? household.train : household.test) {
+        EXPECT_EQ((scored_ticks[{household.name, split, day.index}]),
+                  static_cast<std::int64_t>(day.samples.size()))
+            << household.name << " " << scene::split_name(split) << " day " << day.index;
+      }
+    }
+    auto checkpoint =
+        learn::load_strategy_checkpoint(out / "checkpoints" / fmt::format("session_{}", k));
+    ASSERT_TRUE(checkpoint.ok()) << checkpoint.error().message;
+    model::Gtm<float> gtm(learn::model_mask(dataset->vocabulary), checkpoint->model.params);
+    learn::GtmPredictor predictor(gtm, "streak");
+    EXPECT_EQ(
+        test_counts[household.name],
+        eval::evaluate_household(predictor, household, static_cast<std::int32_t>(k), eval_mask)
+            .by_lookahead)
+        << household.name << "'s test days";
+  }
 }
 
 }  // namespace
