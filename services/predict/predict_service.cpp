@@ -273,11 +273,15 @@ Status PredictService::release_held_states() {
     // queue up here): it is adopted only when the states reach its session.
     adopt_pending_model(newest_model_for(front));
     if (needs_newer_model(front)) break;
-    if (auto handled = on_state(front); !handled) return handled;
+    // Out of the count before it is answered: whoever sees its prediction sees it released.
+    const msg::GraphState released = std::move(held_.front());
     held_.pop_front();
     front_blocked_since_.reset();
-    std::lock_guard lock(counts_mutex_);
-    counts_.n_held = held_.size();
+    {
+      std::lock_guard lock(counts_mutex_);
+      counts_.n_held = held_.size();
+    }
+    if (auto handled = on_state(released); !handled) return handled;
   }
   if (held_.empty()) return ok_status();
   const auto now = std::chrono::steady_clock::now();
