@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <optional>
+#include <span>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -38,10 +40,15 @@ std::optional<std::string> tick_problem(const ScoredTick& tick,
       return fmt::format("parent {} outside [-1, {})", parent, n_nodes);
     }
   }
+  std::vector<bool> moved(static_cast<std::size_t>(n_nodes), false);
   for (const PredictedMove& move : tick.moves) {
     if (!std::binary_search(rows.begin(), rows.end(), move.node)) {
       return fmt::format("a move of node {}, which is not evaluated", move.node);
     }
+    if (moved[static_cast<std::size_t>(move.node)]) {
+      return fmt::format("node {} has two first moves", move.node);
+    }
+    moved[static_cast<std::size_t>(move.node)] = true;
     if (move.to < 0 || move.to >= n_nodes || move.step < 0 || move.step >= n_lookahead) {
       return fmt::format("node {}'s move to {} at step {} is outside N = {} or L = {}", move.node,
                          move.to, move.step, n_nodes, n_lookahead);
@@ -60,7 +67,6 @@ PrequentialScorer::Pending PrequentialScorer::make_pending(ScoredTick tick) cons
     const auto e = static_cast<std::size_t>(
         std::lower_bound(rows_.begin(), rows_.end(), move.node) - rows_.begin());
     FirstChanges& c = pending.changes[e];
-    STREAK_CHECK(c.predicted_step == n_lookahead_, "PrequentialScorer: a node moved twice");
     c.predicted_step = move.step;
     c.predicted_location = move.to;
   }

@@ -269,6 +269,18 @@ TEST_F(PrequentialScorerTest, RestoreRefusesPendingTicksThatAreNotConsecutive) {
   EXPECT_NE(restored.error().message.find("tick 5"), std::string::npos) << restored.error().message;
 }
 
+TEST_F(PrequentialScorerTest, RestoreRefusesAStoredTickWithTwoMovesOfOneNode) {
+  std::vector<ScoredTick> ticks = ticks_of(days_.front(), 0, predictor_, true);
+  ticks[2].moves = {{4, 1, 2, 0.9F, 0}, {4, 1, 3, 0.8F, 1}};
+  OpenDay open;
+  open.pending = {ticks[2]};
+  PrequentialScorer sut = make_scorer();
+  const Status restored = sut.restore(open);
+  ASSERT_FALSE(restored.ok());
+  EXPECT_NE(restored.error().message.find("node 4 has two first moves"), std::string::npos)
+      << restored.error().message;
+}
+
 TEST_F(PrequentialScorerTest, AGapInTheTicksDropsThePendingPredictions) {
   std::vector<ScoredTick> ticks = ticks_of(days_.front(), 0, predictor_, true);
   PrequentialScorer sut = make_scorer();
