@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The permissions generated from the topic table grant each role exactly its topics: the echo
 // observer subscribes to every topic and publishes none, the robot publishes raw observations and
-// prediction requests and reads predictions, every service publishes status and rejects.
+// prediction requests and reads predictions and day scores, every service publishes status and
+// rejects.
 #include "security_documents.hpp"
 
 #include <regex>
@@ -44,12 +45,13 @@ TEST(SecurityDocumentsTest, EchoSubscribesToEveryTopicAndPublishesNone) {
   EXPECT_NE(sut.find("<default>DENY</default>"), std::string::npos);
 }
 
-TEST(SecurityDocumentsTest, RobotPublishesObservationsAndRequestsAndReadsPredictions) {
+TEST(SecurityDocumentsTest, RobotPublishesObservationsAndRequestsAndReadsPredictionsAndScores) {
   const std::string sut = permissions_of(dds::Role::kRobot);
   EXPECT_EQ(topics_in(sut, "publish"),
             (std::set<std::string>{dds::topics::kRawObservations.name,
                                    dds::topics::kPredictionRequests.name}));
-  EXPECT_EQ(topics_in(sut, "subscribe"), std::set<std::string>{dds::topics::kPredictions.name});
+  EXPECT_EQ(topics_in(sut, "subscribe"),
+            (std::set<std::string>{dds::topics::kPredictions.name, dds::topics::kDayScores.name}));
 }
 
 TEST(SecurityDocumentsTest, OnlyTrainPublishesSnapshotsAndEveryServiceItsStatus) {
