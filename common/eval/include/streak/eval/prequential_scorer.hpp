@@ -69,7 +69,8 @@ class PrequentialScorer {
   PrequentialScorer(std::vector<scene::NodeIndex> rows, std::int32_t n_nodes,
                     std::int32_t n_lookahead);
 
-  // Feeds the next tick (its state and moves are checked against N and the rows). Returns the
+  // Feeds the next tick (its state and moves are checked against N, L and the rows, and abort
+  // if they do not fit: the predict service validated them). Returns the
   // scores of the day it closed, one per model version that made a scored prediction, by
   // version: the open day closes before a tick of another (household, split, day), and with its
   // day_end tick. A tick of the open day that does not follow the previous one (a tick rejected
