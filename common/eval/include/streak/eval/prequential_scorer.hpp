@@ -72,9 +72,10 @@ class PrequentialScorer {
   // Feeds the next tick (its state and moves are checked against N, L and the rows, and abort
   // if they do not fit: the predict service validated them). Returns the scores of the day it
   // closed, one per model version that made a scored prediction, by version: the open day
-  // closes before a tick of another (household, split, day), and with its day_end tick. A tick of the open day that does not follow the previous one (a tick rejected
-  // or lost in between, or a repeat) cannot be scored as the evaluation would: the pending
-  // predictions are dropped (n_dropped) and scoring goes on from it.
+  // closes before a tick of another (household, split, day), and with its day_end tick. A tick
+  // of the open day that does not follow the previous one (a tick rejected or lost in between,
+  // or a repeat) cannot be scored as the evaluation would: the pending predictions are dropped
+  // (n_dropped) and scoring goes on from it.
   std::vector<DayScore> add(ScoredTick tick);
 
   // The open day (empty if none): what to persist after add().
