@@ -9,7 +9,9 @@
 // (nothing new for a minute) is reported with what each service says it waits on. --chaos SEED
 // SIGKILLs each service once at a seeded moment (the chaos test).
 // deploy/run.sh calls it.
+#include <algorithm>
 #include <cstdlib>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -55,7 +57,9 @@ std::vector<std::pair<double, std::string>> chaos_plan(std::uint64_t seed, doubl
 }
 
 fs::path executable(const LaunchOptions& options, const std::string& dir, const std::string& name) {
-  return options.bin_dir / dir / name / ("streak-" + name);
+  std::string file = name;
+  std::replace(file.begin(), file.end(), '_', '-');  // tools/robot_sim/streak-robot-sim
+  return options.bin_dir / dir / name / ("streak-" + file);
 }
 
 // Runs a command in the foreground with the launcher's stdout (the final tables).
@@ -93,7 +97,9 @@ Status prepare_security(LaunchOptions& options) {
 // The command line of one service: its own arguments and the DDS flags every service takes.
 std::vector<std::string> service_argv(const LaunchOptions& options, const std::string& name,
                                       const std::vector<std::string>& args) {
-  std::vector<std::string> argv{executable(options, "services", name).string()};
+  const bool robot = name == "robot-sim";  // the simulated robot, a tool with the robot's role
+  std::vector<std::string> argv{robot ? executable(options, "tools", "robot_sim").string()
+                                      : executable(options, "services", name).string()};
   argv.insert(argv.end(), args.begin(), args.end());
   for (const std::string& arg :
        {std::string("--domain"), std::to_string(options.common.dds.domain_id),
@@ -101,7 +107,8 @@ std::vector<std::string> service_argv(const LaunchOptions& options, const std::s
     argv.push_back(arg);
   }
   // Each service takes the identity of its own name (not an inherited STREAK_IDENTITY).
-  argv.insert(argv.end(), {"--security", options.common.dds.security.dir, "--identity", name});
+  argv.insert(argv.end(), {"--security", options.common.dds.security.dir, "--identity",
+                           robot ? std::string("robot") : name});
   if (!options.common.peers.empty()) argv.insert(argv.end(), {"--peers", options.common.peers});
   if (const std::string& server = options.common.dds.discovery_server; !server.empty()) {
     argv.insert(argv.end(), {"--discovery-server", server});
@@ -114,7 +121,8 @@ Status launch_pipeline(LaunchOptions& options) {
   fs::remove_all(options.out_dir / "checkpoints");
   for (const char* owned :
        {"buffer.db", "buffer.db-wal", "buffer.db-shm", "graph-state.json", "predict-state.json",
-        "predict-scores.db", "predict-scores.db-wal", "predict-scores.db-shm"}) {
+        "predict-scores.db", "predict-scores.db-wal", "predict-scores.db-shm", "ingest-live.sqlite",
+        "ingest-live.sqlite-wal", "ingest-live.sqlite-shm"}) {
     fs::remove(options.out_dir / owned);
   }
   fs::create_directories(options.out_dir / "logs");
@@ -145,6 +153,7 @@ Status launch_pipeline(LaunchOptions& options) {
   settings.graph_state = (options.out_dir / "graph-state.json").string();
   settings.predict_state = (options.out_dir / "predict-state.json").string();
   settings.predict_scores = (options.out_dir / "predict-scores.db").string();
+  settings.live.ingest_state = (options.out_dir / "ingest-live.sqlite").string();
   launch::Supervisor supervisor(options.max_restarts);
   std::vector<std::string> names;
   for (const launch::ServiceCommand& service : launch::service_commands(settings)) {
@@ -182,9 +191,22 @@ Status launch_pipeline(LaunchOptions& options) {
     }
     return streak::ok_status();
   };
+  // Live: done when the robot's run is over and every session it closed has its model (ingest
+  // had a few seconds to take the robot's last input in).
+  std::optional<std::chrono::steady_clock::time_point> robot_done;
   while (!stop) {
     if (auto supervised = supervise(); !supervised) return supervised;
-    if (supervisor.done("ingest") && watcher.newest_model() >= n_sessions) break;
+    if (!settings.live.on && supervisor.done("ingest") && watcher.newest_model() >= n_sessions) {
+      break;
+    }
+    if (settings.live.on && supervisor.done("robot-sim")) {
+      if (!robot_done) robot_done = std::chrono::steady_clock::now();
+      const int n_closed = watcher.n_sessions_streamed();
+      if (std::chrono::steady_clock::now() - *robot_done > std::chrono::seconds(5) &&
+          watcher.newest_model() >= static_cast<std::uint32_t>(n_closed)) {
+        break;
+      }
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   // The predictor answers every state tick; with a model a tick costs a 12-step rollout, so it
@@ -222,8 +244,9 @@ Status launch_pipeline(LaunchOptions& options) {
       !shown) {
     return shown;
   }
-  // The evaluation tables after every session, on the test days of the households seen so far.
-  for (std::uint32_t k = 0; k < n_sessions; ++k) {
+  // The evaluation tables after every session, on the test days of the households seen so far
+  // (live mode has no test days: every day was scored online above).
+  for (std::uint32_t k = 0; k < n_sessions && !settings.live.on; ++k) {
     std::printf("\n## After learning session %u\n\n", k);
     std::fflush(stdout);
     std::vector<std::string> argv{
@@ -265,6 +288,23 @@ int main(int argc, char** argv) {
   app.add_option("--seed", pipeline.seed, "the trainer's seed")->capture_default_str();
   streak::learn::add_strategy_options(app, pipeline.learning);
   app.add_option("--realtime", pipeline.realtime, "ingest pace: 0 full speed, F x real time")
+      ->capture_default_str();
+  auto& live = pipeline.live;
+  app.add_flag("--live", live.on,
+               "live mode: streak-robot-sim plays the households as a robot (what it sees change, "
+               "stamped by its clock); ingest cuts days and learning sessions, every day is "
+               "predicted and scored online, then learned from");
+  app.add_option("--day-start", live.day_start, "live: local time the days begin, HH:MM")
+      ->capture_default_str();
+  app.add_option("--days-per-session", live.days_per_session,
+                 "live: days of a household per learning session")
+      ->capture_default_str();
+  app.add_option("--days", live.days, "live: the robot plays train, test or all days")
+      ->capture_default_str();
+  app.add_option("--max-days", live.max_days, "live: days per household (0: all)")
+      ->capture_default_str();
+  app.add_option("--robot-factor", live.factor,
+                 "live: the robot's pace, F x real time (0: as fast as ingest takes it)")
       ->capture_default_str();
   app.add_option("--show-predictions", options.predictions_per_model,
                  "predictions printed per model version")

@@ -20,32 +20,47 @@ std::vector<ServiceCommand> service_commands(const PipelineSettings& s) {
   // those topics keep for readers that join late (a restarted service's).
   std::vector<std::string> predict{"--data",
                                    s.data_dir,
-                                   "--await-model",
                                    "--state",
                                    s.predict_state,
                                    "--scores",
                                    s.predict_scores,
                                    "--wait-prediction-readers",
                                    "1"};
-  std::vector<std::string> graph{"--data",
-                                 s.data_dir,
-                                 "--state",
-                                 s.graph_state,
-                                 "--exit-after-sessions",
-                                 std::to_string(s.households.size()),
-                                 "--wait-state-readers",
-                                 "2"};
-  std::vector<std::string> ingest{"--data", s.data_dir, "--await-model", "--realtime",
-                                  learn::exact_flag_value(s.realtime)};
+  std::vector<std::string> graph{
+      "--data", s.data_dir, "--state", s.graph_state, "--wait-state-readers", "2"};
+  std::vector<std::string> households;
   for (const std::string& household : s.households) {
-    ingest.push_back("--households");
-    ingest.push_back(household);
+    households.push_back("--households");
+    households.push_back(household);
   }
-  return {{"buffer", std::move(buffer)},
-          {"train", std::move(train)},
-          {"predict", std::move(predict)},
-          {"graph", std::move(graph)},
-          {"ingest", std::move(ingest)}};
+  std::vector<ServiceCommand> commands{
+      {"buffer", std::move(buffer)}, {"train", std::move(train)}, {"predict", predict}};
+  if (!s.live.on) {
+    // Each household's test days come from the model trained on it.
+    commands[2].args.push_back("--await-model");
+    graph.insert(graph.end(), {"--exit-after-sessions", std::to_string(s.households.size())});
+    std::vector<std::string> ingest{"--data", s.data_dir, "--await-model", "--realtime",
+                                    learn::exact_flag_value(s.realtime)};
+    ingest.insert(ingest.end(), households.begin(), households.end());
+    commands.push_back({"graph", std::move(graph)});
+    commands.push_back({"ingest", std::move(ingest)});
+    return commands;
+  }
+  // Live: every day is predicted by the newest model, then learned from; the robot's clock
+  // cuts the days and the sessions close every few days or at a new household.
+  commands.push_back({"graph", std::move(graph)});
+  commands.push_back(
+      {"ingest",
+       {"--data", s.data_dir, "--live", "--day-start", s.live.day_start, "--days-per-session",
+        std::to_string(s.live.days_per_session), "--state", s.live.ingest_state}});
+  std::vector<std::string> robot{"--data",     s.data_dir,
+                                 "--days",     s.live.days,
+                                 "--max-days", std::to_string(s.live.max_days),
+                                 "--factor",   learn::exact_flag_value(s.live.factor),
+                                 "--readers",  "1"};
+  robot.insert(robot.end(), households.begin(), households.end());
+  commands.push_back({"robot-sim", std::move(robot)});
+  return commands;
 }
 
 }  // namespace streak::launch

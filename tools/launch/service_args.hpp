@@ -28,6 +28,16 @@ struct PipelineSettings {
   std::uint64_t seed = learn::kDefaultSeed;
   learn::StrategyOverrides learning;  // handed on to buffer and train as given
   double realtime = 0.0;              // ingest pace: 0 full speed, F x real time
+  // Live mode: streak-robot-sim plays the households as a robot; ingest makes days and sessions.
+  struct Live {
+    bool on = false;
+    std::string ingest_state;  // the robot's input log (SQLite)
+    std::string day_start = "05:00";
+    int days_per_session = 1;
+    std::string days = "all";  // the robot plays train, test or all days of each household
+    int max_days = 0;          // per household (0: all)
+    double factor = 0.0;       // the robot's pace, F x real time
+  } live;
 };
 
 struct ServiceCommand {
@@ -35,7 +45,8 @@ struct ServiceCommand {
   std::vector<std::string> args;  // without the DDS flags every service takes
 };
 
-// The five services in start order: buffer, train, predict, graph, ingest (the stream last).
+// The five services in start order: buffer, train, predict, graph, ingest (the stream last); in
+// live mode the robot (streak-robot-sim, identity "robot") after them.
 std::vector<ServiceCommand> service_commands(const PipelineSettings& settings);
 
 }  // namespace streak::launch

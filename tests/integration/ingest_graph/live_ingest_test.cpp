@@ -150,7 +150,7 @@ TEST_F(LiveIngestTest, RobotReportsBecomeTheLibrarysLiveDaysAndBadOnesAreRejecte
   scene::RobotReport late = reports[middle];
   late.stamp_s -= 30 * 60.0;
   reports.insert(reports.begin() + static_cast<std::ptrdiff_t>(middle) + 1, {unknown, late});
-  const double end_s = kMonday + 2 * kDay + 5 * 3600.0;  // Wednesday 05:00: both days are over
+  const double end_s = kMonday + 2 * kDay + 6 * 3600.0;  // Wednesday 06:00: both days are over
   scene::LiveRecorder recorder;
   const auto expected = offline_samples(reports, end_s, recorder);
   // The two days' session is closed; Wednesday's day opened the next.
@@ -217,7 +217,7 @@ TEST_F(LiveIngestTest, ARestartedLiveIngestReplaysItsLogAndTheStreamGoesOn) {
   const std::vector<scene::RobotReport> reports = reports_of(logs_, 3);
   const std::size_t first_day = logs_[0].observations.size();
   const std::size_t cut = first_day + logs_[1].observations.size() / 2;  // inside day 1
-  const double end_s = kMonday + 3 * kDay + 5 * 3600.0;
+  const double end_s = kMonday + 3 * kDay + 6 * 3600.0;
   scene::LiveRecorder recorder;
   const auto expected = offline_samples(reports, end_s, recorder);
   const std::string state = (state_.path() / "ingest-live.sqlite").string();
