@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Live mode of IngestService: the robot's observations and clock, logged, become the stream
 // through scene::LiveDays (see ingest_service.hpp).
+#include <algorithm>
 #include <cmath>
 #include <thread>
 
@@ -59,6 +60,7 @@ Status IngestService::run_live(const std::atomic<bool>& stop) {
     if (auto input = raw_inbox_.pop(std::chrono::milliseconds(100))) {
       if (Status taken = take(*input); !taken) return taken;
     }
+    if (Status released = release_clocks(); !released) return released;
     status_->heartbeat(live_days_->day_open() ? msg::STATE_BUSY : msg::STATE_IDLE,
                        fmt::format("{} day {}, {} live days, {} reports held", household_, day_,
                                    live_days_->n_days(), live_days_->n_waiting()));
@@ -99,21 +101,52 @@ Status IngestService::take(const RobotInput& input) {
       status_->reject(dds::topics::kClock.name, "clock", "stamp is not a finite time");
       return ok_status();
     }
-    // Logged before it is used: a crash in between replays it, never loses it.
-    if (Status logged = input_log_->append_clock(clock->stamp_s()); !logged) return logged;
-    return live_days_->clock(clock->stamp_s());
+    // A tick may overtake the observations before it (another topic): it waits for them.
+    if (!held_clocks_.empty() || clock->last_seq() > newest_robot_seq_) {
+      held_clocks_.push_back({*clock, std::chrono::steady_clock::now()});
+      return ok_status();
+    }
+    return apply_clock(clock->stamp_s());
   }
   const auto& message = std::get<msg::RobotObservation>(input);
+  newest_robot_seq_ = std::max(newest_robot_seq_, message.seq());
   auto report = dds::from_msg(message);
   if (!report) {
     status_->reject(dds::topics::kRawObservations.name,
                     fmt::format("{} stamp {:.3f} object {}", message.household(), message.stamp_s(),
                                 message.object_id()),
                     report.error().message);
-    return ok_status();
+    return release_clocks();
   }
+  // Logged before it is used: a crash in between replays it, never loses it.
   if (Status logged = input_log_->append(*report); !logged) return logged;
-  return live_days_->offer(*report);
+  if (Status offered = live_days_->offer(*report); !offered) return offered;
+  return release_clocks();
+}
+
+Status IngestService::apply_clock(double stamp_s) {
+  if (Status logged = input_log_->append_clock(stamp_s); !logged) return logged;
+  return live_days_->clock(stamp_s);
+}
+
+Status IngestService::release_clocks() {
+  // Observations lost on the way (while ingest was down) must not hold the clock for good.
+  constexpr auto kClockHold = std::chrono::seconds(2);
+  while (!held_clocks_.empty()) {
+    const HeldClock& front = held_clocks_.front();
+    if (front.tick.last_seq() > newest_robot_seq_) {
+      if (std::chrono::steady_clock::now() - front.since < kClockHold) return ok_status();
+      spdlog::warn(
+          "ingest: clock tick {:.0f} s waited {} s for the robot's observation {} (it "
+          "has {}); taking it without",
+          front.tick.stamp_s(), kClockHold.count(), front.tick.last_seq(), newest_robot_seq_);
+      newest_robot_seq_ = front.tick.last_seq();
+    }
+    const double stamp_s = front.tick.stamp_s();
+    held_clocks_.pop_front();
+    if (Status applied = apply_clock(stamp_s); !applied) return applied;
+  }
+  return ok_status();
 }
 
 }  // namespace streak::services

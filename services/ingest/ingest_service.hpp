@@ -16,6 +16,8 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -78,8 +80,12 @@ class IngestService {
   // Live mode: the input log and the readers of the robot's topics.
   Status open_live();
   using RobotInput = std::variant<msg::RobotObservation, msg::RobotClock>;
-  // Live mode: one input from the robot, logged and then fed to live_days_.
+  // Live mode: one input from the robot, logged and then fed to live_days_; a clock tick waits
+  // in held_clocks_ until the observations before it are in.
   Status take(const RobotInput& input);
+  Status apply_clock(double stamp_s);
+  // Applies the held ticks whose observations are in, or that waited kClockHold for them.
+  Status release_clocks();
   Status wait_for_readers(const std::atomic<bool>& stop);
 
   // Where streak-graph stands; the stream follows one graph run at a time.
@@ -139,6 +145,12 @@ class IngestService {
   std::unique_ptr<RobotInputLog> input_log_;
   std::unique_ptr<LivePublisher> live_publisher_;
   std::unique_ptr<scene::LiveDays> live_days_;
+  std::uint64_t newest_robot_seq_ = 0;  // RobotObservation.seq, newest received (or given up on)
+  struct HeldClock {
+    msg::RobotClock tick;
+    std::chrono::steady_clock::time_point since;
+  };
+  std::deque<HeldClock> held_clocks_;
 
   // The open session and day.
   std::string household_;

@@ -76,13 +76,16 @@ json to_json(const msg::Observation& m) {
 
 json to_json(const msg::RobotObservation& m) {
   return {{"household", m.household()},
+          {"seq", m.seq()},
           {"stamp_s", m.stamp_s()},
           {"object_id", m.object_id()},
           {"relation", enum_json(m.relation())},
           {"location_id", m.location_id()}};
 }
 
-json to_json(const msg::RobotClock& m) { return {{"stamp_s", m.stamp_s()}}; }
+json to_json(const msg::RobotClock& m) {
+  return {{"stamp_s", m.stamp_s()}, {"last_seq", m.last_seq()}};
+}
 
 json to_json(const msg::SessionEvent& m) {
   return {{"household", m.household()},

@@ -119,11 +119,13 @@ Status RobotSimulator::publish(const std::vector<RobotEvent>& events,
     wait_until_due(event.stamp_s, stop);
     if (stop) return ok_status();
     if (event.observation) {
-      if (auto written = observations_->write(*event.observation); !written) return written;
-      ++summary_.n_observations;
+      msg::RobotObservation observation = *event.observation;
+      observation.seq(static_cast<std::uint64_t>(++summary_.n_observations));
+      if (auto written = observations_->write(observation); !written) return written;
     } else {
       msg::RobotClock tick;
       tick.stamp_s(event.stamp_s);
+      tick.last_seq(static_cast<std::uint64_t>(summary_.n_observations));
       if (auto written = clock_->write(tick); !written) return written;
       ++summary_.n_clock_ticks;
     }

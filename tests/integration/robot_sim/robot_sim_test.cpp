@@ -56,10 +56,13 @@ TEST_F(RobotSimulatorTest, ReaderReceivesEveryObservationInOrderAndEveryClockTic
                               *RobotCalendar::create(config.start_date, 0), config.clock_period_s);
   std::vector<msg::RobotObservation> expected_observations;
   std::vector<double> expected_ticks;
+  std::vector<std::uint64_t> expected_last_seqs;  // of each tick: the observations before it
   for (const RobotEvent& event : expected.events()) {
     if (event.observation) {
       expected_observations.push_back(*event.observation);
+      expected_observations.back().seq(expected_observations.size());  // the robot's count
     } else {
+      expected_last_seqs.push_back(expected_observations.size());
       expected_ticks.push_back(event.stamp_s);
     }
   }
@@ -80,6 +83,7 @@ TEST_F(RobotSimulatorTest, ReaderReceivesEveryObservationInOrderAndEveryClockTic
   ASSERT_EQ(ticks.size(), expected_ticks.size());
   for (std::size_t i = 0; i < ticks.size(); ++i) {
     ASSERT_EQ(ticks[i].stamp_s(), expected_ticks[i]) << "clock tick " << i;
+    ASSERT_EQ(ticks[i].last_seq(), expected_last_seqs[i]) << "clock tick " << i;
   }
   const RobotSimSummary& summary = (*sut)->summary();
   EXPECT_EQ(summary.n_households, 3);

@@ -46,18 +46,20 @@ TEST(MessageJsonTest, ObservationHasEveryFieldAndEnumNames) {
 TEST(MessageJsonTest, RobotObservationAndClockHaveEveryField) {
   msg::RobotObservation m;
   m.household("household1");
+  m.seq(12);
   m.stamp_s(1798959600.5);
   m.object_id(1001);
   m.relation(msg::RELATION_INSIDE);
   m.location_id(207);
   const json sut = to_json(m);
-  EXPECT_EQ(keys_of(sut), (std::set<std::string>{"household", "stamp_s", "object_id", "relation",
-                                                 "location_id"}));
+  EXPECT_EQ(keys_of(sut), (std::set<std::string>{"household", "seq", "stamp_s", "object_id",
+                                                 "relation", "location_id"}));
   EXPECT_EQ(sut["stamp_s"], 1798959600.5);
   EXPECT_EQ(sut["relation"], "RELATION_INSIDE");
   msg::RobotClock clock;
   clock.stamp_s(1798959660.0);
-  EXPECT_EQ(to_json(clock), (json{{"stamp_s", 1798959660.0}}));
+  clock.last_seq(12);
+  EXPECT_EQ(to_json(clock), (json{{"stamp_s", 1798959660.0}, {"last_seq", 12}}));
 }
 
 TEST(MessageJsonTest, EnumValueOutsideTheIdlStaysItsNumber) {
