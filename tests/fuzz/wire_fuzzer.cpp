@@ -139,7 +139,7 @@ void session_event(FuzzedDataProvider& in) {
   event.n_test_days(in.ConsumeIntegral<std::uint32_t>());
   if (!dds::check_session_event(event)) return;
   check_place(event.household(), event.session(), event.split(), event.day());
-  check(event.kind() <= msg::TRAIN_END, "a known kind");
+  check(event.kind() <= msg::TIME_ADVANCE, "a known kind");
   check(event.n_train_days() <= static_cast<std::uint32_t>(scene::kMaxDays) &&
             event.n_test_days() <= static_cast<std::uint32_t>(scene::kMaxDays),
         "day counts in range");
@@ -147,6 +147,8 @@ void session_event(FuzzedDataProvider& in) {
         "DAY_BEGIN at a day time");
   check(event.kind() != msg::DAY_END || scene::is_day_time(event.last_time_min()),
         "DAY_END at a day time");
+  check(event.kind() != msg::TIME_ADVANCE || scene::is_day_time(event.last_time_min()),
+        "TIME_ADVANCE to a day time");
 }
 
 }  // namespace

@@ -155,9 +155,9 @@ void Watcher::on_prediction(const msg::RelocationPrediction& prediction) {
   }
   if (n_printed_ >= predictions_per_model_) return;
   ++n_printed_;
-  std::string line =
-      fmt::format("predict (model v{}) {} test day {} {}:", prediction.model_version(),
-                  prediction.household(), prediction.day(), clock_time(prediction.time_min()));
+  std::string line = fmt::format("predict (model v{}) {} {}day {} {}:", prediction.model_version(),
+                                 prediction.household(), prediction.split() == 1 ? "test " : "",
+                                 prediction.day(), clock_time(prediction.time_min()));
   const auto& moves = prediction.relocations();
   for (std::size_t i = 0; i < std::min<std::size_t>(moves.size(), 4); ++i) {
     const msg::ObjectRelocation& move = moves[i];
