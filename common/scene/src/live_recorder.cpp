@@ -41,7 +41,6 @@ Status LiveRecorder::row(const Observation& row) {
 
 Status LiveRecorder::advance(double /*time_min*/) {
   if (auto day = open_day("advance"); !day) return day.error();
-  ++n_advances_;
   return ok_status();
 }
 

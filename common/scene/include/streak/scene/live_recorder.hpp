@@ -34,7 +34,6 @@ class LiveRecorder : public LiveSink {
   bool day_open() const { return day_open_; }
   // "source: reason" of every rejected report.
   const std::vector<std::string>& rejects() const { return rejects_; }
-  std::int64_t n_advances() const { return n_advances_; }
 
  private:
   // kState unless a day is open (the sink's call order was broken).
@@ -43,7 +42,6 @@ class LiveRecorder : public LiveSink {
   std::vector<LiveSession> sessions_;
   std::vector<std::string> rejects_;
   bool day_open_ = false;
-  std::int64_t n_advances_ = 0;
 };
 
 }  // namespace streak::scene
