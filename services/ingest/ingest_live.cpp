@@ -37,11 +37,12 @@ Status IngestService::run_live(const std::atomic<bool>& stop) {
   const scene::LiveOptions& live = config_.live_options;
   spdlog::info(
       "ingest: live: {} and {} -> {}; days begin at {:02}:{:02} local time (UTC{:+} min), "
-      "reorder bound {} s, {} day(s) per learning session, input log {}",
+      "reorder bound {} s, {} day(s) per learning session, input log {}{}",
       dds::topics::kRawObservations.name, dds::topics::kClock.name, dds::topics::kObservations.name,
       static_cast<int>(live.day_start_min) / 60, static_cast<int>(live.day_start_min) % 60,
       live.utc_offset_min, live.reorder_s, live.days_per_session,
-      config_.state_path.empty() ? "in memory" : config_.state_path);
+      config_.state_path.empty() ? "in memory" : config_.state_path,
+      config_.await_model ? "; each session's model is awaited before the next day" : "");
   auto position = await_graph_position(stop);
   if (!position) return position.error();
   if (stop) return ok_status();
@@ -61,9 +62,12 @@ Status IngestService::run_live(const std::atomic<bool>& stop) {
       if (Status taken = take(*input); !taken) return taken;
     }
     if (Status released = release_clocks(); !released) return released;
+    if (Status released = live_publisher_->release(); !released) return released;
     status_->heartbeat(live_days_->day_open() ? msg::STATE_BUSY : msg::STATE_IDLE,
-                       fmt::format("{} day {}, {} live days, {} reports held", household_, day_,
-                                   live_days_->n_days(), live_days_->n_waiting()));
+                       fmt::format("{} day {}, {} live days, {} reports in the window, {} items "
+                                   "held for a model",
+                                   household_, day_, live_days_->n_days(), live_days_->n_waiting(),
+                                   live_publisher_->n_held()));
   }
   // What was already received still goes in; the open day and session stay open for a restart.
   while (auto input = raw_inbox_.pop(std::chrono::milliseconds(0))) {

@@ -49,7 +49,10 @@ struct IngestConfig {
   double realtime_factor = 0.0;         // 0: full speed; F: F x real time
   dds::ReaderWait readers{1, 30.0};     // readers of observations to wait for (streak-graph)
   // Before a household's test days, wait for the model trained on it (version session + 1), so
-  // the predictions on those days come from a model that has seen the household.
+  // the predictions on those days come from a model that has seen the household. Live mode: the
+  // stream holds at each session's end until that session's model is out (the robot's input is
+  // still logged meanwhile), so every day is predicted by the model of the sessions before it,
+  // whatever the machine's speed (a reproducible run; a robot would rather not wait).
   bool await_model = false;
   double await_timeout_s = 3600.0;
 };

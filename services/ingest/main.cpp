@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("--realtime", config.realtime_factor, "0 full speed, F = F x real time")
       ->capture_default_str();
   app.add_flag("--await-model", config.await_model,
-               "wait for the model trained on a household before streaming its test days");
+               "wait for the model trained on a household before streaming its test days (live: "
+               "hold the stream at each session's end until its model is out)");
   streak::dds::add_reader_wait_options(app, config.readers, "readers",
                                        "observation readers to wait for before publishing");
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {

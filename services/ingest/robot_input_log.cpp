@@ -24,7 +24,18 @@ Result<std::unique_ptr<RobotInputLog>> RobotInputLog::open(const std::filesystem
       !made) {
     return made.error();
   }
-  std::unique_ptr<RobotInputLog> log(new RobotInputLog(std::move(*db)));
+  auto insert_report = (*db)->prepare(
+      "INSERT INTO robot_input (kind, stamp_s, household, object_id, relation, location_id) "
+      "VALUES (?, ?, ?, ?, ?, ?)");
+  if (!insert_report) return insert_report.error();
+  auto insert_clock =
+      (*db)->prepare("INSERT INTO robot_input (kind, stamp_s) VALUES (?, ?) RETURNING id");
+  if (!insert_clock) return insert_clock.error();
+  auto update_clock = (*db)->prepare("UPDATE robot_input SET stamp_s = ? WHERE id = ?");
+  if (!update_clock) return update_clock.error();
+  std::unique_ptr<RobotInputLog> log(new RobotInputLog(std::move(*db), std::move(*insert_report),
+                                                       std::move(*insert_clock),
+                                                       std::move(*update_clock)));
   auto last = log->db_->prepare(
       "SELECT (SELECT COUNT(*) FROM robot_input), id, kind, stamp_s FROM robot_input "
       "ORDER BY id DESC LIMIT 1");
@@ -42,17 +53,13 @@ Result<std::unique_ptr<RobotInputLog>> RobotInputLog::open(const std::filesystem
 }
 
 Status RobotInputLog::append(const scene::RobotReport& report) {
-  auto insert = db_->prepare(
-      "INSERT INTO robot_input (kind, stamp_s, household, object_id, relation, location_id) "
-      "VALUES (?, ?, ?, ?, ?, ?)");
-  if (!insert) return insert.error();
-  insert->bind(1, kReport)
+  insert_report_.bind(1, kReport)
       .bind(2, report.stamp_s)
       .bind(3, report.household)
       .bind(4, std::int64_t{report.object_id})
       .bind(5, std::int64_t{report.relation == scene::Relation::kInside ? 0 : 1})
       .bind(6, std::int64_t{report.location_id});
-  if (Status done = insert->run(); !done) return done;
+  if (Status done = insert_report_.run(); !done) return done;
   ++n_entries_;
   clock_row_.reset();
   return ok_status();
@@ -61,21 +68,20 @@ Status RobotInputLog::append(const scene::RobotReport& report) {
 Status RobotInputLog::append_clock(double stamp_s) {
   if (clock_row_) {
     if (stamp_s <= clock_stamp_s_) return ok_status();
-    auto update = db_->prepare("UPDATE robot_input SET stamp_s = ? WHERE id = ?");
-    if (!update) return update.error();
-    update->bind(1, stamp_s).bind(2, *clock_row_);
-    if (Status done = update->run(); !done) return done;
+    update_clock_.bind(1, stamp_s).bind(2, *clock_row_);
+    if (Status done = update_clock_.run(); !done) return done;
     clock_stamp_s_ = stamp_s;
     return ok_status();
   }
-  auto insert = db_->prepare("INSERT INTO robot_input (kind, stamp_s) VALUES (?, ?)");
-  if (!insert) return insert.error();
-  insert->bind(1, kClock).bind(2, stamp_s);
-  if (Status done = insert->run(); !done) return done;
-  auto id = db_->prepare("SELECT last_insert_rowid()");
-  if (!id) return id.error();
-  if (auto row = id->step(); !row) return row.error();
-  clock_row_ = id->column_int(0);
+  insert_clock_.bind(1, kClock).bind(2, stamp_s);
+  auto row = insert_clock_.step();  // RETURNING id
+  if (!row) {
+    insert_clock_.reset();
+    return row.error();
+  }
+  const std::int64_t id = insert_clock_.column_int(0);
+  if (Status done = insert_clock_.run(); !done) return done;
+  clock_row_ = id;
   clock_stamp_s_ = stamp_s;
   ++n_entries_;
   return ok_status();

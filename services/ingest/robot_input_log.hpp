@@ -32,8 +32,17 @@ class RobotInputLog {
   std::int64_t n_entries() const { return n_entries_; }
 
  private:
-  explicit RobotInputLog(std::unique_ptr<store::Database> db) : db_(std::move(db)) {}
+  RobotInputLog(std::unique_ptr<store::Database> db, store::Statement insert_report,
+                store::Statement insert_clock, store::Statement update_clock)
+      : db_(std::move(db)),
+        insert_report_(std::move(insert_report)),
+        insert_clock_(std::move(insert_clock)),
+        update_clock_(std::move(update_clock)) {}
   std::unique_ptr<store::Database> db_;
+  // Prepared once: every report and clock tick of the robot goes through one of them.
+  store::Statement insert_report_;
+  store::Statement insert_clock_;
+  store::Statement update_clock_;
   std::int64_t n_entries_ = 0;
   std::optional<std::int64_t> clock_row_;  // the last entry, if it is a clock row
   double clock_stamp_s_ = 0.0;

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--await-model", config.await_model,
                "hold each session's test-day states until that session's model is in use "
-               "(fail after an hour without it)");
+               "(fail after an hour without it), and adopt a model only once the states reach "
+               "the session after those it learned from");
   streak::dds::add_reader_wait_options(app, config.prediction_readers, "prediction-readers",
                                        "take no graph state before this many prediction readers "
                                        "matched: none misses a prediction");

@@ -257,7 +257,7 @@ std::uint32_t PredictService::newest_model_for(const msg::GraphState& state) {
 }
 
 bool PredictService::needs_newer_model(const msg::GraphState& state) const {
-  return is_test_day(state) && model_version_.load() < newest_model_for(state);
+  return model_version_.load() < newest_model_for(state);
 }
 
 void PredictService::hold(msg::GraphState&& state) {
@@ -287,18 +287,18 @@ Status PredictService::release_held_states() {
   const auto now = std::chrono::steady_clock::now();
   if (!front_blocked_since_) {
     const msg::GraphState& front = held_.front();
-    spdlog::info("predict: holding {} session {}'s test days until model v{} (in use: v{})",
-                 front.household(), front.session(), newest_model_for(front),
-                 model_version_.load());
+    spdlog::info("predict: holding {} session {}'s {} days until model v{} (in use: v{})",
+                 front.household(), front.session(), is_test_day(front) ? "test" : "training",
+                 newest_model_for(front), model_version_.load());
     front_blocked_since_ = now;
   }
   if (std::chrono::duration<double>(now - *front_blocked_since_).count() >
       config_.await_timeout_s) {
     const msg::GraphState& front = held_.front();
     return make_error(ErrorCode::kState,
-                      "no model v{} after {} s for {} session {}'s test days ({} states held, "
+                      "no model v{} after {} s for {} session {}'s states ({} states held, "
                       "model v{} in use; is streak-train up?)",
-                      front.session() + 1, config_.await_timeout_s, front.household(),
+                      newest_model_for(front), config_.await_timeout_s, front.household(),
                       front.session(), held_.size(), model_version_.load());
   }
   return ok_status();

@@ -61,11 +61,14 @@ struct PredictConfig {
   // Take no state before this many readers of streak/predict/relocations matched (the robot, a
   // watcher): predictions are volatile, one written before they match is lost to them.
   dds::ReaderWait prediction_readers;
-  // Answer each session's test-day states with that session's model, version session + 1:
-  // hold them (and every state after them, to keep the order) until it is in use, and adopt a
+  // Answer each session's test-day states with that session's model, version session + 1, and
+  // its training-day states with the model of the sessions before it, version session: hold a
+  // state (and every state after it, to keep the order) until that model is in use, and adopt a
   // newer snapshot only when the states reach its session. Ingest's --await-model waits for the
   // model too, but on another host the snapshot can reach predict after the test-day states,
-  // and the next one before them. Requests get the model in use.
+  // and the next one before them. In live mode (no test days) this keeps a lagging predictor
+  // from answering the last ticks of a session with the model trained on them. Requests get the
+  // model in use.
   bool await_model = false;
   // How long a held state may wait for its model before the service fails (is the trainer up?),
   // as ingest's wait for the model: never answered by another model, never held forever.
@@ -123,7 +126,7 @@ class PredictService {
   // With await_model, the newest model that may answer a state of session k: v(k+1), trained
   // on it, for its test days; v(k), trained before it, for its training days.
   static std::uint32_t newest_model_for(const msg::GraphState& state);
-  // A test-day state of session k before model v(k+1) is in use.
+  // A state before the model newest_model_for(state) is in use.
   bool needs_newer_model(const msg::GraphState& state) const;
   void hold(msg::GraphState&& state);
   // False for a state answered (or taken) before; counts and reports a gap before it.

@@ -306,6 +306,9 @@ int main(int argc, char** argv) {
   app.add_option("--robot-factor", live.factor,
                  "live: the robot's pace, F x real time (0: as fast as ingest takes it)")
       ->capture_default_str();
+  app.add_flag("--await-model", live.await_model,
+               "live: every day after a session waits for that session's model, whatever the "
+               "machine's speed (a reproducible learning curve; a robot would not wait)");
   app.add_option("--show-predictions", options.predictions_per_model,
                  "predictions printed per model version")
       ->capture_default_str();

@@ -49,10 +49,20 @@ std::vector<ServiceCommand> service_commands(const PipelineSettings& s) {
   // Live: every day is predicted by the newest model, then learned from; the robot's clock
   // cuts the days and the sessions close every few days or at a new household.
   commands.push_back({"graph", std::move(graph)});
-  commands.push_back(
-      {"ingest",
-       {"--data", s.data_dir, "--live", "--day-start", s.live.day_start, "--days-per-session",
-        std::to_string(s.live.days_per_session), "--state", s.live.ingest_state}});
+  std::vector<std::string> ingest{"--data",
+                                  s.data_dir,
+                                  "--live",
+                                  "--day-start",
+                                  s.live.day_start,
+                                  "--days-per-session",
+                                  std::to_string(s.live.days_per_session),
+                                  "--state",
+                                  s.live.ingest_state};
+  if (s.live.await_model) {
+    ingest.push_back("--await-model");
+    commands[2].args.push_back("--await-model");  // predict: no model on the days it learned
+  }
+  commands.push_back({"ingest", std::move(ingest)});
   std::vector<std::string> robot{"--data",     s.data_dir,
                                  "--days",     s.live.days,
                                  "--max-days", std::to_string(s.live.max_days),

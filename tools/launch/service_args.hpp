@@ -37,6 +37,7 @@ struct PipelineSettings {
     std::string days = "all";  // the robot plays train, test or all days of each household
     int max_days = 0;          // per household (0: all)
     double factor = 0.0;       // the robot's pace, F x real time
+    bool await_model = false;  // ingest holds the stream at a session's end until its model
   } live;
 };
 

@@ -3,7 +3,10 @@
 // robot publishes what it sees of a synthetic household (stamped by its clock, nothing else) and
 // its clock; the samples that arrive over DDS must equal those the scene library makes from the
 // same input (LiveDays + LiveRecorder + assemble_day), bad and late reports are rejected with
-// the reason, and a live ingest restarted from its input log continues the same stream.
+// the reason, a clock tick waits for the observations it names (and not for good for lost ones),
+// and a live ingest restarted from its input log continues the same stream.
+#include <optional>
+
 #include <gmock/gmock.h>
 
 #include "dds_test_support.hpp"
@@ -20,7 +23,8 @@ namespace {
 using testing::Collector;
 using testing::wait_until;
 
-constexpr int kDomain = 164;
+constexpr int kDomain = 164;  // and kDomain + 1
+constexpr int kClockDomain = 185;
 constexpr double kMonday = 1799020800.0;  // 2027-01-04 00:00 UTC
 constexpr double kDay = 86400.0;
 
@@ -38,8 +42,9 @@ std::vector<scene::RobotReport> reports_of(const std::vector<scene::DayLog>& log
   return out;
 }
 
-msg::RobotObservation to_msg(const scene::RobotReport& report) {
+msg::RobotObservation to_msg(const scene::RobotReport& report, std::uint64_t seq = 0) {
   msg::RobotObservation message;
+  message.seq(seq);
   message.household(report.household);
   message.stamp_s(report.stamp_s);
   message.object_id(report.object_id);
@@ -83,6 +88,20 @@ class LiveIngestTest : public ::testing::Test {
     return samples;
   }
 
+  // A graph service with no buffer and no predictor to wait for, on its own participant.
+  void start_graph(int domain) {
+    graph_ctx_ = testing::loopback_context(domain, "test-graph");
+    ASSERT_TRUE(graph_ctx_);
+    services::GraphConfig config;
+    config.data_dir = data_.path();
+    config.sample_window = 0;
+    config.state_window = 0;
+    auto graph = services::GraphService::create(*graph_ctx_, config);
+    ASSERT_TRUE(graph.ok()) << graph.error().message;
+    graph_ = std::move(*graph);
+    graph_thread_.emplace(*graph_);
+  }
+
   services::IngestConfig ingest_config(const std::string& state) const {
     services::IngestConfig config;
     config.data_dir = data_.path();
@@ -109,13 +128,15 @@ class LiveIngestTest : public ::testing::Test {
   scene::Dataset expected_;
   std::vector<scene::DayLog> logs_;
   scene::LiveOptions options_;
+  std::unique_ptr<dds::ServiceContext> graph_ctx_;
+  std::unique_ptr<services::GraphService> graph_;
+  std::optional<testing::Background<services::GraphService>> graph_thread_;  // stops first
 };
 
 TEST_F(LiveIngestTest, RobotReportsBecomeTheLibrarysLiveDaysAndBadOnesAreRejected) {
-  auto graph_ctx = testing::loopback_context(kDomain, "test-graph");
   auto ingest_ctx = testing::loopback_context(kDomain, "test-ingest");
   auto robot_ctx = testing::loopback_context(kDomain, "test-robot");
-  ASSERT_TRUE(graph_ctx && ingest_ctx && robot_ctx);
+  ASSERT_TRUE(ingest_ctx && robot_ctx);
   Collector<msg::TrainingSamplePubSubType> samples(*robot_ctx, dds::topics::kSamples);
   Collector<msg::SessionEventPubSubType> events(*robot_ctx, dds::topics::kSampleEvents);
   Collector<msg::RejectPubSubType> rejects(*robot_ctx, dds::topics::kRejects);
@@ -124,13 +145,8 @@ TEST_F(LiveIngestTest, RobotReportsBecomeTheLibrarysLiveDaysAndBadOnesAreRejecte
   auto clock = dds::Writer<msg::RobotClockPubSubType>::create(*robot_ctx, dds::topics::kClock);
   ASSERT_TRUE(robot.ok() && clock.ok());
 
-  services::GraphConfig graph_config;
-  graph_config.data_dir = data_.path();
-  graph_config.sample_window = 0;  // no buffer and no predictor here
-  graph_config.state_window = 0;
-  auto graph = services::GraphService::create(*graph_ctx, graph_config);
-  ASSERT_TRUE(graph.ok()) << graph.error().message;
-  testing::Background graph_thread(**graph);
+  start_graph(kDomain);
+  if (HasFatalFailure()) return;
   auto sut = services::IngestService::create(*ingest_ctx, ingest_config(""));
   ASSERT_TRUE(sut.ok()) << sut.error().message;
   testing::Background ingest_thread(**sut);
@@ -138,7 +154,7 @@ TEST_F(LiveIngestTest, RobotReportsBecomeTheLibrarysLiveDaysAndBadOnesAreRejecte
   ASSERT_TRUE((*clock)->wait_for_readers(1, std::chrono::seconds(30)));
   ASSERT_TRUE(wait_until([&] {
     return samples.matched() > 0 && events.matched() > 0 && (*sut)->n_raw_writers() > 0 &&
-           (*graph)->n_observation_writers() > 0;
+           graph_->n_observation_writers() > 0;
   }));
 
   // Two days; in the first, a relation outside the enum (refused on the wire), an unknown
@@ -197,22 +213,16 @@ TEST_F(LiveIngestTest, RobotReportsBecomeTheLibrarysLiveDaysAndBadOnesAreRejecte
 }
 
 TEST_F(LiveIngestTest, ARestartedLiveIngestReplaysItsLogAndTheStreamGoesOn) {
-  auto graph_ctx = testing::loopback_context(kDomain + 1, "test-graph");
   auto robot_ctx = testing::loopback_context(kDomain + 1, "test-robot");
-  ASSERT_TRUE(graph_ctx && robot_ctx);
+  ASSERT_TRUE(robot_ctx);
   Collector<msg::TrainingSamplePubSubType> samples(*robot_ctx, dds::topics::kSamples);
   Collector<msg::SessionEventPubSubType> events(*robot_ctx, dds::topics::kSampleEvents);
   auto robot = dds::Writer<msg::RobotObservationPubSubType>::create(*robot_ctx,
                                                                     dds::topics::kRawObservations);
   auto clock = dds::Writer<msg::RobotClockPubSubType>::create(*robot_ctx, dds::topics::kClock);
   ASSERT_TRUE(robot.ok() && clock.ok());
-  services::GraphConfig graph_config;
-  graph_config.data_dir = data_.path();
-  graph_config.sample_window = 0;
-  graph_config.state_window = 0;
-  auto graph = services::GraphService::create(*graph_ctx, graph_config);
-  ASSERT_TRUE(graph.ok()) << graph.error().message;
-  testing::Background graph_thread(**graph);
+  start_graph(kDomain + 1);
+  if (HasFatalFailure()) return;
 
   const std::vector<scene::RobotReport> reports = reports_of(logs_, 3);
   const std::size_t first_day = logs_[0].observations.size();
@@ -231,7 +241,7 @@ TEST_F(LiveIngestTest, ARestartedLiveIngestReplaysItsLogAndTheStreamGoesOn) {
     testing::Background ingest_thread(**sut);
     ASSERT_TRUE(wait_until([&] {
       return (*sut)->n_raw_writers() > 0 && (*robot)->matched() > 0 && (*clock)->matched() > 0 &&
-             (*graph)->n_observation_writers() > 0;
+             graph_->n_observation_writers() > 0;
     }));
     for (std::size_t i = from; i < to; ++i) ASSERT_TRUE((*robot)->write(to_msg(reports[i])).ok());
     ASSERT_TRUE((*robot)->wait_for_acknowledgments(std::chrono::seconds(30)));
@@ -260,6 +270,61 @@ TEST_F(LiveIngestTest, ARestartedLiveIngestReplaysItsLogAndTheStreamGoesOn) {
   EXPECT_EQ(recorder.sessions().size(), 2U);
   EXPECT_EQ(recorder.sessions()[1].days.size(), 2U);
   expect_samples(samples.items(), expected, static_cast<std::size_t>(expected_.vocabulary.size()));
+}
+
+TEST_F(LiveIngestTest, AClockTickWaitsForTheObservationsItNamesButNotForLostOnes) {
+  auto ingest_ctx = testing::loopback_context(kClockDomain, "test-ingest");
+  auto robot_ctx = testing::loopback_context(kClockDomain, "test-robot");
+  ASSERT_TRUE(ingest_ctx && robot_ctx);
+  Collector<msg::TrainingSamplePubSubType> samples(*robot_ctx, dds::topics::kSamples);
+  Collector<msg::SessionEventPubSubType> events(*robot_ctx, dds::topics::kSampleEvents);
+  Collector<msg::RejectPubSubType> rejects(*robot_ctx, dds::topics::kRejects);
+  auto robot = dds::Writer<msg::RobotObservationPubSubType>::create(*robot_ctx,
+                                                                    dds::topics::kRawObservations);
+  auto clock = dds::Writer<msg::RobotClockPubSubType>::create(*robot_ctx, dds::topics::kClock);
+  ASSERT_TRUE(robot.ok() && clock.ok());
+  start_graph(kClockDomain);
+  if (HasFatalFailure()) return;
+  auto sut = services::IngestService::create(*ingest_ctx, ingest_config(""));
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  testing::Background ingest_thread(**sut);
+  ASSERT_TRUE(wait_until([&] {
+    return samples.matched() > 0 && events.matched() > 0 && (*sut)->n_raw_writers() > 0 &&
+           (*clock)->matched() > 0 && graph_->n_observation_writers() > 0;
+  }));
+  auto n_session_ends = [&] {
+    int n = 0;
+    for (const auto& event : events.items()) n += event.kind() == msg::SESSION_END;
+    return n;
+  };
+
+  // Two days' reports with the robot's seqs 1..n, and a tick of Wednesday 06:00 that names the
+  // last of them, written first: taken first, it would make every report hours late.
+  const std::vector<scene::RobotReport> reports = reports_of(logs_, 2);
+  const double wednesday_s = kMonday + 2 * kDay + 6 * 3600.0;
+  scene::LiveRecorder recorder;
+  const auto expected = offline_samples(reports, wednesday_s, recorder);
+  msg::RobotClock tick;
+  tick.stamp_s(wednesday_s);
+  tick.last_seq(reports.size());
+  ASSERT_TRUE((*clock)->write(tick).ok());
+  ASSERT_TRUE((*clock)->wait_for_acknowledgments(std::chrono::seconds(30)));
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    ASSERT_TRUE((*robot)->write(to_msg(reports[i], i + 1)).ok());
+  }
+  ASSERT_TRUE(wait_until([&] { return n_session_ends() == 1; }));
+  expect_samples(samples.items(), expected, static_cast<std::size_t>(expected_.vocabulary.size()));
+  EXPECT_EQ(rejects.size(), 0U);
+
+  // A tick naming three observations that never come (lost while ingest was down, say) is held
+  // for a while, then taken without them: Wednesday and Thursday close the next session.
+  tick.stamp_s(kMonday + 4 * kDay + 6 * 3600.0);
+  tick.last_seq(reports.size() + 3);
+  ASSERT_TRUE((*clock)->write(tick).ok());
+  ASSERT_TRUE(wait_until([&] { return n_session_ends() == 2; }));
+  EXPECT_EQ(rejects.size(), 0U);
+  ingest_thread.stop();
+  EXPECT_TRUE(ingest_thread.ok());
 }
 
 }  // namespace

@@ -252,7 +252,7 @@ class PredictServiceTest : public ::testing::Test {
   }
 
   // The predictions so far: tick k answered by model version versions[k], with the rollout of
-  // models[versions[k] - 1].
+  // models[versions[k] - 1] (version 0, no model: no relocations).
   void expect_answered_by(const std::vector<std::uint32_t>& versions,
                           const std::vector<model::Gtm<float>*>& models) {
     const auto predictions = predictions_->items();
@@ -261,6 +261,10 @@ class PredictServiceTest : public ::testing::Test {
       SCOPED_TRACE(k);
       EXPECT_EQ(predictions[k].tick(), k);
       EXPECT_EQ(predictions[k].model_version(), versions[k]);
+      if (versions[k] == 0) {  // no model: no relocations
+        EXPECT_TRUE(predictions[k].relocations().empty());
+        continue;
+      }
       expect_same(
           reference_rollout(*models[versions[k] - 1], vocabulary_, states_[k], times_[k], 12, 0.0),
           predictions[k].relocations());
@@ -422,7 +426,7 @@ TEST_F(PredictServiceTest, NewestModelIsUsedAsSoonAsItArrives) {
 
 // The stale-model bug across hosts: the snapshot of session 1 (v2) reaches predict after that
 // session's test-day states. With await_model they wait for it, in order, and so does every
-// state behind them; training-day states and session 0's test days need no newer model.
+// state behind them; session 1's training days and session 0's test days need only v1.
 TEST_F(PredictServiceTest, AwaitModelHoldsTestDayStatesUntilTheirSessionsModelIsInUse) {
   services::PredictConfig config;
   config.await_model = true;
@@ -431,7 +435,7 @@ TEST_F(PredictServiceTest, AwaitModelHoldsTestDayStatesUntilTheirSessionsModelIs
   model::Gtm<float> v2 = sticky_model(22);
   publish_model(1, v1.params());
   publish_state_of(0, 0, scene::Split::kTest);   // session 0's test day: v1 serves it
-  publish_state_of(1, 1, scene::Split::kTrain);  // session 1's training days: no model needed
+  publish_state_of(1, 1, scene::Split::kTrain);  // session 1's training days: v1 too
   ASSERT_TRUE(wait_predictions(2));
   publish_state_of(2, 1, scene::Split::kTest);  // needs v2
   publish_state_of(3, 1, scene::Split::kTest);
@@ -466,6 +470,25 @@ TEST_F(PredictServiceTest, AwaitModelAnswersEachSessionsTestDaysWithItsModelWhen
   ASSERT_TRUE(wait_predictions(4));
   expect_answered_by({1, 1, 1, 2}, {&v1, &v2});
   EXPECT_EQ(sut_->counts().n_models, 2u);
+}
+
+// Live mode's days are all training days: a predictor that lags behind a burst of states gets
+// the model of session 0 (v1) while session 0's last states still wait, and must answer them
+// with no model (v0), and session 1's first state only once v1 is in use, not before it came.
+TEST_F(PredictServiceTest, AwaitModelAnswersTrainingDaysWithTheModelOfTheSessionsBefore) {
+  services::PredictConfig config;
+  config.await_model = true;
+  start(186, config);
+  model::Gtm<float> v1 = sticky_model(25);
+  publish_model(1, v1.params());
+  ASSERT_TRUE(snapshots_->wait_for_acknowledgments(kWait));
+  publish_state_of(0, 0, scene::Split::kTrain);  // learned by v1: not by it
+  publish_state_of(1, 1, scene::Split::kTrain);
+  ASSERT_TRUE(wait_predictions(2));
+  expect_answered_by({0, 1}, {&v1});
+  publish_state_of(2, 2, scene::Split::kTrain);  // needs v2, which is not out
+  ASSERT_TRUE(wait_until([&] { return sut_->counts().n_held == 1; }, kWait));
+  EXPECT_EQ(sut_->counts().n_states, 2u);
 }
 
 // The hold is bounded: without its model the held state is never answered by another one, and

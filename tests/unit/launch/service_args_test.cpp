@@ -80,6 +80,30 @@ TEST(ServiceArgsTest, PredictKeepsItsStateAndItsScores) {
   EXPECT_EQ(value_of(predict, "--scores"), "out/predict-scores.db");
 }
 
+TEST(ServiceArgsTest, LiveModeAddsTheRobotAndHandsIngestItsSchedule) {
+  PipelineSettings s = settings();
+  s.live.on = true;
+  s.live.days_per_session = 3;
+  s.live.ingest_state = "out/ingest-live.sqlite";
+  const auto plain = service_commands(s);
+  std::vector<std::string> names;
+  for (const ServiceCommand& command : plain) names.push_back(command.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"buffer", "train", "predict", "graph", "ingest",
+                                             "robot-sim"}));
+  const auto& ingest = command_of(plain, "ingest").args;
+  EXPECT_EQ(value_of(command_of(plain, "ingest"), "--days-per-session"), "3");
+  EXPECT_EQ(value_of(command_of(plain, "ingest"), "--state"), "out/ingest-live.sqlite");
+  EXPECT_EQ(std::count(ingest.begin(), ingest.end(), "--await-model"), 0);
+  const auto& predict = command_of(plain, "predict").args;
+  EXPECT_EQ(std::count(predict.begin(), predict.end(), "--await-model"), 0);
+  s.live.await_model = true;
+  const auto awaited = service_commands(s);
+  for (const char* name : {"ingest", "predict"}) {
+    const auto& awaiting = command_of(awaited, name).args;
+    EXPECT_EQ(std::count(awaiting.begin(), awaiting.end(), "--await-model"), 1) << name;
+  }
+}
+
 TEST(ServiceArgsTest, AnUnsetLearningFlagLeavesThePresetsValue) {
   PipelineSettings s = settings();
   s.learning = {};
