@@ -88,10 +88,21 @@ class LiveIngestTest : public ::testing::Test {
     return samples;
   }
 
-  // A graph service with no buffer and no predictor to wait for, on its own participant.
-  void start_graph(int domain) {
+  // On domain: the robot's participant (its writers, and collectors of what ingest and graph
+  // publish) and a graph service with no buffer and no predictor to wait for.
+  void open_robot_and_graph(int domain) {
+    robot_ctx_ = testing::loopback_context(domain, "test-robot");
     graph_ctx_ = testing::loopback_context(domain, "test-graph");
-    ASSERT_TRUE(graph_ctx_);
+    ASSERT_TRUE(robot_ctx_ && graph_ctx_);
+    samples_.emplace(*robot_ctx_, dds::topics::kSamples);
+    events_.emplace(*robot_ctx_, dds::topics::kSampleEvents);
+    rejects_.emplace(*robot_ctx_, dds::topics::kRejects);
+    auto robot = dds::Writer<msg::RobotObservationPubSubType>::create(
+        *robot_ctx_, dds::topics::kRawObservations);
+    auto clock = dds::Writer<msg::RobotClockPubSubType>::create(*robot_ctx_, dds::topics::kClock);
+    ASSERT_TRUE(robot.ok() && clock.ok());
+    robot_ = std::move(*robot);
+    clock_ = std::move(*clock);
     services::GraphConfig config;
     config.data_dir = data_.path();
     config.sample_window = 0;
@@ -100,6 +111,20 @@ class LiveIngestTest : public ::testing::Test {
     ASSERT_TRUE(graph.ok()) << graph.error().message;
     graph_ = std::move(*graph);
     graph_thread_.emplace(*graph_);
+  }
+
+  // Both ends of every hop of the robot -> ingest -> graph -> collectors path matched.
+  bool matched(const services::IngestService& ingest) const {
+    return wait_until([&] {
+      return samples_->matched() > 0 && events_->matched() > 0 && ingest.n_raw_writers() > 0 &&
+             robot_->matched() > 0 && clock_->matched() > 0 && graph_->n_observation_writers() > 0;
+    });
+  }
+
+  int n_session_ends() const {
+    int n = 0;
+    for (const auto& event : events_->items()) n += event.kind() == msg::SESSION_END;
+    return n;
   }
 
   services::IngestConfig ingest_config(const std::string& state) const {
@@ -128,34 +153,26 @@ class LiveIngestTest : public ::testing::Test {
   scene::Dataset expected_;
   std::vector<scene::DayLog> logs_;
   scene::LiveOptions options_;
+  std::unique_ptr<dds::ServiceContext> robot_ctx_;
   std::unique_ptr<dds::ServiceContext> graph_ctx_;
+  std::optional<Collector<msg::TrainingSamplePubSubType>> samples_;
+  std::optional<Collector<msg::SessionEventPubSubType>> events_;
+  std::optional<Collector<msg::RejectPubSubType>> rejects_;
+  std::unique_ptr<dds::Writer<msg::RobotObservationPubSubType>> robot_;
+  std::unique_ptr<dds::Writer<msg::RobotClockPubSubType>> clock_;
   std::unique_ptr<services::GraphService> graph_;
   std::optional<testing::Background<services::GraphService>> graph_thread_;  // stops first
 };
 
 TEST_F(LiveIngestTest, RobotReportsBecomeTheLibrarysLiveDaysAndBadOnesAreRejected) {
-  auto ingest_ctx = testing::loopback_context(kDomain, "test-ingest");
-  auto robot_ctx = testing::loopback_context(kDomain, "test-robot");
-  ASSERT_TRUE(ingest_ctx && robot_ctx);
-  Collector<msg::TrainingSamplePubSubType> samples(*robot_ctx, dds::topics::kSamples);
-  Collector<msg::SessionEventPubSubType> events(*robot_ctx, dds::topics::kSampleEvents);
-  Collector<msg::RejectPubSubType> rejects(*robot_ctx, dds::topics::kRejects);
-  auto robot = dds::Writer<msg::RobotObservationPubSubType>::create(*robot_ctx,
-                                                                    dds::topics::kRawObservations);
-  auto clock = dds::Writer<msg::RobotClockPubSubType>::create(*robot_ctx, dds::topics::kClock);
-  ASSERT_TRUE(robot.ok() && clock.ok());
-
-  start_graph(kDomain);
+  open_robot_and_graph(kDomain);
   if (HasFatalFailure()) return;
+  auto ingest_ctx = testing::loopback_context(kDomain, "test-ingest");
+  ASSERT_TRUE(ingest_ctx);
   auto sut = services::IngestService::create(*ingest_ctx, ingest_config(""));
   ASSERT_TRUE(sut.ok()) << sut.error().message;
   testing::Background ingest_thread(**sut);
-  ASSERT_TRUE((*robot)->wait_for_readers(1, std::chrono::seconds(30)));
-  ASSERT_TRUE((*clock)->wait_for_readers(1, std::chrono::seconds(30)));
-  ASSERT_TRUE(wait_until([&] {
-    return samples.matched() > 0 && events.matched() > 0 && (*sut)->n_raw_writers() > 0 &&
-           graph_->n_observation_writers() > 0;
-  }));
+  ASSERT_TRUE(matched(**sut));
 
   // Two days; in the first, a relation outside the enum (refused on the wire), an unknown
   // location id, and a report 20 minutes older than the robot's time minus the 10-minute bound.
@@ -176,35 +193,31 @@ TEST_F(LiveIngestTest, RobotReportsBecomeTheLibrarysLiveDaysAndBadOnesAreRejecte
   ASSERT_EQ(recorder.rejects().size(), 2U);
 
   for (std::size_t i = 0; i < reports.size(); ++i) {
-    ASSERT_TRUE((*robot)->write(to_msg(reports[i])).ok());
+    ASSERT_TRUE(robot_->write(to_msg(reports[i])).ok());
     if (i == middle) {
       msg::RobotObservation bad = to_msg(reports[i]);
       bad.relation(static_cast<msg::Relation>(7));
-      ASSERT_TRUE((*robot)->write(bad).ok());
+      ASSERT_TRUE(robot_->write(bad).ok());
     }
   }
-  ASSERT_TRUE((*robot)->wait_for_acknowledgments(std::chrono::seconds(30)));
+  ASSERT_TRUE(robot_->wait_for_acknowledgments(std::chrono::seconds(30)));
   msg::RobotClock now;
   now.stamp_s(end_s);
-  ASSERT_TRUE((*clock)->write(now).ok());
+  ASSERT_TRUE(clock_->write(now).ok());
 
-  ASSERT_TRUE(wait_until([&] {
-    for (const auto& event : events.items()) {
-      if (event.kind() == msg::SESSION_END) return true;
-    }
-    return false;
-  }));
-  expect_samples(samples.items(), expected, static_cast<std::size_t>(expected_.vocabulary.size()));
-  ASSERT_TRUE(wait_until([&] { return rejects.size() == 3; }));
+  ASSERT_TRUE(wait_until([&] { return n_session_ends() == 1; }));
+  expect_samples(samples_->items(), expected,
+                 static_cast<std::size_t>(expected_.vocabulary.size()));
+  ASSERT_TRUE(wait_until([&] { return rejects_->size() == 3; }));
   std::vector<std::string> reasons;
-  for (const auto& reject : rejects.items()) reasons.push_back(reject.reason());
+  for (const auto& reject : rejects_->items()) reasons.push_back(reject.reason());
   EXPECT_THAT(reasons,
               ::testing::UnorderedElementsAre(::testing::HasSubstr("unknown relation value 7"),
                                               ::testing::HasSubstr("unknown location id 424242"),
                                               ::testing::HasSubstr("1200.000 s late")));
   // Two days of one session: a DAY_END per day, then TRAIN_END and SESSION_END.
   std::vector<msg::SessionEventKind> kinds;
-  for (const auto& event : events.items()) kinds.push_back(event.kind());
+  for (const auto& event : events_->items()) kinds.push_back(event.kind());
   EXPECT_THAT(kinds, ::testing::ElementsAre(msg::SESSION_BEGIN, msg::DAY_BEGIN, msg::DAY_END,
                                             msg::DAY_BEGIN, msg::DAY_END, msg::TRAIN_END,
                                             msg::SESSION_END, msg::SESSION_BEGIN, msg::DAY_BEGIN));
@@ -213,15 +226,7 @@ TEST_F(LiveIngestTest, RobotReportsBecomeTheLibrarysLiveDaysAndBadOnesAreRejecte
 }
 
 TEST_F(LiveIngestTest, ARestartedLiveIngestReplaysItsLogAndTheStreamGoesOn) {
-  auto robot_ctx = testing::loopback_context(kDomain + 1, "test-robot");
-  ASSERT_TRUE(robot_ctx);
-  Collector<msg::TrainingSamplePubSubType> samples(*robot_ctx, dds::topics::kSamples);
-  Collector<msg::SessionEventPubSubType> events(*robot_ctx, dds::topics::kSampleEvents);
-  auto robot = dds::Writer<msg::RobotObservationPubSubType>::create(*robot_ctx,
-                                                                    dds::topics::kRawObservations);
-  auto clock = dds::Writer<msg::RobotClockPubSubType>::create(*robot_ctx, dds::topics::kClock);
-  ASSERT_TRUE(robot.ok() && clock.ok());
-  start_graph(kDomain + 1);
+  open_robot_and_graph(kDomain + 1);
   if (HasFatalFailure()) return;
 
   const std::vector<scene::RobotReport> reports = reports_of(logs_, 3);
@@ -239,17 +244,14 @@ TEST_F(LiveIngestTest, ARestartedLiveIngestReplaysItsLogAndTheStreamGoesOn) {
     auto sut = services::IngestService::create(*ingest_ctx, ingest_config(state));
     ASSERT_TRUE(sut.ok()) << sut.error().message;
     testing::Background ingest_thread(**sut);
-    ASSERT_TRUE(wait_until([&] {
-      return (*sut)->n_raw_writers() > 0 && (*robot)->matched() > 0 && (*clock)->matched() > 0 &&
-             graph_->n_observation_writers() > 0;
-    }));
-    for (std::size_t i = from; i < to; ++i) ASSERT_TRUE((*robot)->write(to_msg(reports[i])).ok());
-    ASSERT_TRUE((*robot)->wait_for_acknowledgments(std::chrono::seconds(30)));
+    ASSERT_TRUE(matched(**sut));
+    for (std::size_t i = from; i < to; ++i) ASSERT_TRUE(robot_->write(to_msg(reports[i])).ok());
+    ASSERT_TRUE(robot_->wait_for_acknowledgments(std::chrono::seconds(30)));
     if (last) {
       msg::RobotClock now;
       now.stamp_s(end_s);
-      ASSERT_TRUE((*clock)->write(now).ok());
-      ASSERT_TRUE((*clock)->wait_for_acknowledgments(std::chrono::seconds(30)));
+      ASSERT_TRUE(clock_->write(now).ok());
+      ASSERT_TRUE(clock_->wait_for_acknowledgments(std::chrono::seconds(30)));
     }
     // Everything sent was taken in (logged) before the stop.
     ASSERT_TRUE(wait_until([&] { return (*sut)->n_received() == to - from + (last ? 1 : 0); }));
@@ -259,44 +261,24 @@ TEST_F(LiveIngestTest, ARestartedLiveIngestReplaysItsLogAndTheStreamGoesOn) {
   run_ingest(0, cut, false);
   run_ingest(cut, reports.size(), true);
 
-  auto n_session_ends = [&] {
-    int n = 0;
-    for (const auto& event : events.items()) n += event.kind() == msg::SESSION_END;
-    return n;
-  };
   // Three days at two per session, and Thursday's begun: one closed session and one open.
   ASSERT_TRUE(
-      wait_until([&] { return samples.size() >= expected.size() && n_session_ends() == 1; }));
+      wait_until([&] { return samples_->size() >= expected.size() && n_session_ends() == 1; }));
   EXPECT_EQ(recorder.sessions().size(), 2U);
   EXPECT_EQ(recorder.sessions()[1].days.size(), 2U);
-  expect_samples(samples.items(), expected, static_cast<std::size_t>(expected_.vocabulary.size()));
+  expect_samples(samples_->items(), expected,
+                 static_cast<std::size_t>(expected_.vocabulary.size()));
 }
 
 TEST_F(LiveIngestTest, AClockTickWaitsForTheObservationsItNamesButNotForLostOnes) {
-  auto ingest_ctx = testing::loopback_context(kClockDomain, "test-ingest");
-  auto robot_ctx = testing::loopback_context(kClockDomain, "test-robot");
-  ASSERT_TRUE(ingest_ctx && robot_ctx);
-  Collector<msg::TrainingSamplePubSubType> samples(*robot_ctx, dds::topics::kSamples);
-  Collector<msg::SessionEventPubSubType> events(*robot_ctx, dds::topics::kSampleEvents);
-  Collector<msg::RejectPubSubType> rejects(*robot_ctx, dds::topics::kRejects);
-  auto robot = dds::Writer<msg::RobotObservationPubSubType>::create(*robot_ctx,
-                                                                    dds::topics::kRawObservations);
-  auto clock = dds::Writer<msg::RobotClockPubSubType>::create(*robot_ctx, dds::topics::kClock);
-  ASSERT_TRUE(robot.ok() && clock.ok());
-  start_graph(kClockDomain);
+  open_robot_and_graph(kClockDomain);
   if (HasFatalFailure()) return;
+  auto ingest_ctx = testing::loopback_context(kClockDomain, "test-ingest");
+  ASSERT_TRUE(ingest_ctx);
   auto sut = services::IngestService::create(*ingest_ctx, ingest_config(""));
   ASSERT_TRUE(sut.ok()) << sut.error().message;
   testing::Background ingest_thread(**sut);
-  ASSERT_TRUE(wait_until([&] {
-    return samples.matched() > 0 && events.matched() > 0 && (*sut)->n_raw_writers() > 0 &&
-           (*clock)->matched() > 0 && graph_->n_observation_writers() > 0;
-  }));
-  auto n_session_ends = [&] {
-    int n = 0;
-    for (const auto& event : events.items()) n += event.kind() == msg::SESSION_END;
-    return n;
-  };
+  ASSERT_TRUE(matched(**sut));
 
   // Two days' reports with the robot's seqs 1..n, and a tick of Wednesday 06:00 that names the
   // last of them, written first: taken first, it would make every report hours late.
@@ -307,22 +289,23 @@ TEST_F(LiveIngestTest, AClockTickWaitsForTheObservationsItNamesButNotForLostOnes
   msg::RobotClock tick;
   tick.stamp_s(wednesday_s);
   tick.last_seq(reports.size());
-  ASSERT_TRUE((*clock)->write(tick).ok());
-  ASSERT_TRUE((*clock)->wait_for_acknowledgments(std::chrono::seconds(30)));
+  ASSERT_TRUE(clock_->write(tick).ok());
+  ASSERT_TRUE(clock_->wait_for_acknowledgments(std::chrono::seconds(30)));
   for (std::size_t i = 0; i < reports.size(); ++i) {
-    ASSERT_TRUE((*robot)->write(to_msg(reports[i], i + 1)).ok());
+    ASSERT_TRUE(robot_->write(to_msg(reports[i], i + 1)).ok());
   }
   ASSERT_TRUE(wait_until([&] { return n_session_ends() == 1; }));
-  expect_samples(samples.items(), expected, static_cast<std::size_t>(expected_.vocabulary.size()));
-  EXPECT_EQ(rejects.size(), 0U);
+  expect_samples(samples_->items(), expected,
+                 static_cast<std::size_t>(expected_.vocabulary.size()));
+  EXPECT_EQ(rejects_->size(), 0U);
 
   // A tick naming three observations that never come (lost while ingest was down, say) is held
   // for a while, then taken without them: Wednesday and Thursday close the next session.
   tick.stamp_s(kMonday + 4 * kDay + 6 * 3600.0);
   tick.last_seq(reports.size() + 3);
-  ASSERT_TRUE((*clock)->write(tick).ok());
+  ASSERT_TRUE(clock_->write(tick).ok());
   ASSERT_TRUE(wait_until([&] { return n_session_ends() == 2; }));
-  EXPECT_EQ(rejects.size(), 0U);
+  EXPECT_EQ(rejects_->size(), 0U);
   ingest_thread.stop();
   EXPECT_TRUE(ingest_thread.ok());
 }

@@ -91,6 +91,17 @@ class LivePipelineTest : public ::testing::Test {
     feed(script.finish());
   }
 
+  // prepare(), then the live days the robot's script makes (recorder_) and their closed
+  // sessions as households of training days, in session order (sessions_).
+  void plan(std::int32_t n_households, std::int32_t n_days, std::int32_t days_per_session,
+            std::int32_t n_epochs) {
+    prepare(n_households, n_days, days_per_session, n_epochs);
+    if (HasFatalFailure()) return;
+    record_offline(recorder_);
+    if (HasFatalFailure()) return;
+    closed_sessions(recorder_, sessions_);
+  }
+
   // The recorder's closed sessions as households of training days, in session order.
   void closed_sessions(const scene::LiveRecorder& recorder, std::vector<scene::Household>& out) {
     for (const auto& live_session : recorder.sessions()) {
@@ -213,6 +224,8 @@ class LivePipelineTest : public ::testing::Test {
   scene::LiveOptions live_;
   learn::StrategyConfig config_;
   robot_sim::RobotSimConfig robot_;
+  scene::LiveRecorder recorder_;
+  std::vector<scene::Household> sessions_;
 
   std::unique_ptr<dds::ServiceContext> probe_;
   std::optional<Collector<msg::ModelSnapshotPubSubType>> snapshots_;
@@ -236,40 +249,28 @@ class LivePipelineTest : public ::testing::Test {
 };
 
 TEST_F(LivePipelineTest, FiveServicesLearnTheLiveDaysAsTheOfflineCoreDoes) {
-  prepare(2, 4, 2, 2);
-  if (HasFatalFailure()) return;
-  scene::LiveRecorder recorder;
-  record_offline(recorder);
+  plan(2, 4, 2, 2);
   if (HasFatalFailure()) return;
   // Two households of four days, two days a session: household0's two sessions, then its fifth
   // day (from 05:00 until the robot reports from household1 at its first time) closed by the
   // new context, then household1's two; household1's fifth day is open.
-  std::vector<scene::Household> sessions;
-  closed_sessions(recorder, sessions);
-  if (HasFatalFailure()) return;
-  ASSERT_EQ(sessions.size(), 5U);
-  EXPECT_EQ(sessions[2].train.size(), 1U);
-  EXPECT_TRUE(recorder.rejects().empty());
+  ASSERT_EQ(sessions_.size(), 5U);
+  EXPECT_EQ(sessions_[2].train.size(), 1U);
+  EXPECT_TRUE(recorder_.rejects().empty());
 
-  run_pipeline(kDomain, sessions.size(), false);
+  run_pipeline(kDomain, sessions_.size(), false);
   if (HasFatalFailure()) return;
-  expect_offline_equality(sessions);
+  expect_offline_equality(sessions_);
 }
 
 TEST_F(LivePipelineTest, TheOnlineScoreOfAHabitualHouseholdRisesAsTheNightsTrain) {
   constexpr std::int32_t kDays = 12;
   constexpr std::int32_t kDaysPerSession = 3;
-  prepare(1, kDays, kDaysPerSession, 8);
+  plan(1, kDays, kDaysPerSession, 8);
   if (HasFatalFailure()) return;
-  scene::LiveRecorder recorder;
-  record_offline(recorder);
-  if (HasFatalFailure()) return;
-  std::vector<scene::Household> sessions;
-  closed_sessions(recorder, sessions);
-  if (HasFatalFailure()) return;
-  ASSERT_EQ(sessions.size(), static_cast<std::size_t>(kDays / kDaysPerSession));
+  ASSERT_EQ(sessions_.size(), static_cast<std::size_t>(kDays / kDaysPerSession));
 
-  run_pipeline(kCurveDomain, sessions.size(), true);
+  run_pipeline(kCurveDomain, sessions_.size(), true);
   if (HasFatalFailure()) return;
   // Every closed day is scored (the open thirteenth is not), each by the model of the sessions
   // before it: ingest held the stream at every session's end until that model was out, and
@@ -290,7 +291,7 @@ TEST_F(LivePipelineTest, TheOnlineScoreOfAHabitualHouseholdRisesAsTheNightsTrain
   }
   // The learning curve: the last session's days (mean Moved Correct) score best, 20 points and
   // more above the first's (measured: 0.0, 31.1, 22.9, 50.4 over the four sessions' days).
-  std::vector<double> per_session(sessions.size(), 0.0);
+  std::vector<double> per_session(sessions_.size(), 0.0);
   for (std::int32_t day = 0; day < kDays; ++day) {
     ASSERT_GE(moved_correct[static_cast<std::size_t>(day)], 0.0) << "day " << day << " unscored";
     per_session[static_cast<std::size_t>(day / kDaysPerSession)] +=
@@ -304,7 +305,7 @@ TEST_F(LivePipelineTest, TheOnlineScoreOfAHabitualHouseholdRisesAsTheNightsTrain
   EXPECT_GT(per_session.back(), per_session.front() + 20.0) << curve;
   EXPECT_GT(per_session.back(), *std::max_element(per_session.begin(), per_session.end() - 1))
       << curve;
-  expect_offline_equality(sessions);
+  expect_offline_equality(sessions_);
 }
 
 }  // namespace
