@@ -87,7 +87,10 @@ Status IngestService::follow_live(const GraphPosition& position) {
   live_days_ = std::move(*live_days);
   Status replayed = input_log_->replay(
       [this](const scene::RobotReport& report) { return live_days_->offer(report); },
-      [this](double stamp_s) { return live_days_->clock(stamp_s); });
+      [this](double stamp_s) {
+        newest_clock_s_ = std::max(newest_clock_s_, stamp_s);
+        return live_days_->clock(stamp_s);
+      });
   if (!replayed) return replayed;
   if (input_log_->n_entries() > 0) {
     spdlog::info(
@@ -103,6 +106,11 @@ Status IngestService::take(const RobotInput& input) {
   if (const auto* clock = std::get_if<msg::RobotClock>(&input)) {
     if (!std::isfinite(clock->stamp_s())) {
       status_->reject(dds::topics::kClock.name, "clock", "stamp is not a finite time");
+      return ok_status();
+    }
+    // The history a restarted ingest receives holds ticks it had logged: robot time only grows.
+    if (clock->stamp_s() <= newest_clock_s_ && held_clocks_.empty()) {
+      ++n_redelivered_;
       return ok_status();
     }
     // A tick may overtake the observations before it (another topic): it waits for them.
@@ -122,6 +130,12 @@ Status IngestService::take(const RobotInput& input) {
                     report.error().message);
     return release_clocks();
   }
+  auto logged_before = input_log_->contains(*report);
+  if (!logged_before) return logged_before.error();
+  if (*logged_before) {  // the topic's history after a restart
+    ++n_redelivered_;
+    return release_clocks();
+  }
   // Logged before it is used: a crash in between replays it, never loses it.
   if (Status logged = input_log_->append(*report); !logged) return logged;
   if (Status offered = live_days_->offer(*report); !offered) return offered;
@@ -130,6 +144,7 @@ Status IngestService::take(const RobotInput& input) {
 
 Status IngestService::apply_clock(double stamp_s) {
   if (Status logged = input_log_->append_clock(stamp_s); !logged) return logged;
+  newest_clock_s_ = std::max(newest_clock_s_, stamp_s);
   return live_days_->clock(stamp_s);
 }
 

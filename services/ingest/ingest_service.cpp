@@ -79,8 +79,10 @@ Status IngestService::run(const std::atomic<bool>& stop) {
   events_->wait_for_acknowledgments(std::chrono::seconds(30));
   spdlog::info(
       "ingest: {} observations and events published, {} rejected, {} left out (the graph had "
-      "them)",
-      n_published(), n_rejected(), n_skipped_);
+      "them){}",
+      n_published(), n_rejected(), n_skipped_,
+      config_.live ? fmt::format(", {} robot inputs received again and left out", n_redelivered_)
+                   : std::string());
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
   return result;
 }

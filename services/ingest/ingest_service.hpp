@@ -18,6 +18,7 @@
 #include <atomic>
 #include <chrono>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -149,6 +150,8 @@ class IngestService {
   std::unique_ptr<LivePublisher> live_publisher_;
   std::unique_ptr<scene::LiveDays> live_days_;
   std::uint64_t newest_robot_seq_ = 0;  // RobotObservation.seq, newest received (or given up on)
+  double newest_clock_s_ = -std::numeric_limits<double>::infinity();  // robot time applied
+  std::uint64_t n_redelivered_ = 0;  // robot input logged before, met again in the history
   struct HeldClock {
     msg::RobotClock tick;
     std::chrono::steady_clock::time_point since;

@@ -29,8 +29,9 @@ int main(int argc, char** argv) {
                  "one)")
       ->capture_default_str();
   app.add_option("--state", config.state_path,
-                 "live: the robot's input log (SQLite), replayed after a restart; without it a "
-                 "restart forgets the days so far");
+                 "live (required): the robot's input log (SQLite), replayed after a restart; "
+                 "':memory:' keeps it in memory, so a restart forgets the days so far and takes "
+                 "the robot's recent history as new");
   app.add_option("--households", config.households, "households in session order (default all)");
   app.add_flag("!--no-test", config.include_test, "stream the training days only");
   app.add_option("--realtime", config.realtime_factor, "0 full speed, F = F x real time")
@@ -47,6 +48,11 @@ int main(int argc, char** argv) {
     auto start = streak::scene::parse_clock_time(day_start);
     if (!start) return start.error();
     config.live_options.day_start_min = *start;
+    if (config.live && config.state_path.empty()) {
+      return streak::make_error(streak::ErrorCode::kConfig,
+                                "--live needs --state FILE: the robot's input log, so that a "
+                                "restart neither loses nor repeats what the robot sent");
+    }
     return streak::dds::run_service<streak::services::IngestService>(common, config);
   });
 }

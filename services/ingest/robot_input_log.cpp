@@ -24,6 +24,11 @@ Result<std::unique_ptr<RobotInputLog>> RobotInputLog::open(const std::filesystem
       !made) {
     return made.error();
   }
+  if (Status indexed = (*db)->exec(
+          "CREATE INDEX IF NOT EXISTS robot_input_report ON robot_input (stamp_s, object_id)");
+      !indexed) {
+    return indexed.error();
+  }
   auto insert_report = (*db)->prepare(
       "INSERT INTO robot_input (kind, stamp_s, household, object_id, relation, location_id) "
       "VALUES (?, ?, ?, ?, ?, ?)");
@@ -33,9 +38,13 @@ Result<std::unique_ptr<RobotInputLog>> RobotInputLog::open(const std::filesystem
   if (!insert_clock) return insert_clock.error();
   auto update_clock = (*db)->prepare("UPDATE robot_input SET stamp_s = ? WHERE id = ?");
   if (!update_clock) return update_clock.error();
-  std::unique_ptr<RobotInputLog> log(new RobotInputLog(std::move(*db), std::move(*insert_report),
-                                                       std::move(*insert_clock),
-                                                       std::move(*update_clock)));
+  auto find_report = (*db)->prepare(
+      "SELECT 1 FROM robot_input WHERE kind = 0 AND stamp_s = ? AND object_id = ? AND "
+      "household = ? AND relation = ? AND location_id = ? LIMIT 1");
+  if (!find_report) return find_report.error();
+  std::unique_ptr<RobotInputLog> log(
+      new RobotInputLog(std::move(*db), std::move(*insert_report), std::move(*insert_clock),
+                        std::move(*update_clock), std::move(*find_report)));
   auto last = log->db_->prepare(
       "SELECT (SELECT COUNT(*) FROM robot_input), id, kind, stamp_s FROM robot_input "
       "ORDER BY id DESC LIMIT 1");
@@ -63,6 +72,18 @@ Status RobotInputLog::append(const scene::RobotReport& report) {
   ++n_entries_;
   clock_row_.reset();
   return ok_status();
+}
+
+Result<bool> RobotInputLog::contains(const scene::RobotReport& report) {
+  find_report_.bind(1, report.stamp_s)
+      .bind(2, std::int64_t{report.object_id})
+      .bind(3, report.household)
+      .bind(4, std::int64_t{report.relation == scene::Relation::kInside ? 0 : 1})
+      .bind(5, std::int64_t{report.location_id});
+  auto row = find_report_.step();
+  find_report_.reset();
+  if (!row) return row.error();
+  return *row;
 }
 
 Status RobotInputLog::append_clock(double stamp_s) {

@@ -23,6 +23,10 @@ class RobotInputLog {
   static Result<std::unique_ptr<RobotInputLog>> open(const std::filesystem::path& path);
 
   Status append(const scene::RobotReport& report);
+  // Whether this very report (household, stamp, object and place) is logged: the robot's topics
+  // deliver their recent history to a restarted ingest, and what it logged before is left out
+  // (an identical report again would change nothing anyway).
+  Result<bool> contains(const scene::RobotReport& report);
   // The robot's clock said stamp_s (merged into the clock row after the last report).
   Status append_clock(double stamp_s);
 
@@ -33,16 +37,19 @@ class RobotInputLog {
 
  private:
   RobotInputLog(std::unique_ptr<store::Database> db, store::Statement insert_report,
-                store::Statement insert_clock, store::Statement update_clock)
+                store::Statement insert_clock, store::Statement update_clock,
+                store::Statement find_report)
       : db_(std::move(db)),
         insert_report_(std::move(insert_report)),
         insert_clock_(std::move(insert_clock)),
-        update_clock_(std::move(update_clock)) {}
+        update_clock_(std::move(update_clock)),
+        find_report_(std::move(find_report)) {}
   std::unique_ptr<store::Database> db_;
   // Prepared once: every report and clock tick of the robot goes through one of them.
   store::Statement insert_report_;
   store::Statement insert_clock_;
   store::Statement update_clock_;
+  store::Statement find_report_;
   std::int64_t n_entries_ = 0;
   std::optional<std::int64_t> clock_row_;  // the last entry, if it is a clock row
   double clock_stamp_s_ = 0.0;

@@ -191,8 +191,9 @@ Status launch_pipeline(LaunchOptions& options) {
     }
     return streak::ok_status();
   };
-  // Live: done when the robot's run is over and every session it closed has its model (ingest
-  // had a few seconds to take the robot's last input in).
+  // Live: done when the robot's run is over, every session it closed has its model, and nothing
+  // new (states, samples, training progress, models) came for 10 s: ingest had time to take the
+  // robot's last input in, and with --await-model it may still hold days for a model.
   std::optional<std::chrono::steady_clock::time_point> robot_done;
   while (!stop) {
     if (auto supervised = supervise(); !supervised) return supervised;
@@ -203,7 +204,8 @@ Status launch_pipeline(LaunchOptions& options) {
       if (!robot_done) robot_done = std::chrono::steady_clock::now();
       const int n_closed = watcher.n_sessions_streamed();
       if (std::chrono::steady_clock::now() - *robot_done > std::chrono::seconds(5) &&
-          watcher.newest_model() >= static_cast<std::uint32_t>(n_closed)) {
+          watcher.newest_model() >= static_cast<std::uint32_t>(n_closed) &&
+          watcher.idle_for() > std::chrono::seconds(10)) {
         break;
       }
     }

@@ -5,7 +5,10 @@
 // equal the offline learning core's bit for bit, every sample stored exactly once, every state
 // tick answered, each test-day tick by the model trained on its household, every day scored
 // online once and each test day's score equal to the offline evaluation of its session's model.
-// STREAK_CHAOS_SEED replays a failing seed.
+// In live mode (streak-robot-sim as the robot, days and sessions by its clock; it is killed too)
+// the same kills must leave the live sessions, the final weights and the memory those of the
+// offline core fed the robot's script, and every closed day scored online once. STREAK_CHAOS_SEED
+// replays a failing seed.
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -14,6 +17,7 @@
 
 #include "child_process.hpp"
 #include "dds_test_support.hpp"
+#include "live_script.hpp"
 #include "offline_learning.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/eval/evaluation.hpp"
@@ -32,6 +36,7 @@ using testing::Collector;
 using testing::wait_until;
 
 constexpr int kDomain = 166;
+constexpr int kLiveDomain = 187;
 constexpr int kEpochs = 20;
 constexpr std::uint64_t kSeed = 3;
 
@@ -194,6 +199,118 @@ TEST(ChaosTest, EveryServiceKilledOnceAndRestartedEndsAsTheUninterruptedRun) {
         eval::evaluate_household(predictor, household, static_cast<std::int32_t>(k), eval_mask)
             .by_lookahead)
         << household.name << "'s test days";
+  }
+}
+
+TEST(ChaosTest, LiveModeEveryServiceKilledOnceLearnsTheRobotsDaysAsTheOfflineCore) {
+  testing::TempDir dir;
+  auto dataset = testing::write_synthetic(dir.path() / "data", 2, 4, 0);
+  ASSERT_TRUE(dataset.ok()) << dataset.error().message;
+  // The launcher's robot and ingest settings: two days a session, days cut at 05:00.
+  scene::LiveOptions live;
+  live.day_start_min = 300.0;
+  live.days_per_session = 2;
+  robot_sim::RobotSimConfig robot;
+  robot.data_dir = (dir.path() / "data").string();
+  scene::LiveRecorder recorder;
+  testing::record_live_days(*dataset, live, robot, recorder);
+  if (::testing::Test::HasFatalFailure()) return;
+  std::vector<scene::Household> sessions;
+  testing::closed_live_sessions(recorder, *dataset, sessions);
+  if (::testing::Test::HasFatalFailure()) return;
+  ASSERT_EQ(sessions.size(), 5U);  // as LivePipelineTest: household0's 2 + 1, household1's 2
+
+  const std::uint64_t seed = chaos_seed();
+  std::printf("chaos seed %llu (replay with STREAK_CHAOS_SEED=%llu)\n",
+              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed));
+  const std::filesystem::path out = dir.path() / "out";
+  const std::filesystem::path log = dir.path() / "launch.log";
+  // Nine robot days at 40000 x real time: about 20 s, the kills within its first 15.
+  auto launch = launch::ChildProcess::spawn("launch",
+                                            {STREAK_LAUNCH_EXE,
+                                             "--bin",
+                                             STREAK_BUILD_DIR,
+                                             "--out",
+                                             out.string(),
+                                             "--data",
+                                             robot.data_dir,
+                                             "--domain",
+                                             std::to_string(kLiveDomain),
+                                             "--transport",
+                                             "loopback",
+                                             "--insecure",
+                                             "--epochs",
+                                             std::to_string(kEpochs),
+                                             "--seed",
+                                             std::to_string(kSeed),
+                                             "--live",
+                                             "--days-per-session",
+                                             "2",
+                                             "--robot-factor",
+                                             "40000",
+                                             "--chaos",
+                                             std::to_string(seed),
+                                             "--chaos-window",
+                                             "15"},
+                                            log);
+  ASSERT_TRUE(launch.ok()) << launch.error().message;
+  std::optional<int> code;
+  ASSERT_TRUE(
+      wait_until([&] { return (code = launch->poll()).has_value(); }, std::chrono::seconds(600)));
+  const std::string output = read_text(log);
+  for (const char* summary : {"restarts:", "pipeline done"}) {  // for the record
+    const auto at = output.find(summary);
+    if (at != std::string::npos) {
+      std::printf("%s\n", output.substr(at, output.find('\n', at) - at).c_str());
+    }
+  }
+  ASSERT_EQ(*code, 0) << output;
+  // The robot too: played again from its start, what ingest logged before is left out.
+  EXPECT_NE(output.find("chaos kills 6 of 6"), std::string::npos) << output;
+  for (const char* name : {"ingest", "graph", "buffer", "train", "predict", "robot-sim"}) {
+    EXPECT_NE(output.find(fmt::format("restarted streak-{}", name)), std::string::npos)
+        << name << " was not restarted\n"
+        << output;
+  }
+
+  learn::StrategyConfig config = *learn::strategy_preset("streak");
+  config.n_epochs = kEpochs;
+  config.seed = kSeed;
+  testing::OfflineLearning offline;
+  offline.runner = std::make_unique<learn::StrategyRunner>(learn::model_mask(dataset->vocabulary),
+                                                           config, offline.memory);
+  std::vector<std::vector<learn::SessionSample>> samples;
+  for (std::size_t k = 0; k < sessions.size(); ++k) {
+    samples.push_back(learn::session_samples(sessions[k], static_cast<std::int32_t>(k)));
+    ASSERT_TRUE(offline.runner->run_session(samples).ok()) << "session " << k;
+  }
+  auto final_checkpoint = learn::load_strategy_checkpoint(
+      out / "checkpoints" / fmt::format("session_{}", sessions.size() - 1));
+  ASSERT_TRUE(final_checkpoint.ok()) << final_checkpoint.error().message;
+  const Eigen::VectorXf& expected = offline.runner->model().params();
+  const Eigen::VectorXf& weights = final_checkpoint->model.params;
+  ASSERT_EQ(weights.size(), expected.size());
+  EXPECT_TRUE((weights.array() == expected.array()).all())
+      << "max |difference| " << (weights - expected).cwiseAbs().maxCoeff();
+  auto store = store::BufferStore::open(out / "buffer.db", dataset->vocabulary.size());
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  testing::expect_same_memory(offline.memory, **store);
+
+  // Every closed day scored online once: its samples' ticks, over the versions that answered.
+  auto scores = store::ScoreStore::open(out / "predict-scores.db", dataset->vocabulary.size());
+  ASSERT_TRUE(scores.ok()) << scores.error().message;
+  auto day_scores = (*scores)->day_scores();
+  ASSERT_TRUE(day_scores.ok()) << day_scores.error().message;
+  std::map<std::pair<std::string, std::int32_t>, std::int64_t> scored_ticks;
+  for (const eval::DayScore& score : *day_scores) {
+    scored_ticks[{score.day.household, score.day.day}] += score.n_ticks;
+  }
+  for (const scene::Household& session : sessions) {
+    for (const scene::Day& day : session.train) {
+      EXPECT_EQ((scored_ticks[{session.name, day.index}]),
+                static_cast<std::int64_t>(day.samples.size()))
+          << session.name << " live day " << day.index;
+    }
   }
 }
 

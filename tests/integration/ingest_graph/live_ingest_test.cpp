@@ -253,8 +253,9 @@ TEST_F(LiveIngestTest, ARestartedLiveIngestReplaysItsLogAndTheStreamGoesOn) {
       ASSERT_TRUE(clock_->write(now).ok());
       ASSERT_TRUE(clock_->wait_for_acknowledgments(std::chrono::seconds(30)));
     }
-    // Everything sent was taken in (logged) before the stop.
-    ASSERT_TRUE(wait_until([&] { return (*sut)->n_received() == to - from + (last ? 1 : 0); }));
+    // Everything sent was taken in (logged) before the stop; a restarted ingest gets the
+    // robot's earlier reports again from the topic's history, and leaves them out.
+    ASSERT_TRUE(wait_until([&] { return (*sut)->n_received() == to + (last ? 1 : 0); }));
     ingest_thread.stop();
     ASSERT_TRUE(ingest_thread.ok());
   };

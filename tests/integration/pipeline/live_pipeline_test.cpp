@@ -18,10 +18,9 @@
 #include "dds_test_support.hpp"
 #include "graph_service.hpp"
 #include "ingest_service.hpp"
+#include "live_script.hpp"
 #include "offline_learning.hpp"
-#include "played_days.hpp"
 #include "predict_service.hpp"
-#include "robot_script.hpp"
 #include "robot_simulator.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/eval/evaluation.hpp"
@@ -57,67 +56,15 @@ class LivePipelineTest : public ::testing::Test {
   }
   std::string data() const { return (dir_.path() / "data").string(); }
 
-  // The robot's script of the whole run, through LiveDays: the live days the pipeline must see.
-  void record_offline(scene::LiveRecorder& recorder) {
-    auto source = scene::DatasetSource::open(data());
-    ASSERT_TRUE(source.ok());
-    auto calendar = robot_sim::RobotCalendar::create(robot_.start_date, robot_.utc_offset_min);
-    ASSERT_TRUE(calendar.ok());
-    robot_sim::RobotScript script(*calendar, robot_.clock_period_s);
-    auto live = scene::LiveDays::create(
-        dataset_.vocabulary, [&](const std::string& name) { return source->household_nodes(name); },
-        live_, recorder);
-    ASSERT_TRUE(live.ok());
-    auto feed = [&](const std::vector<robot_sim::RobotEvent>& events) {
-      for (const auto& event : events) {
-        if (!event.observation) {
-          ASSERT_TRUE((*live)->clock(event.stamp_s).ok());
-          continue;
-        }
-        auto report = dds::from_msg(*event.observation);
-        ASSERT_TRUE(report.ok());
-        ASSERT_TRUE((*live)->offer(*report).ok());
-      }
-    };
-    for (const auto& household : dataset_.households) {
-      auto days = robot_sim::load_played_days(*source, household.name, robot_.days, 0);
-      ASSERT_TRUE(days.ok()) << days.error().message;
-      for (const auto& log : *days) {
-        auto day = script.play(household.name, log);
-        ASSERT_TRUE(day.ok()) << day.error().message;
-        feed(day->events);
-      }
-    }
-    feed(script.finish());
-  }
-
   // prepare(), then the live days the robot's script makes (recorder_) and their closed
   // sessions as households of training days, in session order (sessions_).
   void plan(std::int32_t n_households, std::int32_t n_days, std::int32_t days_per_session,
             std::int32_t n_epochs) {
     prepare(n_households, n_days, days_per_session, n_epochs);
     if (HasFatalFailure()) return;
-    record_offline(recorder_);
+    testing::record_live_days(dataset_, live_, robot_, recorder_);
     if (HasFatalFailure()) return;
-    closed_sessions(recorder_, sessions_);
-  }
-
-  // The recorder's closed sessions as households of training days, in session order.
-  void closed_sessions(const scene::LiveRecorder& recorder, std::vector<scene::Household>& out) {
-    for (const auto& live_session : recorder.sessions()) {
-      if (!live_session.closed) continue;
-      scene::Household household;
-      household.name = live_session.household;
-      for (const auto& known : dataset_.households) {
-        if (known.name == household.name) household.nodes = known.nodes;
-      }
-      for (const auto& log : live_session.days) {
-        auto day = scene::assemble_day(log, dataset_.vocabulary, household.nodes);
-        ASSERT_TRUE(day.ok()) << day.error().message;
-        household.train.push_back(std::move(*day));
-      }
-      out.push_back(std::move(household));
-    }
+    testing::closed_live_sessions(recorder_, dataset_, sessions_);
   }
 
   // The five services and the robot, each on its own participant of domain, running until the

@@ -38,9 +38,11 @@ struct TopicDef {
 
 namespace topics {
 using R = Role;
+// The robot's input is kept for a restarted ingest (kRecentStream): what the robot sent while
+// ingest was down comes with the history, and what ingest had logged already is left out.
 inline constexpr TopicDef<msg::RobotObservationPubSubType> kRawObservations{
     .name = "streak/observations/raw",
-    .qos = QosProfile::kStream,
+    .qos = QosProfile::kRecentStream,
     .summary = "unvalidated observations from a robot, stamped by its clock",
     .writers = {R::kRobot},
     .readers = {R::kIngest, R::kEcho}};
@@ -48,7 +50,7 @@ inline constexpr TopicDef<msg::RobotObservationPubSubType> kRawObservations{
 // day when the clock passes its cut, so a dropped tick could leave a day open until the next one.
 inline constexpr TopicDef<msg::RobotClockPubSubType> kClock{
     .name = "streak/clock",
-    .qos = QosProfile::kStream,
+    .qos = QosProfile::kRecentStream,
     .summary = "the robot's clock, between and before its observations",
     .writers = {R::kRobot},
     .readers = {R::kIngest, R::kEcho}};
