@@ -52,6 +52,80 @@ std::string read_text(const std::filesystem::path& path) {
   return text.str();
 }
 
+// streak-launch with the chaos seed and `args` on `domain` (loopback, unsecured, kEpochs, kSeed)
+// into out; its log is returned after it ended with 0 and killed and restarted every one of
+// `killed` once.
+void run_chaos_launch(int domain, const testing::TempDir& dir, std::vector<std::string> args,
+                      const std::vector<std::string>& killed, std::string& output) {
+  const std::uint64_t seed = chaos_seed();
+  std::printf("chaos seed %llu (replay with STREAK_CHAOS_SEED=%llu)\n",
+              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed));
+  std::vector<std::string> command{STREAK_LAUNCH_EXE,
+                                   "--bin",
+                                   STREAK_BUILD_DIR,
+                                   "--out",
+                                   (dir.path() / "out").string(),
+                                   "--data",
+                                   (dir.path() / "data").string(),
+                                   "--domain",
+                                   std::to_string(domain),
+                                   "--transport",
+                                   "loopback",
+                                   "--insecure",
+                                   "--epochs",
+                                   std::to_string(kEpochs),
+                                   "--seed",
+                                   std::to_string(kSeed),
+                                   "--chaos",
+                                   std::to_string(seed)};
+  command.insert(command.end(), args.begin(), args.end());
+  const std::filesystem::path log = dir.path() / "launch.log";
+  auto launch = launch::ChildProcess::spawn("launch", command, log);
+  ASSERT_TRUE(launch.ok()) << launch.error().message;
+  std::optional<int> code;
+  ASSERT_TRUE(
+      wait_until([&] { return (code = launch->poll()).has_value(); }, std::chrono::seconds(600)));
+  output = read_text(log);
+  for (const char* summary : {"restarts:", "pipeline done"}) {  // for the record
+    const auto at = output.find(summary);
+    if (at != std::string::npos) {
+      std::printf("%s\n", output.substr(at, output.find('\n', at) - at).c_str());
+    }
+  }
+  ASSERT_EQ(*code, 0) << output;
+  EXPECT_NE(output.find(fmt::format("chaos kills {0} of {0}", killed.size())), std::string::npos)
+      << output;
+  for (const std::string& name : killed) {
+    EXPECT_NE(output.find(fmt::format("restarted streak-{}", name)), std::string::npos)
+        << name << " was not restarted\n"
+        << output;
+  }
+}
+
+// The services' default preset, as the launcher runs it.
+learn::StrategyConfig chaos_config() {
+  learn::StrategyConfig config = *learn::strategy_preset("streak");
+  config.n_epochs = kEpochs;
+  config.seed = kSeed;
+  return config;
+}
+
+// The final checkpoint's weights and the buffer's memory in out are the offline core's.
+void expect_offline_result(const std::filesystem::path& out, std::size_t n_sessions,
+                           std::int32_t n_nodes, const testing::OfflineLearning& offline) {
+  auto final_checkpoint = learn::load_strategy_checkpoint(
+      out / "checkpoints" / fmt::format("session_{}", n_sessions - 1));
+  ASSERT_TRUE(final_checkpoint.ok()) << final_checkpoint.error().message;
+  const Eigen::VectorXf& expected = offline.runner->model().params();
+  const Eigen::VectorXf& weights = final_checkpoint->model.params;
+  ASSERT_EQ(weights.size(), expected.size());
+  EXPECT_TRUE((weights.array() == expected.array()).all())
+      << "max |difference| " << (weights - expected).cwiseAbs().maxCoeff();
+  auto store = store::BufferStore::open(out / "buffer.db", n_nodes);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  testing::expect_same_memory(offline.memory, **store);
+}
+
 TEST(ChaosTest, EveryServiceKilledOnceAndRestartedEndsAsTheUninterruptedRun) {
   testing::TempDir dir;
   auto dataset = testing::write_synthetic(dir.path() / "data", 3, 2, 1);
@@ -62,72 +136,20 @@ TEST(ChaosTest, EveryServiceKilledOnceAndRestartedEndsAsTheUninterruptedRun) {
   Collector<msg::GraphStatePubSubType> states(*probe, dds::topics::kGraphStates);
   Collector<msg::RelocationPredictionPubSubType> predictions(*probe, dds::topics::kPredictions);
 
-  const std::uint64_t seed = chaos_seed();
-  std::printf("chaos seed %llu (replay with STREAK_CHAOS_SEED=%llu)\n",
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed));
   const std::filesystem::path out = dir.path() / "out";
-  const std::filesystem::path log = dir.path() / "launch.log";
-  auto launch = launch::ChildProcess::spawn("launch",
-                                            {STREAK_LAUNCH_EXE,
-                                             "--bin",
-                                             STREAK_BUILD_DIR,
-                                             "--out",
-                                             out.string(),
-                                             "--data",
-                                             (dir.path() / "data").string(),
-                                             "--domain",
-                                             std::to_string(kDomain),
-                                             "--transport",
-                                             "loopback",
-                                             "--insecure",
-                                             "--epochs",
-                                             std::to_string(kEpochs),
-                                             "--seed",
-                                             std::to_string(kSeed),
-                                             "--realtime",
-                                             "60000",
-                                             "--chaos",
-                                             std::to_string(seed),
-                                             "--chaos-window",
-                                             "12"},
-                                            log);
-  ASSERT_TRUE(launch.ok()) << launch.error().message;
-  std::optional<int> code;
-  ASSERT_TRUE(
-      wait_until([&] { return (code = launch->poll()).has_value(); }, std::chrono::seconds(600)));
-  const std::string output = read_text(log);
-  for (const char* summary : {"restarts:", "pipeline done"}) {  // for the record
-    const auto at = output.find(summary);
-    if (at != std::string::npos) {
-      std::printf("%s\n", output.substr(at, output.find('\n', at) - at).c_str());
-    }
-  }
-  ASSERT_EQ(*code, 0) << output;
-  EXPECT_NE(output.find("chaos kills 5 of 5"), std::string::npos) << output;
-  EXPECT_NE(output.find(" 0 not by their session's model"), std::string::npos) << output;
-  for (const char* name : {"ingest", "graph", "buffer", "train", "predict"}) {
-    EXPECT_NE(output.find(fmt::format("restarted streak-{}", name)), std::string::npos)
-        << name << " was not restarted\n"
-        << output;
-  }
-
-  // The uninterrupted result: the services' default preset.
-  learn::StrategyConfig config = *learn::strategy_preset("streak");
-  config.n_epochs = kEpochs;
-  config.seed = kSeed;
-  testing::OfflineLearning offline;
-  testing::learn_offline(*dataset, config, offline);
+  std::string output;
+  run_chaos_launch(kDomain, dir, {"--realtime", "60000", "--chaos-window", "12"},
+                   {"ingest", "graph", "buffer", "train", "predict"}, output);
   if (::testing::Test::HasFatalFailure()) return;
-  auto final_checkpoint = learn::load_strategy_checkpoint(out / "checkpoints" / "session_2");
-  ASSERT_TRUE(final_checkpoint.ok()) << final_checkpoint.error().message;
-  const Eigen::VectorXf& expected = offline.runner->model().params();
-  const Eigen::VectorXf& weights = final_checkpoint->model.params;
-  ASSERT_EQ(weights.size(), expected.size());
-  EXPECT_TRUE((weights.array() == expected.array()).all())
-      << "max |difference| " << (weights - expected).cwiseAbs().maxCoeff();
+  EXPECT_NE(output.find(" 0 not by their session's model"), std::string::npos) << output;
+
+  // The uninterrupted result.
+  testing::OfflineLearning offline;
+  testing::learn_offline(*dataset, chaos_config(), offline);
+  if (::testing::Test::HasFatalFailure()) return;
+  expect_offline_result(out, dataset->households.size(), dataset->vocabulary.size(), offline);
   auto store = store::BufferStore::open(out / "buffer.db", dataset->vocabulary.size());
   ASSERT_TRUE(store.ok()) << store.error().message;
-  testing::expect_same_memory(offline.memory, **store);
 
   // Every sample stored, once (the keys are the primary key, so a count equal to the dataset's
   // is every one of them).
@@ -220,81 +242,25 @@ TEST(ChaosTest, LiveModeEveryServiceKilledOnceLearnsTheRobotsDaysAsTheOfflineCor
   if (::testing::Test::HasFatalFailure()) return;
   ASSERT_EQ(sessions.size(), 5U);  // as LivePipelineTest: household0's 2 + 1, household1's 2
 
-  const std::uint64_t seed = chaos_seed();
-  std::printf("chaos seed %llu (replay with STREAK_CHAOS_SEED=%llu)\n",
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed));
   const std::filesystem::path out = dir.path() / "out";
-  const std::filesystem::path log = dir.path() / "launch.log";
-  // Nine robot days at 40000 x real time: about 20 s, the kills within its first 15.
-  auto launch = launch::ChildProcess::spawn("launch",
-                                            {STREAK_LAUNCH_EXE,
-                                             "--bin",
-                                             STREAK_BUILD_DIR,
-                                             "--out",
-                                             out.string(),
-                                             "--data",
-                                             robot.data_dir,
-                                             "--domain",
-                                             std::to_string(kLiveDomain),
-                                             "--transport",
-                                             "loopback",
-                                             "--insecure",
-                                             "--epochs",
-                                             std::to_string(kEpochs),
-                                             "--seed",
-                                             std::to_string(kSeed),
-                                             "--live",
-                                             "--days-per-session",
-                                             "2",
-                                             "--robot-factor",
-                                             "40000",
-                                             "--chaos",
-                                             std::to_string(seed),
-                                             "--chaos-window",
-                                             "15"},
-                                            log);
-  ASSERT_TRUE(launch.ok()) << launch.error().message;
-  std::optional<int> code;
-  ASSERT_TRUE(
-      wait_until([&] { return (code = launch->poll()).has_value(); }, std::chrono::seconds(600)));
-  const std::string output = read_text(log);
-  for (const char* summary : {"restarts:", "pipeline done"}) {  // for the record
-    const auto at = output.find(summary);
-    if (at != std::string::npos) {
-      std::printf("%s\n", output.substr(at, output.find('\n', at) - at).c_str());
-    }
-  }
-  ASSERT_EQ(*code, 0) << output;
-  // The robot too: played again from its start, what ingest logged before is left out.
-  EXPECT_NE(output.find("chaos kills 6 of 6"), std::string::npos) << output;
-  for (const char* name : {"ingest", "graph", "buffer", "train", "predict", "robot-sim"}) {
-    EXPECT_NE(output.find(fmt::format("restarted streak-{}", name)), std::string::npos)
-        << name << " was not restarted\n"
-        << output;
-  }
+  std::string output;
+  // Nine robot days at 40000 x real time: about 20 s, the kills within its first 15. The robot is
+  // killed too: played again from its start, what ingest logged before is left out.
+  run_chaos_launch(
+      kLiveDomain, dir,
+      {"--live", "--days-per-session", "2", "--robot-factor", "40000", "--chaos-window", "15"},
+      {"ingest", "graph", "buffer", "train", "predict", "robot-sim"}, output);
+  if (::testing::Test::HasFatalFailure()) return;
 
-  learn::StrategyConfig config = *learn::strategy_preset("streak");
-  config.n_epochs = kEpochs;
-  config.seed = kSeed;
   testing::OfflineLearning offline;
   offline.runner = std::make_unique<learn::StrategyRunner>(learn::model_mask(dataset->vocabulary),
-                                                           config, offline.memory);
+                                                           chaos_config(), offline.memory);
   std::vector<std::vector<learn::SessionSample>> samples;
   for (std::size_t k = 0; k < sessions.size(); ++k) {
     samples.push_back(learn::session_samples(sessions[k], static_cast<std::int32_t>(k)));
     ASSERT_TRUE(offline.runner->run_session(samples).ok()) << "session " << k;
   }
-  auto final_checkpoint = learn::load_strategy_checkpoint(
-      out / "checkpoints" / fmt::format("session_{}", sessions.size() - 1));
-  ASSERT_TRUE(final_checkpoint.ok()) << final_checkpoint.error().message;
-  const Eigen::VectorXf& expected = offline.runner->model().params();
-  const Eigen::VectorXf& weights = final_checkpoint->model.params;
-  ASSERT_EQ(weights.size(), expected.size());
-  EXPECT_TRUE((weights.array() == expected.array()).all())
-      << "max |difference| " << (weights - expected).cwiseAbs().maxCoeff();
-  auto store = store::BufferStore::open(out / "buffer.db", dataset->vocabulary.size());
-  ASSERT_TRUE(store.ok()) << store.error().message;
-  testing::expect_same_memory(offline.memory, **store);
+  expect_offline_result(out, sessions.size(), dataset->vocabulary.size(), offline);
 
   // Every closed day scored online once: its samples' ticks, over the versions that answered.
   auto scores = store::ScoreStore::open(out / "predict-scores.db", dataset->vocabulary.size());
