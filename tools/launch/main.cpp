@@ -235,8 +235,8 @@ Status launch_pipeline(LaunchOptions& options) {
       watcher.n_test_by_another_model());
 
   std::printf("\n## Online scores per day (streak/predict/scores, %s)\n\n%s",
-              settings.predict_scores.c_str(), watcher.scores().table().c_str());
-  if (watcher.scores().write_plot(options.out_dir / "plots")) {
+              settings.predict_scores.c_str(), watcher.scores().table(settings.live.on).c_str());
+  if (watcher.scores().write_plot(options.out_dir / "plots", settings.live.on)) {
     std::printf("\nplot: %s\n", (options.out_dir / "plots" / "day_scores.png").c_str());
   }
   std::printf("\n## Memory buffer per session (SQLite %s)\n\n", db.c_str());

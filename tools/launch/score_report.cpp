@@ -50,7 +50,12 @@ std::uint32_t ScoreReport::main_version(const Day& day) {
   return best;
 }
 
-std::string ScoreReport::table() const {
+std::string ScoreReport::day_name(const Day& day, bool live, const char* separator) {
+  const char* kind = live ? "day" : day.split == 1 ? "test" : "train";
+  return fmt::format("{}{}{}", kind, separator, day.day);
+}
+
+std::string ScoreReport::table(bool live) const {
   std::lock_guard lock(mutex_);
   if (days_.empty()) return "no day scored\n";
   std::string text =
@@ -64,23 +69,21 @@ std::string ScoreReport::table() const {
       n_ticks += score.n_ticks();
     }
     const eval::OutcomeCounts c = first_lookahead(day);
-    text +=
-        fmt::format("| {} {} | {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} |\n",
-                    day.split == 1 ? "test" : "train", day.day, day.household,
-                    fmt::join(versions, ","), n_ticks, c.moved_correct_percent(),
-                    c.moved_wrong_percent(), c.moved_missed_percent(), c.unmoved_correct_percent());
+    text += fmt::format("| {} | {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} |\n",
+                        day_name(day, live, " "), day.household, fmt::join(versions, ","), n_ticks,
+                        c.moved_correct_percent(), c.moved_wrong_percent(),
+                        c.moved_missed_percent(), c.unmoved_correct_percent());
   }
   return text;
 }
 
-std::string ScoreReport::plot_data() const {
+std::string ScoreReport::plot_data(bool live) const {
   std::lock_guard lock(mutex_);
   std::string text = "# run day, Moved Correct % at lookahead 0, model version, household day\n";
   for (std::size_t i = 0; i < days_.size(); ++i) {
     const Day& day = days_[i];
-    text +=
-        fmt::format("{} {:.4f} {} {}_{}{}\n", i, first_lookahead(day).moved_correct_percent(),
-                    main_version(day), day.household, day.split == 1 ? "test" : "train", day.day);
+    text += fmt::format("{} {:.4f} {} {}_{}\n", i, first_lookahead(day).moved_correct_percent(),
+                        main_version(day), day.household, day_name(day, live, ""));
   }
   return text;
 }
@@ -111,9 +114,9 @@ std::string ScoreReport::plot_script() const {
   return s;
 }
 
-bool ScoreReport::write_plot(const std::filesystem::path& dir) const {
+bool ScoreReport::write_plot(const std::filesystem::path& dir, bool live) const {
   const std::array<NamedText, 2> files = {{
-      {"day_scores.dat", plot_data()},
+      {"day_scores.dat", plot_data(live)},
       {"day_scores.gp", plot_script()},
   }};
   return render_gnuplot(dir, files, "day_scores.gp");

@@ -28,14 +28,15 @@ class ScoreReport {
 
   std::size_t n_days() const;
   // A Markdown table: day, household, model version(s), ticks scored, Moved Correct / Wrong /
-  // Missed % and Unmoved Correct % at lookahead 0 (dt ahead); "no day scored" when empty.
-  std::string table() const;
+  // Missed % and Unmoved Correct % at lookahead 0 (dt ahead); "no day scored" when empty. Days
+  // are "train N" / "test N", or with live "day N" (a live day has no split).
+  std::string table(bool live = false) const;
   // The plot's data (run day, Moved Correct %, version) and gnuplot script.
-  std::string plot_data() const;
+  std::string plot_data(bool live = false) const;
   std::string plot_script() const;
   // Writes day_scores.dat, day_scores.gp and, through gnuplot, day_scores.png into dir; false
   // (with a warning) when they cannot be written or gnuplot fails.
-  bool write_plot(const std::filesystem::path& dir) const;
+  bool write_plot(const std::filesystem::path& dir, bool live = false) const;
 
  private:
   // One day of the run, its scores by model version.
@@ -47,6 +48,7 @@ class ScoreReport {
   };
   using Key = std::tuple<std::string, int, std::int32_t>;  // household, split, day
 
+  static std::string day_name(const Day& day, bool live, const char* separator);
   // Lookahead 0 summed over the day's versions, and the version with most ticks.
   static eval::OutcomeCounts first_lookahead(const Day& day);
   static std::uint32_t main_version(const Day& day);

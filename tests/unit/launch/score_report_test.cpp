@@ -74,6 +74,13 @@ TEST(ScoreReportTest, ThePlotMarksEachNewModelVersion) {
   EXPECT_THAT(script, HasSubstr("plot 'day_scores.dat' using 1:2:3"));
 }
 
+TEST(ScoreReportTest, ALiveDayIsADayNotATrainingDay) {
+  ScoreReport sut;
+  sut.add(score_of("household0", 3, 1, 40, 2, 0, 2));
+  EXPECT_THAT(sut.table(true), HasSubstr("| day 3 | household0 | v1 | 40 | 50.0 |"));
+  EXPECT_THAT(sut.plot_data(true), HasSubstr("household0_day3"));
+}
+
 TEST(ScoreReportTest, AnEmptyRunSaysSo) { EXPECT_EQ(ScoreReport().table(), "no day scored\n"); }
 
 }  // namespace
