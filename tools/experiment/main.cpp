@@ -80,6 +80,11 @@ int main(int argc, char** argv) try {
                    "mean ± sd over them")
       ->delimiter(',')
       ->excludes(run_cmd->get_option("--seed"));
+  run_cmd
+      ->add_option("--threads", run.n_threads,
+                   "threads for the evaluation's rollouts (0: one per core); the results do not "
+                   "depend on it")
+      ->capture_default_str();
 
   experiment::ReportOptions report;
   auto* report_cmd = app.add_subcommand("report",

@@ -17,4 +17,28 @@ Eigen::MatrixXf GtmPredictor::step(const Eigen::MatrixXf& edges, double time_min
   return model_.forward(edges, time_min).probabilities;
 }
 
+namespace {
+
+class OwnedGtmPredictor final : public eval::RelocationPredictor {
+ public:
+  OwnedGtmPredictor(const model::Gtm<float>& model, std::string name)
+      : model_(model.mask(), model.params()), predictor_(model_, std::move(name)) {}
+
+  std::string name() const override { return predictor_.name(); }
+  Eigen::MatrixXf step(const Eigen::MatrixXf& edges, double time_min) override {
+    return predictor_.step(edges, time_min);
+  }
+
+ private:
+  model::Gtm<float> model_;
+  GtmPredictor predictor_;
+};
+
+}  // namespace
+
+std::unique_ptr<eval::RelocationPredictor> gtm_predictor_copy(const model::Gtm<float>& model,
+                                                              std::string name) {
+  return std::make_unique<OwnedGtmPredictor>(model, std::move(name));
+}
+
 }  // namespace streak::learn

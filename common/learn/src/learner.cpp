@@ -84,8 +84,9 @@ SessionOutcome Learner::train(std::span<const SessionSample> fresh,
   outcome.training = train_session(*trainer_, order, streak ? &consolidation_ : nullptr,
                                    config_.n_epochs, progress, teacher ? &distill : nullptr);
 
-  if (streak) {
-    // F at theta^k over this session's training set (or D_k), anchor theta^k.
+  // F at theta^k over this session's training set (or D_k), anchor theta^k. With lambda = 0
+  // the penalty and its gradient are zero whatever F is: no Fisher pass.
+  if (streak && config_.consolidation.lambda > 0.0) {
     const auto start = std::chrono::steady_clock::now();
     const bool new_only = config_.consolidation.fisher_data == FisherData::kNewSamples;
     consolidation_.consolidate(compute_fisher(*model_, new_only ? fresh : order.samples()),

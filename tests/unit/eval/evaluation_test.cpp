@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // The rollout evaluation on hand-made days of the four-node scene (room 0, table 1, shelf 2,
 // mug 3; only the mug is evaluated), with a scripted predictor that moves the mug at given
-// times. Each case states the outcome per test step s that the expected counts add up.
+// times. Each case states the outcome per test step s that the expected counts add up. The
+// evaluation on several threads gives exactly the one-thread counts.
 #include "streak/eval/evaluation.hpp"
 
 #include <map>
+#include <memory>
 #include <ostream>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "streak/eval/json.hpp"
+#include "streak/eval/parallel_evaluation.hpp"
 
 namespace streak::eval {
 
@@ -235,6 +238,45 @@ TEST_F(EvaluationTest, SerialisesEveryCountAndPercentageToJson) {
   EXPECT_DOUBLE_EQ(k0.at("unmoved_correct_percent").get<double>(), 100.0);
   EXPECT_EQ(j.at("by_change_type").at(0).at("leaves_home").at("correct"), 1);
   EXPECT_EQ(j.at("options").at("n_lookahead"), 2);
+}
+
+TEST(ParallelEvaluationTest, GivesTheOneThreadCountsForAnyNumberOfThreads) {
+  // Five days with moves, stays and returns; the predictor moves the mug at three times, one of
+  // them below the threshold.
+  const std::vector<scene::Day> days = {
+      day(kTable, {kShelf, kShelf, kTable, kTable}), day(kShelf, {kShelf, kRoom, kTable}),
+      day(kTable, {kTable, kTable, kTable, kShelf, kShelf}), day(kRoom, {kTable}),
+      day(kTable, {kShelf, kRoom, kTable, kShelf, kTable, kTable})};
+  const scene::ParentVector home = state(kTable);
+  const EvaluationOptions options{4, 0.3};
+  const PredictorFactory make_predictor = [] {
+    auto predictor = std::make_unique<TimetablePredictor>();
+    predictor->timetable[10] = {kShelf};
+    predictor->timetable[30] = {kTable, 0.9f};
+    predictor->timetable[40] = {kRoom, 0.2f};
+    return predictor;
+  };
+  const EvaluationResult serial = evaluate(*make_predictor(), days, mask(), home, options);
+  ASSERT_EQ(serial.n_days, 5);
+  ASSERT_GT(serial.by_lookahead[3].n_moved_correct, 0);
+  ASSERT_GT(serial.by_lookahead[3].n_unmoved_wrong + serial.by_lookahead[3].n_moved_missed, 0);
+  for (const std::int32_t n_threads : {1, 2, 3, 8}) {
+    const EvaluationResult sut =
+        evaluate_in_parallel(make_predictor, days, mask(), home, options, n_threads);
+    EXPECT_EQ(sut.predictor, "Timetable");
+    EXPECT_EQ(sut.n_days, serial.n_days) << n_threads << " threads";
+    EXPECT_EQ(sut.n_samples, serial.n_samples) << n_threads << " threads";
+    EXPECT_EQ(sut.n_evaluated_nodes, serial.n_evaluated_nodes) << n_threads << " threads";
+    EXPECT_EQ(sut.by_lookahead, serial.by_lookahead) << n_threads << " threads";
+    EXPECT_EQ(sut.by_change_type, serial.by_change_type) << n_threads << " threads";
+  }
+}
+
+TEST(ParallelEvaluationTest, EvaluatesNoDaysToEmptyCounts) {
+  const PredictorFactory make_predictor = [] { return std::make_unique<TimetablePredictor>(); };
+  const EvaluationResult sut = evaluate_in_parallel(make_predictor, {}, mask(), {}, {3, 0.0}, 2);
+  EXPECT_EQ(sut.n_days, 0);
+  EXPECT_EQ(sut.by_lookahead, std::vector<OutcomeCounts>(3));
 }
 
 }  // namespace

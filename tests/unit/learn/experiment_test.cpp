@@ -2,12 +2,13 @@
 // streak-experiment end to end on a tiny synthetic dataset (2 households, 2 training days, 1 test
 // day, 1 epoch): `run` writes per-strategy results, checkpoints, the merged results.json and a
 // report.md with Tables I-V; a rerun skips the completed sessions; a rerun with other settings
-// is refused; `evaluate` scores a saved checkpoint.
+// is refused; `evaluate` scores a saved checkpoint; the evaluation threads change no result.
 #include "streak/experiment/experiment.hpp"
 
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -112,6 +113,32 @@ TEST_F(ExperimentTest, EvaluateScoresASavedCheckpoint) {
   std::ostringstream json_out;
   ASSERT_TRUE(evaluate_checkpoint(o, json_out).ok());
   EXPECT_EQ(nlohmann::json::parse(json_out.str()).at("evaluations").size(), 2u);
+}
+
+TEST(ExperimentThreadsTest, EvaluationThreadsChangeNoResult) {
+  const auto run_with = [](std::int32_t n_threads) {
+    RunOptions o;
+    o.out_dir = learn::testing::fresh_temp_dir(fmt::format("experiment_threads_{}", n_threads));
+    o.synthetic = learn::testing::tiny_config();
+    o.synthetic.n_test_days = 3;  // days to split among the threads
+    o.n_epochs = 1;
+    o.strategies = {"streak"};
+    o.baselines = false;
+    o.report = false;
+    o.n_threads = n_threads;
+    const Status status = run_experiment(o);
+    EXPECT_TRUE(status.ok()) << status.error().message;
+    return read_doc(o.out_dir / "streak" / "results.json").at("sessions");
+  };
+  const nlohmann::json one = run_with(1);
+  const nlohmann::json three = run_with(3);
+  ASSERT_EQ(one.size(), 2u);
+  ASSERT_EQ(three.size(), 2u);
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    EXPECT_EQ(one[k].at("evaluations"), three[k].at("evaluations")) << "session " << k;
+    EXPECT_EQ(one[k].at("epoch_loss"), three[k].at("epoch_loss")) << "session " << k;
+  }
+  EXPECT_EQ(one[1].at("evaluations")[0].at("n_days"), 3);
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The strategy driver on the tiny dataset: same seed -> bitwise identical weights; two sessions
 // straight equal one session + checkpoint + resume + one session bit for bit (every strategy);
-// STREAK's second session trains on D_1 plus M_0 with the penalty active; the session loop
-// reports every epoch; the checkpoint files round-trip; the GTM adapter returns the model's
-// probabilities and runs through the shared evaluation.
+// STREAK's second session trains on D_1 plus M_0 with the penalty active (no Fisher pass when
+// lambda = 0); the session loop reports every epoch; the checkpoint files round-trip; the GTM
+// adapter returns the model's probabilities and runs through the shared evaluation.
 #include "streak/learn/strategy.hpp"
 
 #include <gtest/gtest.h>
@@ -114,6 +114,22 @@ TEST_F(StreakSessionTest, SecondSessionTrainsOnNewDataPlusMemoryWithThePenalty) 
   EXPECT_GT(second->training.final_penalty, 0.0);
   EXPECT_EQ(second->curation->sessions.size(), 2u);
   EXPECT_EQ(second->curation->sessions[0].n_kept, n0 / 8);
+}
+
+TEST_F(StreakSessionTest, WithoutThePenaltyNoFisherIsComputedAndReplayStillRuns) {
+  StrategyConfig config = config_for(Strategy::kStreak);
+  config.consolidation.lambda = 0.0;  // the default `streak` preset's choice
+  StrategyRunner sut(testing::tiny_mask(), config, store_);
+  auto first = sut.run_session(sessions_);
+  ASSERT_TRUE(first.ok());
+  EXPECT_EQ(first->fisher_seconds, 0.0);
+  EXPECT_FALSE(sut.consolidation().active());
+  EXPECT_FALSE(sut.checkpoint()->model.fisher.has_value());
+
+  auto second = sut.run_session(sessions_);
+  ASSERT_TRUE(second.ok());
+  EXPECT_EQ(second->n_replay_samples, static_cast<std::int64_t>(sessions_[0].size()) / 4);
+  EXPECT_EQ(second->training.final_penalty, 0.0);
 }
 
 TEST_F(StreakSessionTest, JointStartsFromScratchEverySession) {

@@ -7,8 +7,10 @@
 // and evaluated once per household (OUT/baselines/results.json).
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <system_error>
+#include <thread>
 
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
@@ -21,6 +23,7 @@
 #include "streak/eval/evaluation.hpp"
 #include "streak/eval/first_move.hpp"
 #include "streak/eval/json.hpp"
+#include "streak/eval/parallel_evaluation.hpp"
 #include "streak/experiment/experiment.hpp"
 #include "streak/experiment/validation_split.hpp"
 #include "streak/learn/gtm_predictor.hpp"
@@ -157,7 +160,10 @@ class StrategyRun {
         strategy_(config.strategy),
         name_(preset),
         dir_(seed_dir / name_),
-        config_(config) {}
+        config_(config),
+        n_threads_(options.n_threads > 0 ? options.n_threads
+                                         : static_cast<std::int32_t>(std::max(
+                                               1u, std::thread::hardware_concurrency()))) {}
 
   Status run() {
     spdlog::info("{}: seed {} in {} (GTM kernels {})", name_, options_.seed, dir_.string(),
@@ -310,12 +316,14 @@ class StrategyRun {
     const auto eval_start = std::chrono::steady_clock::now();
     eval::EvaluationOptions eval_options;
     eval_options.confidence_threshold = options_.threshold;
-    learn::GtmPredictor predictor(runner.model(), name_);
+    const eval::PredictorFactory copy_of_model = [&] {
+      return learn::gtm_predictor_copy(runner.model(), name_);
+    };
     json evaluations = json::array();
     for (std::int32_t j = 0; j <= k; ++j) {
       const scene::Household& seen = data_.household(j);
-      const eval::EvaluationResult result =
-          eval::evaluate_household(predictor, seen, j, data_.eval_mask, eval_options);
+      const eval::EvaluationResult result = eval::evaluate_household_in_parallel(
+          copy_of_model, seen, j, data_.eval_mask, eval_options, n_threads_);
       const std::size_t l = scene::Horizon::from_minutes(options_.horizon_min)->index();
       spdlog::info("{} LS{} on {}: moved correct {:.2f}% ({} of {}) at {} min", name_, k, seen.name,
                    result.by_lookahead[l].moved_correct_percent(),
@@ -380,6 +388,7 @@ class StrategyRun {
   json results_;
   std::int32_t resume_session_ = -1;
   std::vector<std::int64_t> planned_;
+  std::int32_t n_threads_;  // evaluation threads
 };
 
 }  // namespace
@@ -396,6 +405,10 @@ Status validate_run_options(const RunOptions& options) {
                       options.validation_days);
   }
   if (Status status = validate_seeds(options.seeds); !status) return status;
+  if (options.n_threads < 0) {
+    return make_error(ErrorCode::kConfig, "--threads must be >= 0 (0: one per core), got {}",
+                      options.n_threads);
+  }
   for (const std::string& preset : options.strategies) {
     auto config = strategy_config(options, preset);
     if (!config) return config.error();

@@ -6,6 +6,7 @@
 // back as soft edges.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
@@ -28,5 +29,10 @@ class GtmPredictor final : public eval::RelocationPredictor {
   model::Gtm<float>& model_;
   std::string name_;
 };
+
+// A GtmPredictor on its own copy of model's parameters: for an evaluation thread of its own
+// (eval::evaluate_in_parallel), since a Gtm's forward pass uses the model's workspace.
+std::unique_ptr<eval::RelocationPredictor> gtm_predictor_copy(const model::Gtm<float>& model,
+                                                              std::string name);
 
 }  // namespace streak::learn

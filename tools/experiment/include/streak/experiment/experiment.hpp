@@ -51,6 +51,9 @@ struct RunOptions {
   // Several seeds: each a complete single-seed experiment in OUT/seed_<s>/ (then `seed` is
   // unused); empty: the single seed `seed` in OUT.
   std::vector<std::uint64_t> seeds;
+  // Threads for the evaluation's rollouts (test days split among them, one model copy each);
+  // the results do not depend on it. 0: one per core.
+  std::int32_t n_threads = 0;
 };
 
 // kConfig for an out-of-range option.
