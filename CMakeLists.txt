@@ -20,6 +20,10 @@ option(STREAK_FUZZ "Build the libFuzzer targets (clang, ASan, UBSan)" OFF)
 # Portable by default (a Docker image may run on another CPU); `native` for benchmarks and
 # long experiments on the machine that runs them.
 set(STREAK_ARCH "" CACHE STRING "Value for -march= (empty: compiler default, e.g. native)")
+# With STREAK_ARCH: -mtune= value. Generic, not -march's own: GCC 12 tunes `-march=native` on a
+# Zen 4 for Zen 3 (it has no znver4), and there the training step runs 12 % slower than with
+# generic tuning (bench_model, issue 12). Tuning never changes the float results (no fast-math).
+set(STREAK_TUNE "generic" CACHE STRING "Value for -mtune= with STREAK_ARCH (empty: -march's own)")
 # A portable build still runs the GTM at the CPU's speed: streak_model is then also compiled for
 # these x86-64 levels and the dynamic loader picks the best one (common/model/CMakeLists.txt).
 set(STREAK_DISPATCH_LEVELS "x86-64-v3;x86-64-v4" CACHE STRING
