@@ -22,7 +22,9 @@ option(STREAK_FUZZ "Build the libFuzzer targets (clang, ASan, UBSan)" OFF)
 set(STREAK_ARCH "" CACHE STRING "Value for -march= (empty: compiler default, e.g. native)")
 # With STREAK_ARCH: -mtune= value. Generic, not -march's own: GCC 12 tunes `-march=native` on a
 # Zen 4 for Zen 3 (it has no znver4), and there the training step runs 12 % slower than with
-# generic tuning (bench_model, issue 12). Tuning never changes the float results (no fast-math).
+# generic tuning (bench_model, issue 12). Tuning may change which a * b + c GCC fuses (its
+# default -ffp-contract=fast), so the last bit of some values: measured on a synthetic run, the
+# weights and every count were bitwise the same and the logged EWC penalty moved in digit 16.
 set(STREAK_TUNE "generic" CACHE STRING "Value for -mtune= with STREAK_ARCH (empty: -march's own)")
 # A portable build still runs the GTM at the CPU's speed: streak_model is then also compiled for
 # these x86-64 levels and the dynamic loader picks the best one (common/model/CMakeLists.txt).
