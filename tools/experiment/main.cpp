@@ -85,6 +85,11 @@ int main(int argc, char** argv) try {
                    "threads for the evaluation's rollouts (0: one per core); the results do not "
                    "depend on it")
       ->capture_default_str();
+  run_cmd
+      ->add_option("--start-session", run.start_session,
+                   "joint only: leave out the sessions before this one (joint trains each "
+                   "session from scratch, so the later ones do not change)")
+      ->capture_default_str();
 
   experiment::ReportOptions report;
   auto* report_cmd = app.add_subcommand("report",

@@ -43,6 +43,11 @@ void Learner::reset_model() {
   trainer_->set_adam_state(model::AdamState<float>::zeros(model_->n_params()));
 }
 
+void Learner::skip_session() {
+  STREAK_CHECK(config_.strategy == Strategy::kJoint, "only joint sessions can be skipped");
+  ++n_completed_;
+}
+
 SessionOutcome Learner::train(std::span<const SessionSample> fresh,
                               std::span<const SessionSample> others, const ProgressFn& progress) {
   const std::int32_t k = n_completed_;

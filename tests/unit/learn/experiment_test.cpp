@@ -2,7 +2,8 @@
 // streak-experiment end to end on a tiny synthetic dataset (2 households, 2 training days, 1 test
 // day, 1 epoch): `run` writes per-strategy results, checkpoints, the merged results.json and a
 // report.md with Tables I-V; a rerun skips the completed sessions; a rerun with other settings
-// is refused; `evaluate` scores a saved checkpoint; the evaluation threads change no result.
+// is refused; joint can start at a later session and trains it as the full run did; `evaluate`
+// scores a saved checkpoint; the evaluation threads change no result.
 #include "streak/experiment/experiment.hpp"
 
 #include <fstream>
@@ -113,6 +114,46 @@ TEST_F(ExperimentTest, EvaluateScoresASavedCheckpoint) {
   std::ostringstream json_out;
   ASSERT_TRUE(evaluate_checkpoint(o, json_out).ok());
   EXPECT_EQ(nlohmann::json::parse(json_out.str()).at("evaluations").size(), 2u);
+}
+
+TEST_F(ExperimentTest, JointFromALaterSessionTrainsThatSessionAsTheFullRunDid) {
+  RunOptions o = options();
+  o.out_dir = learn::testing::fresh_temp_dir("experiment_start_session");
+  o.strategies = {"joint"};
+  o.baselines = false;
+  o.start_session = 1;
+  const Status status = run_experiment(o);
+  ASSERT_TRUE(status.ok()) << status.error().message;
+
+  const auto full = read_doc(out_ / "joint" / "results.json").at("sessions");
+  const auto late = read_doc(o.out_dir / "joint" / "results.json").at("sessions");
+  ASSERT_EQ(late.size(), 2u);
+  EXPECT_TRUE(late[0].value("skipped", false));
+  EXPECT_TRUE(late[0].at("evaluations").empty());
+  EXPECT_FALSE(std::filesystem::exists(o.out_dir / "joint" / "session_0.ckpt"));
+  EXPECT_EQ(late[1].at("evaluations"), full[1].at("evaluations"));
+  EXPECT_EQ(late[1].at("epoch_loss"), full[1].at("epoch_loss"));
+  EXPECT_EQ(read_text(o.out_dir / "joint" / "session_1.ckpt"),
+            read_text(out_ / "joint" / "session_1.ckpt"));
+  const std::string report = read_text(o.out_dir / "report.md");
+  EXPECT_NE(report.find("## Table I"), std::string::npos);
+
+  ASSERT_TRUE(run_experiment(o).ok());  // a rerun resumes after the trained session
+  EXPECT_EQ(read_doc(o.out_dir / "joint" / "results.json").at("sessions"), late);
+}
+
+TEST_F(ExperimentTest, OnlyJointCanStartAtALaterSession) {
+  RunOptions o = options();
+  o.out_dir = learn::testing::fresh_temp_dir("experiment_start_session_streak");
+  o.strategies = {"streak"};
+  o.start_session = 1;
+  const Status sut = run_experiment(o);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_EQ(sut.error().code, ErrorCode::kConfig);
+  EXPECT_NE(sut.error().message.find("only joint"), std::string::npos) << sut.error().message;
+  o.strategies = {"joint"};
+  o.start_session = 2;  // two households: sessions 0 and 1
+  EXPECT_FALSE(run_experiment(o).ok());
 }
 
 TEST(ExperimentThreadsTest, EvaluationThreadsChangeNoResult) {

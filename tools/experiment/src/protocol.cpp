@@ -179,6 +179,7 @@ class StrategyRun {
     if (runner.n_completed_sessions() >= n_sessions) {
       spdlog::info("{}: all {} sessions already completed in {}", name_, n_sessions, dir_.string());
     }
+    while (runner.n_completed_sessions() < options_.start_session) skip_session(runner);
     planned_ = planned_sizes(config_, data_);
     if (strategy_ == learn::Strategy::kStreak) log_buffer_rules();
     while (runner.n_completed_sessions() < n_sessions) {
@@ -297,6 +298,17 @@ class StrategyRun {
         move_ratio, p.samples_per_s, format_duration(p.eta_s), format_duration(run_eta));
   }
 
+  // A joint session before --start-session: no training, no evaluation, a record that says so.
+  void skip_session(learn::StrategyRunner& runner) {
+    const std::int32_t k = runner.n_completed_sessions();
+    runner.skip_session();
+    spdlog::info("{} LS{}: skipped (--start-session {})", name_, k, options_.start_session);
+    results_["sessions"].push_back(json{{"session", k},
+                                        {"household", data_.household(k).name},
+                                        {"skipped", true},
+                                        {"evaluations", json::array()}});
+  }
+
   Status run_session(learn::StrategyRunner& runner) {
     const std::int32_t k = runner.n_completed_sessions();
     const scene::Household& household = data_.household(k);
@@ -409,9 +421,19 @@ Status validate_run_options(const RunOptions& options) {
     return make_error(ErrorCode::kConfig, "--threads must be >= 0 (0: one per core), got {}",
                       options.n_threads);
   }
+  if (options.start_session < 0) {
+    return make_error(ErrorCode::kConfig, "--start-session must be >= 0, got {}",
+                      options.start_session);
+  }
   for (const std::string& preset : options.strategies) {
     auto config = strategy_config(options, preset);
     if (!config) return config.error();
+    if (options.start_session > 0 && config->strategy != learn::Strategy::kJoint) {
+      return make_error(ErrorCode::kConfig,
+                        "--start-session {}: only joint can leave sessions out ('{}' carries "
+                        "its model from one session to the next)",
+                        options.start_session, preset);
+    }
     if (Status status = learn::validate_strategy_config(*config); !status) return status;
   }
   return scene::validate_synthetic_config(options.synthetic);
@@ -453,6 +475,10 @@ Status run_experiment(const RunOptions& options) {
   }
   if (data.session_households.empty()) {
     return make_error(ErrorCode::kConfig, "{}: no household to train on", data_dir.string());
+  }
+  if (options.start_session >= static_cast<std::int32_t>(data.session_households.size())) {
+    return make_error(ErrorCode::kConfig, "--start-session {}: there are only {} sessions",
+                      options.start_session, data.session_households.size());
   }
   const char* evaluation_days = options.validation_days > 0 ? "validation" : "test";
   for (std::size_t k = 0; k < data.session_households.size(); ++k) {

@@ -381,14 +381,17 @@ bool has_memory(const std::vector<SeedResults>& runs) {
   return false;
 }
 
-// A per-seed sum over sessions 0..n-1, for the seeds that have all of them.
+// A per-seed sum over sessions 0..n-1, for the seeds that have all of them (a skipped session
+// adds nothing).
 template <class F>
 Values seed_totals(const std::vector<SeedResults>& runs, std::size_t n, F per_record) {
   Values totals;
   for (const SeedResults& run : runs) {
     if (run.doc.at("sessions").size() < n) continue;
     double total = 0.0;
-    for (std::size_t k = 0; k < n; ++k) total += per_record(*session_record(run.doc, k));
+    for (std::size_t k = 0; k < n; ++k) {
+      if (const json* record = session_record(run.doc, k)) total += per_record(*record);
+    }
     totals.push_back(total);
   }
   return totals;

@@ -156,7 +156,7 @@ Percentages mean_percentages(const std::vector<Percentages>& per_household) {
 
 const json* session_record(const json& doc, std::size_t k) {
   const json& sessions = doc.at("sessions");
-  if (k >= sessions.size()) return nullptr;
+  if (k >= sessions.size() || sessions[k].value("skipped", false)) return nullptr;
   return &sessions[k];
 }
 

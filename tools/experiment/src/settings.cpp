@@ -96,6 +96,7 @@ nlohmann::json strategy_settings(const std::string& preset, const learn::Strateg
                      {"vocabulary", vocabulary_fingerprint(dataset.vocabulary)},
                      {"sessions", sessions}};
   if (config.strategy != learn::Strategy::kJoint) doc["reset_adam"] = config.reset_adam;
+  if (options.start_session > 0) doc["start_session"] = options.start_session;
   if (config.strategy == learn::Strategy::kStreak) {
     doc["lambda"] = config.consolidation.lambda;
     doc["fisher_mode"] = learn::fisher_mode_name(config.consolidation.fisher_mode);

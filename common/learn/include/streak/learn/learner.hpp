@@ -81,6 +81,10 @@ class Learner {
   SessionOutcome train(std::span<const SessionSample> fresh, std::span<const SessionSample> others,
                        const ProgressFn& progress = {});
 
+  // Joint only: counts LS_k as done without training it. Joint trains every session from a fresh
+  // model and Adam on D_0..D_k with the same seed, so no later session depends on LS_k.
+  void skip_session();
+
   // The model state after the last completed session, without memory (kState if none completed).
   Result<StrategyCheckpoint> checkpoint() const;
   // Continues after checkpoint's model state: parameters, Adam state, Fisher and anchor.

@@ -61,6 +61,8 @@ class StrategyRunner {
   // alive during the call. Errors: the store's.
   Result<SessionOutcome> run_session(std::span<const std::vector<SessionSample>> sessions,
                                      const ProgressFn& progress = {});
+  // Joint only: LS_k counts as done untrained (Learner::skip_session).
+  void skip_session() { learner_.skip_session(); }
 
   // The state after the last completed session (kState if none completed).
   Result<StrategyCheckpoint> checkpoint() const;

@@ -54,6 +54,11 @@ struct RunOptions {
   // Threads for the evaluation's rollouts (test days split among them, one model copy each);
   // the results do not depend on it. 0: one per core.
   std::int32_t n_threads = 0;
+  // Joint only: sessions before this one are left out (recorded as skipped, no evaluation).
+  // Joint trains LS_k from scratch on D_0..D_k, so its later sessions are the same either way;
+  // e.g. the last session alone is the joint upper bound after all households, at a fraction
+  // of the cost.
+  std::int32_t start_session = 0;
 };
 
 // kConfig for an out-of-range option.
