@@ -9,13 +9,13 @@
 //   moving the data alone). On the 2-vCPU VM of the README the split took about twice as long as
 //   both on one core: the cores do not share the step's ~3 MB working set cheaply.
 #include <pthread.h>
-#include <sched.h>
 
 #include <atomic>
 #include <thread>
 
 #include <Eigen/Core>
 #include <benchmark/benchmark.h>
+#include <sched.h>
 
 #include "streak/model/param_layout.hpp"
 
@@ -33,7 +33,7 @@ void pin_to_cpu(int cpu) {
 
 struct Step {
   Eigen::MatrixXf grad_vu = Eigen::MatrixXf::Random(kPairs, 2 * kHidden);  // G
-  Eigen::MatrixXf h1 = Eigen::MatrixXf::Random(kPairs, kHidden);            // H
+  Eigen::MatrixXf h1 = Eigen::MatrixXf::Random(kPairs, kHidden);           // H
   Eigen::MatrixXf w_eff = Eigen::MatrixXf::Random(2 * kHidden, kHidden);
   Eigen::MatrixXf grad_w_eff = Eigen::MatrixXf::Zero(2 * kHidden, kHidden);
   Eigen::MatrixXf grad_h1 = Eigen::MatrixXf::Zero(kPairs, kHidden);
