@@ -3,9 +3,6 @@
 // every non-room node has one parent): one training step (forward + backward + Adam), one
 // forward pass, and a 12-step rollout that feeds each step's soft output back as edges
 // (algorithm.md section 5). Targets on the 2-vCPU machine: step <= 2 ms, forward <= 0.5 ms.
-// Each runs on two node layouts (/grouped:0 and :1): roles at shuffled indices (the evaluated
-// rows in many short runs) and grouped by role like a vocabulary sorted by category (one run;
-// HOMER's union vocabulary has 5 runs of evaluated rows). The logit stage works per run.
 #include <random>
 #include <string>
 
@@ -25,11 +22,7 @@ constexpr int kRolloutSteps = 12;
 constexpr double kStepMin = 10.0;
 
 struct Fixture {
-  explicit Fixture(const benchmark::State& state)
-      : scene(testing::make_synthetic_scene(
-            kNodes, 1,
-            state.range(0) != 0 ? testing::RoleOrder::kGrouped : testing::RoleOrder::kShuffled)),
-        model(mask(), 42) {
+  Fixture() : scene(testing::make_synthetic_scene(kNodes, 1)), model(mask(), 42) {
     std::mt19937_64 rng(7);
     sample = scene.random_sample(rng);
     edges = one_hot_edges<float>(sample.before);
@@ -43,24 +36,24 @@ struct Fixture {
 };
 
 void BM_TrainStep(benchmark::State& state) {
-  Fixture fixture(state);
+  Fixture fixture;
   GtmTrainer trainer(fixture.model);
   for (auto _ : state) benchmark::DoNotOptimize(trainer.train_step(fixture.sample));
   state.counters["evaluated_rows"] = fixture.model.mask().n_evaluated();
 }
-BENCHMARK(BM_TrainStep)->ArgName("grouped")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrainStep)->Unit(benchmark::kMillisecond);
 
 void BM_Forward(benchmark::State& state) {
-  Fixture fixture(state);
+  Fixture fixture;
   for (auto _ : state) {
     const auto& output = fixture.model.forward(fixture.edges, fixture.sample.time_min);
     benchmark::DoNotOptimize(output.probabilities.data());
   }
 }
-BENCHMARK(BM_Forward)->ArgName("grouped")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Forward)->Unit(benchmark::kMillisecond);
 
 void BM_Rollout12(benchmark::State& state) {
-  Fixture fixture(state);
+  Fixture fixture;
   Eigen::MatrixXf edges(kNodes, kNodes);
   for (auto _ : state) {
     edges = fixture.edges;
@@ -71,7 +64,7 @@ void BM_Rollout12(benchmark::State& state) {
     benchmark::DoNotOptimize(edges.data());
   }
 }
-BENCHMARK(BM_Rollout12)->ArgName("grouped")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Rollout12)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace streak::model

@@ -33,11 +33,6 @@ DynamicMask::DynamicMask(Matrix allowed) : allowed_(std::move(allowed)) {
       evaluated_[static_cast<std::size_t>(i)] = 1;
       evaluated_rows_.push_back(static_cast<std::int32_t>(i));
     }
-    const bool evaluated = evaluated_[static_cast<std::size_t>(i)] != 0;
-    if (row_runs_.empty() || row_runs_.back().evaluated != evaluated) {
-      row_runs_.push_back({static_cast<std::int32_t>(i), static_cast<std::int32_t>(i), evaluated});
-    }
-    ++row_runs_.back().end;
   }
 }
 

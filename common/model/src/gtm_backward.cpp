@@ -29,19 +29,14 @@ template <class Scalar>
 using MatrixX = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
 // sum_rows (N x h) row i = sum_j grad(i, j), sum_cols (N x h) row j = sum_i grad(i, j), for each
-// of the h adjacent N^2 columns of grad; with only_evaluated, grad is zero (and not read) on the
-// rows that mask does not evaluate.
+// of the h adjacent N^2 columns of grad.
 template <class Scalar, class GradBlock>
-void pair_sums(const GradBlock& grad, GtmWorkspace<Scalar>& ws, const DynamicMask* only_evaluated) {
+void pair_sums(const GradBlock& grad, GtmWorkspace<Scalar>& ws) {
   const Eigen::Index n = ws.n;
   for (Eigen::Index d = 0; d < kHidden; ++d) {
     ConstPairMap<Scalar> unit(grad.col(d).data(), n, n);
     ws.scratch_row.setZero();
     for (Eigen::Index i = 0; i < n; ++i) {
-      if (only_evaluated != nullptr && !only_evaluated->evaluated(static_cast<std::int32_t>(i))) {
-        ws.sum_rows(i, d) = Scalar(0);
-        continue;
-      }
       ws.sum_rows(i, d) = unit.row(i).sum();
       ws.scratch_row += unit.row(i);
     }
@@ -50,18 +45,16 @@ void pair_sums(const GradBlock& grad, GtmWorkspace<Scalar>& ws, const DynamicMas
 }
 
 // Backward of the row, column and constant parts of a message layer (w: h x 114, messages from
-// out, in: N x h), given its pre-activation gradient (h adjacent N^2 columns; with
-// only_evaluated, zero on the rows that mask does not evaluate). Writes the
+// out, in: N x h), given its pre-activation gradient (h adjacent N^2 columns). Writes the
 // gradients of those blocks of w (grad_w, h x 114; the x_ij block is left to the fused GEMM),
 // of its bias (grad_b, h) and of the messages (grad_out, grad_in: N x h).
 template <class Scalar, class GradBlock, class WeightMap, class GradWeightMap, class GradBiasMap>
 void message_layer_backward(const GradBlock& grad_pre, const WeightMap& w,
                             const MatrixX<Scalar>& out, const MatrixX<Scalar>& in,
                             GradWeightMap& grad_w, GradBiasMap& grad_b, MatrixX<Scalar>& grad_out,
-                            MatrixX<Scalar>& grad_in, GtmWorkspace<Scalar>& ws,
-                            const DynamicMask* only_evaluated) {
+                            MatrixX<Scalar>& grad_in, GtmWorkspace<Scalar>& ws) {
   const Eigen::Index h = kHidden;
-  pair_sums(grad_pre, ws, only_evaluated);
+  pair_sums(grad_pre, ws);
   grad_b = ws.sum_rows.colwise().sum().transpose();
   grad_w.middleCols(kMsgOutRow, h).noalias() = ws.sum_rows.transpose() * out;
   grad_w.middleCols(kMsgInRow, h).noalias() = ws.sum_rows.transpose() * in;
@@ -88,16 +81,14 @@ void relu_gate(const Scalar* hidden, const Scalar* in, Scalar scale, Scalar* out
   }
 }
 
-// grad_pre(p, d) = relu_gate(hidden(p, d), scale(0, d) grad_out(p)) for the pairs p in
-// [begin, begin + size): the relu under a 1 x h layer `scale` whose output gradient per pair is
-// grad_out (N^2).
+// grad_pre(:, d) = relu_gate(hidden(:, d), scale(0, d) grad_out): the relu under a 1 x h layer
+// `scale` whose output gradient per pair is grad_out (N^2).
 template <class Scalar, class HiddenBlock, class GradBlock, class ScaleMap>
 void relu_backward(const HiddenBlock& hidden, const ScaleMap& scale,
-                   const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& grad_out, GradBlock grad_pre,
-                   Eigen::Index begin, Eigen::Index size) {
+                   const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& grad_out, GradBlock grad_pre) {
   for (Eigen::Index d = 0; d < kHidden; ++d) {
-    relu_gate(hidden.col(d).data() + begin, grad_out.data() + begin, scale(0, d),
-              grad_pre.col(d).data() + begin, size);
+    relu_gate(hidden.col(d).data(), grad_out.data(), scale(0, d), grad_pre.col(d).data(),
+              grad_out.size());
   }
 }
 
@@ -155,21 +146,14 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
     }
   }
 
-  // Logit layer and U1 (except its x_ij block), on the evaluated rows' pairs (the only ones the
-  // forward computed; dL/dz is zero elsewhere).
+  // Logit layer and U1 (except its x_ij block).
   auto hidden_u = ws.hidden_vu.rightCols(h);
   auto grad_pu = ws.grad_vu.rightCols(h);
-  g.u2.setZero();
-  for_each_pair_run(mask, n, [&](Eigen::Index begin, Eigen::Index size, bool evaluated) {
-    if (!evaluated) return;
-    // (1 x size) * (size x h)
-    g.u2.noalias() +=
-        ws.grad_logits.segment(begin, size).transpose() * hidden_u.middleRows(begin, size);
-    relu_backward(hidden_u, w.u2, ws.grad_logits, grad_pu, begin, size);
-  });
+  g.u2.noalias() = ws.grad_logits.transpose() * hidden_u;  // (1 x N^2) * (N^2 x h)
   g.u2_bias[0] = ws.grad_logits.sum();
+  relu_backward(hidden_u, w.u2, ws.grad_logits, grad_pu);
   message_layer_backward(grad_pu, w.u1, ws.out_a, ws.in_a, g.u1, g.u1_bias, ws.grad_out_a,
-                         ws.grad_in_a, ws, &mask);
+                         ws.grad_in_a, ws);
 
   // Messages weighted by a. dh1 starts here: grad_h1 = a_ij (r_i + c_j).
   const ConstPairMap<Scalar> a_map(ws.importance.data(), n, n);
@@ -196,9 +180,9 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
   auto grad_pv = ws.grad_vu.leftCols(h);
   g.v2.noalias() = ws.grad_importance.transpose() * hidden_v;
   g.v2_bias[0] = ws.grad_importance.sum();
-  relu_backward(hidden_v, w.v2, ws.grad_importance, grad_pv, 0, ws.grad_importance.size());
+  relu_backward(hidden_v, w.v2, ws.grad_importance, grad_pv);
   message_layer_backward(grad_pv, w.v1, ws.out_e, ws.in_e, g.v1, g.v1_bias, ws.grad_out_e,
-                         ws.grad_in_e, ws, nullptr);
+                         ws.grad_in_e, ws);
 
   // Messages weighted by E: dh1_ij += E_ij (r_i + c_j); zero edges (most of a one-hot state)
   // are skipped.
@@ -215,22 +199,9 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
   }
 
   // Pair blocks through W_eff = w_pair W2 and bias_eff = w_pair b2 (bias_eff's gradient is that
-  // of v1 and u1, already in g): two GEMMs over the pairs, the rest is h x h. On the rows that
-  // are not evaluated only the importance half of grad_vu exists (the logit half is zero).
-  ws.grad_w_eff.setZero();
-  for_each_pair_run(mask, n, [&](Eigen::Index begin, Eigen::Index size, bool evaluated) {
-    const auto h1_rows = ws.h1.middleRows(begin, size);
-    auto grad_h1_rows = ws.grad_h1.middleRows(begin, size);
-    if (evaluated) {
-      const auto grad_rows = ws.grad_vu.middleRows(begin, size);
-      ws.grad_w_eff.noalias() += grad_rows.transpose() * h1_rows;  // (2h x size) * (size x h)
-      grad_h1_rows.noalias() += grad_rows * ws.w_eff;              // (size x 2h) * (2h x h)
-    } else {
-      const auto grad_rows = ws.grad_vu.leftCols(h).middleRows(begin, size);
-      ws.grad_w_eff.topRows(h).noalias() += grad_rows.transpose() * h1_rows;
-      grad_h1_rows.noalias() += grad_rows * ws.w_eff.topRows(h);
-    }
-  });
+  // of v1 and u1, already in g): two GEMMs over the pairs, the rest is h x h.
+  ws.grad_w_eff.noalias() = ws.grad_vu.transpose() * ws.h1;  // (2h x N^2) * (N^2 x h)
+  ws.grad_h1.noalias() += ws.grad_vu * ws.w_eff;             // (N^2 x 2h) * (2h x h)
   g.v1.middleCols(kMsgPair, h).noalias() = ws.grad_w_eff.topRows(h) * w.w2.transpose();
   g.v1.middleCols(kMsgPair, h).noalias() += g.v1_bias * w.b2.transpose();
   g.u1.middleCols(kMsgPair, h).noalias() = ws.grad_w_eff.bottomRows(h) * w.w2.transpose();
@@ -242,7 +213,7 @@ void backward_pass(const ParamLayout& layout, const Scalar* params, const Dynami
   // First influence layer: relu, then pre1(ij) = W1(:, i) + W1(:, N + j) + E_ij W1(:, 2N) + b1
   // gives sums over j, over i and E-weighted sums.
   relu_gate(ws.h1.data(), ws.grad_h1.data(), Scalar(1), ws.grad_h1.data(), ws.h1.size());
-  pair_sums(ws.grad_h1, ws, nullptr);
+  pair_sums(ws.grad_h1, ws);
   ws.grad_w1_t.topRows(n) = ws.sum_rows;
   ws.grad_w1_t.middleRows(n, n) = ws.sum_cols;
   ws.grad_w1_t.row(2 * n).setZero();

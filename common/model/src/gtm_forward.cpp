@@ -12,9 +12,6 @@
 //     out_i = sum_k w_ik x_ik = W2 (sum_k w_ik h1_ik) + b2 sum_k w_ik (in_i likewise).
 // What remains per pair is one (N^2 x h) * (h x 2h) GEMM and elementwise work. Pair tensors are
 // N^2 x h with row p = i N + j (see detail/gtm_workspace.hpp).
-// The logit stage (U1, U2) is only computed on the evaluated rows' pairs: the other rows' logits
-// are never read (their output rows copy the input), so they are left 0. The importance stage
-// needs every pair (its messages sum over all of them).
 #include <cmath>
 #include <limits>
 
@@ -44,19 +41,14 @@ void message_layer_parts(const WeightMap& w, const BiasMap& b, const MatrixX<Sca
 }
 
 // Column d of pre (N^2, seen as N x N) += row_part(i, d) + col_part(j, d) + stage_bias(d), then
-// relu, for d in [0, h), on every row i, or only on the evaluated rows of only_evaluated. pre
-// points at h adjacent columns of an N^2-row matrix.
+// relu, for d in [0, h). pre points at h adjacent columns of an N^2-row matrix.
 template <class Scalar, class PreBlock>
-void add_parts_relu(PreBlock pre, const GtmWorkspace<Scalar>& ws,
-                    const DynamicMask* only_evaluated) {
+void add_parts_relu(PreBlock pre, const GtmWorkspace<Scalar>& ws) {
   const Eigen::Index n = ws.n;
   for (Eigen::Index d = 0; d < kHidden; ++d) {
     PairMap<Scalar> unit(pre.col(d).data(), n, n);
     const auto col_term = ws.col_part.col(d).transpose().array();
     for (Eigen::Index i = 0; i < n; ++i) {
-      if (only_evaluated != nullptr && !only_evaluated->evaluated(static_cast<std::int32_t>(i))) {
-        continue;
-      }
       const Scalar row_term = ws.row_part(i, d) + ws.stage_bias[d];
       unit.row(i).array() = (unit.row(i).array() + col_term + row_term).max(Scalar(0));
     }
@@ -157,21 +149,12 @@ void forward_pass(const ParamLayout& layout, const Scalar* params, const Dynamic
   ws.w_pair.bottomRows(h) = w.u1.middleCols(kMsgPair, h);
   ws.w_eff.noalias() = ws.w_pair * w.w2;
   ws.bias_eff.noalias() = ws.w_pair * w.b2;
-  // (N^2 x h) * (h x 2h) on the evaluated rows' pairs, only the importance half elsewhere.
-  for_each_pair_run(mask, n, [&](Eigen::Index begin, Eigen::Index size, bool evaluated) {
-    const auto h1_rows = ws.h1.middleRows(begin, size);
-    if (evaluated) {
-      ws.hidden_vu.middleRows(begin, size).noalias() = h1_rows * ws.w_eff.transpose();
-    } else {
-      ws.hidden_vu.leftCols(h).middleRows(begin, size).noalias() =
-          h1_rows * ws.w_eff.topRows(h).transpose();
-    }
-  });
+  ws.hidden_vu.noalias() = ws.h1 * ws.w_eff.transpose();  // (N^2 x h) * (h x 2h)
 
   // 3. Importance a_ij = V2 relu(V1 m_ij(E) + v1) + v2.
   message_layer_parts(w.v1, w.v1_bias, ws.out_e, ws.in_e, ws);
   ws.stage_bias += ws.bias_eff.head(h);
-  add_parts_relu(ws.hidden_vu.leftCols(h), ws, nullptr);
+  add_parts_relu(ws.hidden_vu.leftCols(h), ws);
   ws.importance.noalias() = ws.hidden_vu.leftCols(h) * w.v2.transpose();
   ws.importance.array() += w.v2_bias[0];
 
@@ -181,16 +164,9 @@ void forward_pass(const ParamLayout& layout, const Scalar* params, const Dynamic
   messages_of_x(importance_map, w.w2, w.b2, ws.out_ha, ws.in_ha, ws.out_a, ws.in_a);
   message_layer_parts(w.u1, w.u1_bias, ws.out_a, ws.in_a, ws);
   ws.stage_bias += ws.bias_eff.tail(h);
-  add_parts_relu(ws.hidden_vu.rightCols(h), ws, &mask);
-  for_each_pair_run(mask, n, [&](Eigen::Index begin, Eigen::Index size, bool evaluated) {
-    auto logits = ws.logits.segment(begin, size);
-    if (evaluated) {
-      logits.noalias() = ws.hidden_vu.rightCols(h).middleRows(begin, size) * w.u2.transpose();
-      logits.array() += w.u2_bias[0];
-    } else {
-      logits.setZero();
-    }
-  });
+  add_parts_relu(ws.hidden_vu.rightCols(h), ws);
+  ws.logits.noalias() = ws.hidden_vu.rightCols(h) * w.u2.transpose();
+  ws.logits.array() += w.u2_bias[0];
 
   // 5. Output: masked softmax on evaluated rows (masked logits are -inf), input copied elsewhere.
   const ConstPairMap<Scalar> logit_map(ws.logits.data(), n, n);

@@ -2,7 +2,6 @@
 // The fast GTM forward pass against the literal formulas (gtm_reference.hpp), in double and
 // float, on one-hot and soft edges, plus the output contract: masked softmax rows sum to 1,
 // other rows copy the input, L_model is the mean cross-entropy, inference is the row argmax.
-#include <array>
 #include <random>
 #include <vector>
 
@@ -44,13 +43,7 @@ class GtmTest : public ::testing::Test {
       const auto ref =
           reference_forward<Scalar>(sut.layout(), sut.params(), sut.mask(), edges, time);
       EXPECT_LE(max_abs_difference<Scalar>(fast.importance, ref.importance), tolerance);
-      for (std::int32_t i = 0; i < n_nodes; ++i) {  // logits exist on evaluated rows only
-        if (sut.mask().evaluated(i)) {
-          EXPECT_LE((fast.logits.row(i) - ref.logits.row(i)).cwiseAbs().maxCoeff(), tolerance);
-        } else {
-          EXPECT_TRUE(fast.logits.row(i).isZero(0)) << "row " << i;
-        }
-      }
+      EXPECT_LE(max_abs_difference<Scalar>(fast.logits, ref.logits), tolerance);
       EXPECT_LE(max_abs_difference<Scalar>(fast.probabilities, ref.probabilities), tolerance);
       EXPECT_LE(max_abs_difference<Scalar>(fast.features, ref.features), tolerance);
     }
@@ -106,21 +99,6 @@ TEST_F(GtmTest, CustomMaskRestrictsTheSoftmaxSupport) {
   EXPECT_EQ(output.probabilities(2, 3), 0.0);
   const auto ref = reference_forward<double>(sut.layout(), sut.params(), sut.mask(), edges, 30.0);
   EXPECT_NEAR(output.probabilities(2, 4), ref.probabilities(2, 4), 1e-14);
-}
-
-TEST_F(GtmTest, MaskRowRunsCoverEveryRowInOrder) {
-  const auto runs = DynamicMask::from_movable({false, true, true, false, false, true}).row_runs();
-  ASSERT_EQ(runs.size(), 4u);
-  const std::vector<std::array<int, 3>> expected = {{0, 1, 0}, {1, 3, 1}, {3, 5, 0}, {5, 6, 1}};
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    EXPECT_EQ(runs[r].begin, expected[r][0]) << "run " << r;
-    EXPECT_EQ(runs[r].end, expected[r][1]) << "run " << r;
-    EXPECT_EQ(runs[r].evaluated, expected[r][2] == 1) << "run " << r;
-  }
-  const auto all = DynamicMask::from_movable({true, true, true}).row_runs();
-  ASSERT_EQ(all.size(), 1u);
-  EXPECT_EQ(all[0].end, 3);
-  EXPECT_TRUE(all[0].evaluated);
 }
 
 TEST_F(GtmTest, HugeLogitsStillGiveFiniteProbabilities) {

@@ -58,13 +58,8 @@ struct SyntheticScene {
   }
 };
 
-// How node indices are given their roles: shuffled (evaluated rows scattered in many short
-// runs, the hard case for tests), or grouped (rooms, then furniture, then objects, as a
-// vocabulary sorted by category lists them: the evaluated rows are one block).
-enum class RoleOrder { kShuffled, kGrouped };
-
-inline SyntheticScene make_synthetic_scene(std::int32_t n_nodes, std::uint64_t seed,
-                                           RoleOrder role_order = RoleOrder::kShuffled) {
+// Roles are assigned to shuffled node indices, so evaluated rows are not one contiguous block.
+inline SyntheticScene make_synthetic_scene(std::int32_t n_nodes, std::uint64_t seed) {
   SyntheticScene scene;
   scene.n_nodes = n_nodes;
   const std::int32_t n_rooms = std::max(1, n_nodes / 18);
@@ -72,9 +67,7 @@ inline SyntheticScene make_synthetic_scene(std::int32_t n_nodes, std::uint64_t s
   std::vector<std::int32_t> order(static_cast<std::size_t>(n_nodes));
   std::iota(order.begin(), order.end(), 0);
   std::mt19937_64 rng(seed);
-  if (role_order == RoleOrder::kShuffled) {
-    for (std::size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng() % k]);
-  }
+  for (std::size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng() % k]);
   scene.movable.assign(static_cast<std::size_t>(n_nodes), false);
   for (std::int32_t k = 0; k < n_nodes; ++k) {
     const std::int32_t node = order[static_cast<std::size_t>(k)];

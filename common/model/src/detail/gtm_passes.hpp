@@ -19,15 +19,6 @@ using PairMap = Eigen::Map<RowMatrixX<Scalar>>;  // one N^2 column seen as N x N
 template <class Scalar>
 using ConstPairMap = Eigen::Map<const RowMatrixX<Scalar>>;
 
-// Calls f(begin, size, evaluated) for the pair rows [begin, begin + size) of each of the mask's
-// row runs (DynamicMask::row_runs): rows i N .. end N - 1 of a pair tensor, in order.
-template <class F>
-void for_each_pair_run(const DynamicMask& mask, Eigen::Index n, F f) {
-  for (const DynamicMask::RowRun& run : mask.row_runs()) {
-    f(run.begin * n, (run.end - run.begin) * n, run.evaluated);
-  }
-}
-
 // Fills every forward buffer of ws (results included) from edges (N x N) at time_min.
 // params: n_params.
 template <class Scalar>

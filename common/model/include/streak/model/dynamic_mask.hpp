@@ -26,14 +26,6 @@ class DynamicMask {
   // Evaluated node indices in increasing order; n_evaluated() of them.
   const std::vector<std::int32_t>& evaluated_rows() const { return evaluated_rows_; }
   std::int32_t n_evaluated() const { return static_cast<std::int32_t>(evaluated_rows_.size()); }
-  // Rows 0..N-1 as maximal runs [begin, end) of evaluated or of other rows, in order: the GTM's
-  // logit stage computes only the evaluated runs' pairs (rows i N .. end N - 1 of a pair tensor).
-  struct RowRun {
-    std::int32_t begin = 0;
-    std::int32_t end = 0;
-    bool evaluated = false;
-  };
-  const std::vector<RowRun>& row_runs() const { return row_runs_; }
   const Matrix& matrix() const { return allowed_; }  // N x N
 
  private:
@@ -42,7 +34,6 @@ class DynamicMask {
   Matrix allowed_;                            // N x N, 0/1
   std::vector<std::uint8_t> evaluated_;       // N
   std::vector<std::int32_t> evaluated_rows_;  // n_evaluated
-  std::vector<RowRun> row_runs_;
 };
 
 }  // namespace streak::model

@@ -36,7 +36,7 @@ struct GtmOutput {
   // summing to 1. Any other row is a copy of the input row E_i.
   MatrixView probabilities;
   MatrixView importance;  // N x N, a_ij (raw importance, step 3)
-  MatrixView logits;      // N x N, z_ij on evaluated rows i (0 on the others: never used)
+  MatrixView logits;      // N x N, z_ij (computed for all pairs; only evaluated rows are used)
   // 54: f(s) = [ (1/N) sum_i (out_i + in_i) / 2 ; sum_ij E_ij x_ij / sum_ij E_ij ; c(t) ] with
   // out/in from the importance-stage messages m(E). See gtm_forward.cpp for the choice.
   VectorView features;

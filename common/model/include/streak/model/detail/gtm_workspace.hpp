@@ -82,26 +82,24 @@ struct GtmWorkspace {
   Matrix w_eff;                      // 2h x h, w_pair W2
   Vector bias_eff;                   // 2h, w_pair b2
   Matrix h1;                         // N^2 x h, relu(W1 [X_i ; X_j ; E_ij] + b1)
-  Matrix hidden_vu;       // N^2 x 2h, [relu(V1 m(E) + v1) | relu(U1 m(a) + u1)], the U half only
-                          // on evaluated rows' pairs (see gtm_forward.cpp)
-  Vector importance;      // N^2, a_ij
-  Vector logits;          // N^2, z_ij (evaluated rows; 0 elsewhere)
-  Vector log_normalizer;  // N, log sum_{j: D_ij} exp z_ij (evaluated rows)
-  Vector features;        // 54, f(s)
-  Matrix out_he, in_he;   // N x h, messages of h1 with w = E (row i = node i)
-  Matrix out_ha, in_ha;   // N x h, messages of h1 with w = a
-  Matrix out_e, in_e;     // N x h, out_i and in_i of x with w = E
-  Matrix out_a, in_a;     // N x h, the same with w = a
-  Matrix row_part, col_part;  // N x h, per-row / per-column parts of a pre-activation
-  Vector stage_bias;          // h, the constant part (context block times c, biases)
-  RowVector scratch_row;      // N
+  Matrix hidden_vu;                  // N^2 x 2h, [relu(V1 m(E) + v1) | relu(U1 m(a) + u1)]
+  Vector importance;                 // N^2, a_ij
+  Vector logits;                     // N^2, z_ij
+  Vector log_normalizer;             // N, log sum_{j: D_ij} exp z_ij (evaluated rows)
+  Vector features;                   // 54, f(s)
+  Matrix out_he, in_he;              // N x h, messages of h1 with w = E (row i = node i)
+  Matrix out_ha, in_ha;              // N x h, messages of h1 with w = a
+  Matrix out_e, in_e;                // N x h, out_i and in_i of x with w = E
+  Matrix out_a, in_a;                // N x h, the same with w = a
+  Matrix row_part, col_part;         // N x h, per-row / per-column parts of a pre-activation
+  Vector stage_bias;                 // h, the constant part (context block times c, biases)
+  RowVector scratch_row;             // N
 
   // Backward.
   Vector grad_logits;      // N^2, dL/dz
   Vector grad_importance;  // N^2, dL/da
-  Matrix grad_vu;  // N^2 x 2h, dL/d(pre-activations) of the importance and logit layers (the
-                   // logit half only on evaluated rows' pairs)
-  Matrix grad_h1;  // N^2 x h, dL/dh1, then dL/d(pre-activation of the first layer)
+  Matrix grad_vu;          // N^2 x 2h, dL/d(pre-activations) of the importance and logit layers
+  Matrix grad_h1;          // N^2 x h, dL/dh1, then dL/d(pre-activation of the first layer)
   Matrix grad_out_e, grad_in_e, grad_out_a, grad_in_a;  // N x h, dL/d(out, in)
   Matrix row_grad, col_grad;  // N x h, dL/d(out, in) times W2: per-row / per-column dL/dh1 parts
   Matrix sum_rows, sum_cols;  // N x h, sums over j / over i of a pre-activation gradient
