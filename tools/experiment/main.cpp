@@ -115,6 +115,10 @@ int main(int argc, char** argv) try {
   evaluate_cmd->add_option("--threshold", evaluate.threshold, "confidence threshold")
       ->capture_default_str();
   evaluate_cmd->add_flag("--json", evaluate.json, "print JSON instead of Markdown");
+  evaluate_cmd
+      ->add_option("--threads", evaluate.n_threads,
+                   "threads for the rollouts (0: one per core); the results do not depend on it")
+      ->capture_default_str();
 
   experiment::SummarizeOptions summarize;
   auto* summarize_cmd = app.add_subcommand(

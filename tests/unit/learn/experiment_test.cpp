@@ -3,7 +3,7 @@
 // day, 1 epoch): `run` writes per-strategy results, checkpoints, the merged results.json and a
 // report.md with Tables I-V; a rerun skips the completed sessions; a rerun with other settings
 // is refused; joint can start at a later session and trains it as the full run did; `evaluate`
-// scores a saved checkpoint; the evaluation threads change no result.
+// scores a saved checkpoint; the evaluation threads change no result, in `run` or `evaluate`.
 #include "streak/experiment/experiment.hpp"
 
 #include <fstream>
@@ -169,10 +169,14 @@ TEST(ExperimentThreadsTest, EvaluationThreadsChangeNoResult) {
     o.n_threads = n_threads;
     const Status status = run_experiment(o);
     EXPECT_TRUE(status.ok()) << status.error().message;
-    return read_doc(o.out_dir / "streak" / "results.json").at("sessions");
+    return o.out_dir;
   };
-  const nlohmann::json one = run_with(1);
-  const nlohmann::json three = run_with(3);
+  const auto sessions = [](const std::filesystem::path& out) {
+    return read_doc(out / "streak" / "results.json").at("sessions");
+  };
+  const std::filesystem::path one_dir = run_with(1);
+  const nlohmann::json one = sessions(one_dir);
+  const nlohmann::json three = sessions(run_with(3));
   ASSERT_EQ(one.size(), 2u);
   ASSERT_EQ(three.size(), 2u);
   for (std::size_t k = 0; k < one.size(); ++k) {
@@ -180,6 +184,19 @@ TEST(ExperimentThreadsTest, EvaluationThreadsChangeNoResult) {
     EXPECT_EQ(one[k].at("epoch_loss"), three[k].at("epoch_loss")) << "session " << k;
   }
   EXPECT_EQ(one[1].at("evaluations")[0].at("n_days"), 3);
+
+  const auto evaluate_with = [&](std::int32_t n_threads) {
+    EvaluateOptions o;
+    o.checkpoint = one_dir / "streak" / "session_1";
+    o.data_dir = one_dir / "data";
+    o.json = true;
+    o.n_threads = n_threads;
+    std::ostringstream out;
+    const Status status = evaluate_checkpoint(o, out);
+    EXPECT_TRUE(status.ok()) << status.error().message;
+    return nlohmann::json::parse(out.str()).at("evaluations");
+  };
+  EXPECT_EQ(evaluate_with(1), evaluate_with(3));
 }
 
 }  // namespace

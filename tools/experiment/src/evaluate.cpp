@@ -4,10 +4,12 @@
 // per-household tables (Markdown) or as the evaluation JSON.
 #include <spdlog/spdlog.h>
 
+#include "io.hpp"
 #include "report_data.hpp"
 #include "streak/eval/evaluation.hpp"
 #include "streak/eval/first_move.hpp"
 #include "streak/eval/json.hpp"
+#include "streak/eval/parallel_evaluation.hpp"
 #include "streak/experiment/experiment.hpp"
 #include "streak/learn/gtm_predictor.hpp"
 #include "streak/learn/model_mask.hpp"
@@ -55,8 +57,15 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
       !status) {
     return status;
   }
-  model::Gtm<float> gtm(mask, Eigen::VectorXf(checkpoint->model.params));
-  learn::GtmPredictor predictor(gtm, checkpoint->strategy);
+  if (options.n_threads < 0) {
+    return make_error(ErrorCode::kConfig, "--threads must be >= 0 (0: one per core), got {}",
+                      options.n_threads);
+  }
+  const model::Gtm<float> gtm(mask, Eigen::VectorXf(checkpoint->model.params));
+  const eval::PredictorFactory copy_of_model = [&] {
+    return learn::gtm_predictor_copy(gtm, checkpoint->strategy);
+  };
+  const std::int32_t n_threads = evaluation_threads(options.n_threads);
   const Eigen::MatrixXf eval_mask = dataset->vocabulary.dynamic_mask();
   eval::EvaluationOptions eval_options;
   eval_options.confidence_threshold = options.threshold;
@@ -82,8 +91,8 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
                         n_households - 1);
     }
     const scene::Household& household = dataset->households[static_cast<std::size_t>(h)];
-    const eval::EvaluationResult result =
-        eval::evaluate_household(predictor, household, h, eval_mask, eval_options);
+    const eval::EvaluationResult result = eval::evaluate_household_in_parallel(
+        copy_of_model, household, h, eval_mask, eval_options, n_threads);
     json j = result;
     j["household_name"] = household.name;
     results.push_back(j);

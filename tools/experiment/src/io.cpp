@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// JSON files and durations (see io.hpp).
+// JSON files, durations and thread counts (see io.hpp).
 #include "io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -33,6 +35,11 @@ std::string format_duration(double seconds) {
   if (h > 0) return fmt::format("{}h{:02}m", h, m);
   if (m > 0) return fmt::format("{}m{:02}s", m, s);
   return fmt::format("{}s", s);
+}
+
+std::int32_t evaluation_threads(std::int32_t requested) {
+  if (requested > 0) return requested;
+  return static_cast<std::int32_t>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 }  // namespace streak::experiment

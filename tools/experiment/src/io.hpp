@@ -3,6 +3,7 @@
 // so parallel processes writing the same merged report never interleave) and JSON reading.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -19,5 +20,8 @@ Status write_json(const std::filesystem::path& path, const nlohmann::json& doc);
 Result<nlohmann::json> read_json(const std::filesystem::path& path);
 // "1h02m", "12m05s", "42s".
 std::string format_duration(double seconds);
+
+// Evaluation threads for a --threads value: n when n >= 1, one per core when 0.
+std::int32_t evaluation_threads(std::int32_t requested);
 
 }  // namespace streak::experiment

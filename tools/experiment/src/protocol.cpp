@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <chrono>
 #include <system_error>
-#include <thread>
 
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
@@ -161,9 +160,7 @@ class StrategyRun {
         name_(preset),
         dir_(seed_dir / name_),
         config_(config),
-        n_threads_(options.n_threads > 0 ? options.n_threads
-                                         : static_cast<std::int32_t>(std::max(
-                                               1u, std::thread::hardware_concurrency()))) {}
+        n_threads_(evaluation_threads(options.n_threads)) {}
 
   Status run() {
     spdlog::info("{}: seed {} in {} (GTM kernels {})", name_, options_.seed, dir_.string(),

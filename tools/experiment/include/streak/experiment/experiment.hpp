@@ -85,6 +85,9 @@ struct EvaluateOptions {
   std::int32_t horizon_min = 10;
   double threshold = 0.0;
   bool json = false;  // JSON instead of Markdown
+  // Threads for the rollouts (test days split among them, one model copy each); the results do
+  // not depend on it. 0: one per core.
+  std::int32_t n_threads = 0;
 };
 
 // Prints the evaluation tables (or JSON) of the checkpoint on the dataset's test days.
