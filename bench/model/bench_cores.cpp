@@ -91,7 +91,8 @@ void BM_BackwardGemms_OneCore(benchmark::State& state) {
 }
 BENCHMARK(BM_BackwardGemms_OneCore)->Unit(benchmark::kMicrosecond);
 
-void BM_BackwardGemms_Split(benchmark::State& state) {
+// The first GEMM on the worker: beside the caller's second (overlap) or before it.
+void run_with_worker(benchmark::State& state, bool overlap) {
   if (std::thread::hardware_concurrency() < 2) {
     state.SkipWithError("needs two cores");
     return;
@@ -102,29 +103,17 @@ void BM_BackwardGemms_Split(benchmark::State& state) {
   for (auto _ : state) {
     step.write_inputs();
     worker.start();
+    if (!overlap) worker.wait();
     step.second();
     worker.wait();
     benchmark::DoNotOptimize(step.grad_h1.data());
   }
 }
+
+void BM_BackwardGemms_Split(benchmark::State& state) { run_with_worker(state, true); }
 BENCHMARK(BM_BackwardGemms_Split)->Unit(benchmark::kMicrosecond);
 
-void BM_BackwardGemms_MovedThenLocal(benchmark::State& state) {
-  if (std::thread::hardware_concurrency() < 2) {
-    state.SkipWithError("needs two cores");
-    return;
-  }
-  pin_to_cpu(0);
-  Step step;
-  Worker worker(step);
-  for (auto _ : state) {
-    step.write_inputs();
-    worker.start();
-    worker.wait();
-    step.second();
-    benchmark::DoNotOptimize(step.grad_h1.data());
-  }
-}
+void BM_BackwardGemms_MovedThenLocal(benchmark::State& state) { run_with_worker(state, false); }
 BENCHMARK(BM_BackwardGemms_MovedThenLocal)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
