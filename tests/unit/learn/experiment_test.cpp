@@ -3,7 +3,8 @@
 // day, 1 epoch): `run` writes per-strategy results, checkpoints, the merged results.json and a
 // report.md with Tables I-V; a rerun skips the completed sessions; a rerun with other settings
 // is refused; joint can start at a later session and trains it as the full run did; `evaluate`
-// scores a saved checkpoint; the evaluation threads change no result, in `run` or `evaluate`.
+// scores a saved checkpoint; the evaluation threads change no result, in `run` or `evaluate`, and a
+// negative count is refused before any file is read.
 #include "streak/experiment/experiment.hpp"
 
 #include <fstream>
@@ -154,6 +155,27 @@ TEST_F(ExperimentTest, OnlyJointCanStartAtALaterSession) {
   o.strategies = {"joint"};
   o.start_session = 2;  // two households: sessions 0 and 1
   EXPECT_FALSE(run_experiment(o).ok());
+}
+
+TEST(ExperimentThreadsTest, NegativeThreadsAreRefusedBeforeAnyFileIsRead) {
+  RunOptions run;
+  run.out_dir = learn::testing::fresh_temp_dir("experiment_threads_negative");
+  run.data_dir = run.out_dir / "no_such_dataset";
+  run.n_threads = -1;
+  const Status run_status = run_experiment(run);
+  ASSERT_FALSE(run_status.ok());
+  EXPECT_EQ(run_status.error().code, ErrorCode::kConfig);
+  EXPECT_NE(run_status.error().message.find("--threads"), std::string::npos);
+
+  EvaluateOptions evaluate;
+  evaluate.checkpoint = run.out_dir / "no_such_checkpoint";
+  evaluate.data_dir = run.data_dir;
+  evaluate.n_threads = -1;
+  std::ostringstream out;
+  const Status evaluate_status = evaluate_checkpoint(evaluate, out);
+  ASSERT_FALSE(evaluate_status.ok());
+  EXPECT_EQ(evaluate_status.error().code, ErrorCode::kConfig);
+  EXPECT_EQ(evaluate_status.error().message, run_status.error().message);
 }
 
 TEST(ExperimentThreadsTest, EvaluationThreadsChangeNoResult) {

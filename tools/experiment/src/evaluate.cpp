@@ -40,6 +40,7 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
   const auto horizon = scene::Horizon::from_minutes(options.horizon_min);
   if (!horizon) return horizon.error();
   if (Status status = eval::validate_threshold(options.threshold); !status) return status;
+  if (Status status = validate_threads(options.n_threads); !status) return status;
   const fs::path base = checkpoint_base(options.checkpoint);
   auto checkpoint = learn::load_strategy_checkpoint(base);
   if (!checkpoint) return checkpoint.error();
@@ -56,10 +57,6 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
           model::check_checkpoint_layout(checkpoint->model, model::ParamLayout(mask.n_nodes()));
       !status) {
     return status;
-  }
-  if (options.n_threads < 0) {
-    return make_error(ErrorCode::kConfig, "--threads must be >= 0 (0: one per core), got {}",
-                      options.n_threads);
   }
   const model::Gtm<float> gtm(mask, Eigen::VectorXf(checkpoint->model.params));
   const eval::PredictorFactory copy_of_model = [&] {

@@ -37,6 +37,12 @@ std::string format_duration(double seconds) {
   return fmt::format("{}s", s);
 }
 
+Status validate_threads(std::int32_t requested) {
+  if (requested >= 0) return ok_status();
+  return make_error(ErrorCode::kConfig, "--threads must be >= 0 (0: one per core), got {}",
+                    requested);
+}
+
 std::int32_t evaluation_threads(std::int32_t requested) {
   if (requested > 0) return requested;
   return static_cast<std::int32_t>(std::max(1u, std::thread::hardware_concurrency()));

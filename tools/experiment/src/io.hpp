@@ -21,7 +21,9 @@ Result<nlohmann::json> read_json(const std::filesystem::path& path);
 // "1h02m", "12m05s", "42s".
 std::string format_duration(double seconds);
 
-// Evaluation threads for a --threads value: n when n >= 1, one per core when 0.
+// kConfig unless the --threads value is >= 0.
+Status validate_threads(std::int32_t requested);
+// Evaluation threads for a valid --threads value: n when n >= 1, one per core when 0.
 std::int32_t evaluation_threads(std::int32_t requested);
 
 }  // namespace streak::experiment

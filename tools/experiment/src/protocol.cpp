@@ -414,10 +414,7 @@ Status validate_run_options(const RunOptions& options) {
                       options.validation_days);
   }
   if (Status status = validate_seeds(options.seeds); !status) return status;
-  if (options.n_threads < 0) {
-    return make_error(ErrorCode::kConfig, "--threads must be >= 0 (0: one per core), got {}",
-                      options.n_threads);
-  }
+  if (Status status = validate_threads(options.n_threads); !status) return status;
   if (options.start_session < 0) {
     return make_error(ErrorCode::kConfig, "--start-session must be >= 0, got {}",
                       options.start_session);
