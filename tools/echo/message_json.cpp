@@ -244,6 +244,14 @@ json to_json(const msg::DayScore& m) {
           {"by_lookahead", array_of(m.by_lookahead())}};
 }
 
+json to_json(const msg::UnauthenticatedPeer& m) {
+  return {{"participant", m.participant()},
+          {"name", m.name()},
+          {"role", m.role()},
+          {"waiting_ms", m.waiting_ms()},
+          {"topics", m.topics()}};
+}
+
 json to_json(const msg::ServiceStatus& m) {
   return {{"service", m.service()},
           {"state", enum_json(m.state())},
@@ -251,7 +259,9 @@ json to_json(const msg::ServiceStatus& m) {
           {"n_received", m.n_received()},
           {"n_published", m.n_published()},
           {"n_rejected", m.n_rejected()},
-          {"detail", m.detail()}};
+          {"detail", m.detail()},
+          {"participant", m.participant()},
+          {"unauthenticated_peers", array_of(m.unauthenticated_peers())}};
 }
 
 json to_json(const msg::Reject& m) {

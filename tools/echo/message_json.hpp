@@ -43,6 +43,7 @@ nlohmann::json to_json(const msg::ObjectRelocation& message);
 nlohmann::json to_json(const msg::RelocationPrediction& message);
 nlohmann::json to_json(const msg::OutcomeCounts& message);
 nlohmann::json to_json(const msg::DayScore& message);
+nlohmann::json to_json(const msg::UnauthenticatedPeer& message);
 nlohmann::json to_json(const msg::ServiceStatus& message);
 nlohmann::json to_json(const msg::Reject& message);
 nlohmann::json to_json(const msg::StreamPosition& message);

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <optional>
 #include <random>
+#include <set>
 #include <thread>
 
 #include <spdlog/spdlog.h>
@@ -42,6 +43,8 @@ struct LaunchOptions {
   int max_restarts = 10;  // per service
   std::optional<std::uint64_t> chaos_seed;  // SIGKILL each service once, at a seeded moment
   double chaos_window_s = 20.0;             // ... within this many seconds of the start
+  // The run fails, saying what it still waits for, after this long without anything new.
+  double stall_timeout_s = 600.0;
   sdds::CommonOptions common;
 };
 
@@ -108,7 +111,8 @@ std::vector<std::string> service_argv(const LaunchOptions& options, const std::s
   }
   // Each service takes the identity of its own name (not an inherited STREAK_IDENTITY).
   argv.insert(argv.end(), {"--security", options.common.dds.security.dir, "--identity",
-                           robot ? std::string("robot") : name});
+                           robot ? std::string("robot") : name, "--peer-timeout",
+                           fmt::format("{}", options.common.peer_timeout_s)});
   if (!options.common.peers.empty()) argv.insert(argv.end(), {"--peers", options.common.peers});
   if (const std::string& server = options.common.dds.discovery_server; !server.empty()) {
     argv.insert(argv.end(), {"--discovery-server", server});
@@ -178,16 +182,53 @@ Status launch_pipeline(LaunchOptions& options) {
   };
   std::size_t n_killed = 0;
   bool stall_reported = false;
+  const auto peer_timeout =
+      std::chrono::milliseconds(static_cast<std::int64_t>(options.common.peer_timeout_s * 1000));
+  std::set<std::string> restarted_for;  // peers of the watcher a service was restarted for
+  const auto waiting_for = [&] {
+    std::vector<std::string> what;
+    if (!supervisor.done(settings.live.on ? "robot-sim" : "ingest")) {
+      what.push_back(settings.live.on ? "the robot's run" : "ingest's stream");
+    }
+    if (watcher.newest_model() < n_sessions) {
+      what.push_back(
+          fmt::format("model version {} (newest {})", n_sessions, watcher.newest_model()));
+    }
+    if (watcher.n_predictions() < watcher.n_states()) {
+      what.push_back(fmt::format("predictions for {} of {} state ticks",
+                                 watcher.n_states() - watcher.n_predictions(), watcher.n_states()));
+    }
+    return fmt::format("{}", fmt::join(what, ", "));
+  };
   const auto supervise = [&]() -> Status {
     if (auto polled = supervisor.poll(); !polled) return polled;
     while (n_killed < chaos.size() && seconds_since_start() >= chaos[n_killed].first) {
       supervisor.kill(chaos[n_killed++].second);
     }
-    if (watcher.idle_for() < std::chrono::minutes(1)) {
+    // The services give up on their own peers (PeerWatchdog); a service the watcher never
+    // authenticated with is started afresh here.
+    for (const auto& peer : (*ctx)->unauthenticated_peers(peer_timeout)) {
+      const std::string service = peer.name.rfind("streak-", 0) == 0 ? peer.name.substr(7) : "";
+      if (peer_timeout.count() > 0 &&
+          std::find(names.begin(), names.end(), service) != names.end() &&
+          restarted_for.insert(peer.participant).second) {
+        supervisor.restart(service, "the launcher's watcher and it: " + sdds::describe(peer));
+      }
+    }
+    const auto idle = watcher.idle_for();
+    if (idle < std::chrono::minutes(1)) {
       stall_reported = false;
     } else if (!stall_reported) {
       stall_reported = true;
-      spdlog::warn("nothing new for a minute; the services say:{}", watcher.service_report());
+      spdlog::warn("nothing new for a minute (waiting for {}); the services say:{}", waiting_for(),
+                   watcher.service_report());
+    }
+    if (idle >
+        std::chrono::milliseconds(static_cast<std::int64_t>(options.stall_timeout_s * 1000))) {
+      return streak::make_error(streak::ErrorCode::kState,
+                                "nothing new for {:.0f} s (--stall-timeout), still waiting for {}; "
+                                "the services say:{}",
+                                options.stall_timeout_s, waiting_for(), watcher.service_report());
     }
     return streak::ok_status();
   };
@@ -322,6 +363,11 @@ int main(int argc, char** argv) {
   app.add_option("--chaos-window", options.chaos_window_s,
                  "--chaos: the kills fall within this many seconds of the start")
       ->capture_default_str();
+  app.add_option("--stall-timeout", options.stall_timeout_s,
+                 "fail, saying what the run still waits for, after this many seconds without "
+                 "anything new")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_flag("--insecure", options.insecure,
                "run without DDS Security (any participant on the domain may read and publish)");
   const int code = streak::dds::run_main(app, argc, argv, [&] { return launch_pipeline(options); });

@@ -68,6 +68,19 @@ void Supervisor::kill(const std::string& name) {
   }
 }
 
+void Supervisor::restart(const std::string& name, const std::string& why) {
+  Service* service = find(name);
+  if (service == nullptr || !service->child) return;
+  if (service->restarts >= max_restarts_) {
+    spdlog::error("streak-{}: {}; not restarted, it had its {} restarts", name, why, max_restarts_);
+    return;
+  }
+  const int code = service->child->stop();
+  service->child.reset();
+  service->restart_at = std::chrono::steady_clock::now();
+  spdlog::warn("streak-{}: {}; stopped it (exit code {}) to start it afresh", name, why, code);
+}
+
 int Supervisor::restarts(const std::string& name) const {
   const Service* service = find(name);
   return service != nullptr ? service->restarts : 0;

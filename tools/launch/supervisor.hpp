@@ -32,6 +32,9 @@ class Supervisor {
   bool done(const std::string& name) const;
   // SIGKILL `name` now (the chaos test's fault); poll() restarts it.
   void kill(const std::string& name);
+  // Stops `name` (SIGTERM, then SIGKILL after the grace) and has poll() start it again at once,
+  // logging why; counts as a restart, and does nothing once `name` used up its restarts.
+  void restart(const std::string& name, const std::string& why);
   int restarts(const std::string& name) const;
   int total_restarts() const;
   void stop_all();

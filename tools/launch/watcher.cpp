@@ -73,13 +73,23 @@ std::string Watcher::service_report() const {
   std::string report;
   for (const auto& [service, detail] : service_detail_) {
     report += fmt::format("\n  streak-{}: {}", service, detail);
+    if (const auto peers = service_peers_.find(service); peers != service_peers_.end()) {
+      report += peers->second;
+    }
   }
   return report.empty() ? " (no service status received)" : report;
 }
 
 void Watcher::on_status(const msg::ServiceStatus& status) {
+  std::string peers;
+  for (const msg::UnauthenticatedPeer& peer : status.unauthenticated_peers()) {
+    peers +=
+        fmt::format("; peer {} ({}, {}) not authenticated for {:.0f} s", peer.role(), peer.name(),
+                    peer.participant(), static_cast<double>(peer.waiting_ms()) / 1000.0);
+  }
   std::lock_guard lock(seen_mutex_);
   service_detail_[status.service()] = status.detail();
+  service_peers_[status.service()] = peers;
 }
 
 void Watcher::on_state(const msg::GraphState& state) {

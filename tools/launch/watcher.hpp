@@ -68,6 +68,7 @@ class Watcher {
   std::map<std::string, std::uint64_t> newest_state_seq_;  // per household
   std::set<std::tuple<std::string, int, std::int32_t, std::uint32_t>> answered_ticks_;
   std::map<std::string, std::string> service_detail_;  // service -> its last status
+  std::map<std::string, std::string> service_peers_;   // service -> peers it cannot authenticate
   std::map<std::string, std::int32_t> session_of_;     // household -> its learning session
   std::atomic<std::int64_t> last_progress_ns_{
       std::chrono::steady_clock::now().time_since_epoch().count()};

@@ -269,6 +269,32 @@ bool ServiceContext::writer_has_role(const eprosima::fastrtps::rtps::InstanceHan
   return role && writers.contains(*role);
 }
 
+std::vector<ServiceContext::UnauthenticatedPeer> ServiceContext::unauthenticated_peers(
+    std::chrono::milliseconds at_least) const {
+  std::vector<UnauthenticatedPeer> peers;
+  if (!peer_roles_) return peers;
+  for (const detail::PeerRoles::Pending& pending : peer_roles_->pending(at_least)) {
+    UnauthenticatedPeer peer{detail::guid_prefix_text(pending.prefix),
+                             pending.name,
+                             pending.role,
+                             std::chrono::duration_cast<std::chrono::milliseconds>(pending.waiting),
+                             {}};
+    std::lock_guard lock(topics_mutex_);
+    for (const TopicAccess& access : kTopicAccess) {
+      if (topics_.count(access.name) == 0) continue;
+      if (access.writers.contains(pending.role) || access.readers.contains(pending.role)) {
+        peer.topics.emplace_back(access.name);
+      }
+    }
+    peers.push_back(std::move(peer));
+  }
+  return peers;
+}
+
+std::string ServiceContext::participant_key() const {
+  return detail::guid_prefix_text(participant_->guid().guidPrefix);
+}
+
 Result<fdds::Topic*> ServiceContext::topic_of(const char* name, fdds::TypeSupport (*make_type)()) {
   std::lock_guard lock(topics_mutex_);
   if (auto it = topics_.find(name); it != topics_.end()) return it->second;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <exception>
 
+#include <fastdds/dds/log/Log.hpp>
 #include <spdlog/spdlog.h>
 
 namespace streak::dds {
@@ -69,8 +70,20 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
       ->add_option("--identity", options.dds.security.identity,
                    "identity folder inside --security (env STREAK_IDENTITY)")
       ->capture_default_str();
-  app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error")
-      ->capture_default_str();
+  group
+      ->add_option("--peer-timeout", options.peer_timeout_s,
+                   "with --security: seconds a peer may stay unauthenticated before this "
+                   "service stops with an error, so that its supervisor starts it afresh (Fast "
+                   "DDS 2.9 does not retry a stalled handshake); 0: never (env "
+                   "STREAK_PEER_TIMEOUT)")
+      ->capture_default_str()
+      ->envname("STREAK_PEER_TIMEOUT")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--log-level", options.log_level,
+                 "trace, debug (with Fast DDS's warnings), info, warn, error (env "
+                 "STREAK_LOG_LEVEL)")
+      ->capture_default_str()
+      ->envname("STREAK_LOG_LEVEL");
 }
 
 Status apply_common_options(CommonOptions& options) {
@@ -83,6 +96,10 @@ Status apply_common_options(CommonOptions& options) {
     return make_error(ErrorCode::kConfig, "unknown log level '{}'", options.log_level);
   }
   spdlog::set_level(level);
+  // Fast DDS's own warnings (discovery, security handshakes) at debug and trace; errors always.
+  eprosima::fastdds::dds::Log::SetVerbosity(level <= spdlog::level::debug
+                                                ? eprosima::fastdds::dds::Log::Warning
+                                                : eprosima::fastdds::dds::Log::Error);
   return ok_status();
 }
 

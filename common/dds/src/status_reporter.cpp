@@ -13,13 +13,16 @@ Result<std::unique_ptr<StatusReporter>> StatusReporter::create(ServiceContext& c
   auto rejects = Writer<msg::RejectPubSubType>::create(ctx, topics::kRejects);
   if (!rejects) return rejects.error();
   return std::unique_ptr<StatusReporter>(
-      new StatusReporter(std::move(service), std::move(*status), std::move(*rejects)));
+      new StatusReporter(ctx, std::move(service), std::move(*status), std::move(*rejects)));
 }
 
-StatusReporter::StatusReporter(std::string service,
+StatusReporter::StatusReporter(const ServiceContext& ctx, std::string service,
                                std::unique_ptr<Writer<msg::ServiceStatusPubSubType>> status,
                                std::unique_ptr<Writer<msg::RejectPubSubType>> rejects)
-    : service_(std::move(service)), status_(std::move(status)), rejects_(std::move(rejects)) {}
+    : ctx_(ctx),
+      service_(std::move(service)),
+      status_(std::move(status)),
+      rejects_(std::move(rejects)) {}
 
 void StatusReporter::reject(const std::string& topic, const std::string& source,
                             const std::string& reason) {
@@ -51,6 +54,17 @@ void StatusReporter::heartbeat(msg::ServiceState state, const std::string& detai
   message.n_published(n_published_);
   message.n_rejected(n_rejected_);
   message.detail(detail);
+  message.participant(ctx_.participant_key());
+  // A handshake takes well under a second; a few seconds without one is worth naming.
+  for (const auto& peer : ctx_.unauthenticated_peers(std::chrono::seconds(5))) {
+    msg::UnauthenticatedPeer named;
+    named.participant(peer.participant);
+    named.name(peer.name);
+    named.role(role_name(peer.role));
+    named.waiting_ms(static_cast<std::uint64_t>(peer.waiting.count()));
+    named.topics(fmt::format("{}", fmt::join(peer.topics, ", ")));
+    message.unauthenticated_peers().push_back(std::move(named));
+  }
   // Best effort by design: a heartbeat nobody reads is not an error.
   (void)status_->write(message, std::chrono::seconds(1));
 }

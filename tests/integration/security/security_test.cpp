@@ -1,15 +1,19 @@
 // SPDX-License-Identifier: Apache-2.0
-// DDS Security over loopback, each test on its own domain (170-175), with a security folder made
-// once per run by the project's script: a permitted writer/reader pair gets every sample through;
-// a participant without certificates neither reads nor gets anything through; an identity is
-// refused a writer its permissions do not grant (echo may not publish snapshots); expired
+// DDS Security over loopback, each test on its own domain (170-175, 188), with a security folder
+// made once per run by the project's script: a permitted writer/reader pair gets every sample
+// through; a participant without certificates neither reads nor gets anything through; an identity
+// is refused a writer its permissions do not grant (echo may not publish snapshots); expired
 // certificates and certificates of another CA are refused, with the reason, before a participant
 // exists; and a writer that access control let in by a permissions mistake is still dropped by
-// the readers when its certificate's role may not write the topic. A folder exported for one
-// identity (make-certs.sh --export, one per container) holds that key and no other, and works.
+// the readers when its certificate's role may not write the topic. A participant without
+// certificates that announces an authenticated participant's GUID prefix cuts that pair in Fast
+// DDS 2.9; the cut pair is named, and a new participant authenticates afresh. A folder exported for
+// one identity (make-certs.sh --export, one per container) holds that key and no other, and works.
 #include <algorithm>
+#include <sstream>
 #include <vector>
 
+#include "child_process.hpp"
 #include "dds_test_support.hpp"
 #include "security_fixture.hpp"
 #include "streak/dds/writer.hpp"
@@ -221,6 +225,52 @@ TEST_F(SecurityTest, ReaderDropsSamplesOfAWriterWhoseCertificateRoleMayNotWriteT
   ASSERT_TRUE((*writer)->wait_for_acknowledgments(kWait));
   EXPECT_EQ(received.size(), kSamples);
   for (const msg::GraphState& sample : received.items()) EXPECT_LT(sample.tick(), 200u);
+}
+
+// A participant without certificates announcing graph's GUID prefix (from another process, as an
+// attacker's would be) makes Fast DDS 2.9 drop the authenticated graph at predict and discover it
+// again, and the two never authenticate again: no sample flows. That must not be silent: predict
+// names graph as a peer it cannot authenticate, and a new predict participant (what the
+// PeerWatchdog's restart makes) authenticates afresh and gets every sample.
+TEST_F(SecurityTest, SpoofedGuidPrefixIsNamedAndANewParticipantAuthenticatesAfresh) {
+  auto graph = secured(188, "graph");
+  auto predict = secured(188, "predict");
+  ASSERT_TRUE(graph && predict);
+  auto writer = dds::Writer<msg::GraphStatePubSubType>::create(*graph, dds::topics::kGraphStates);
+  ASSERT_TRUE(writer.ok()) << writer.error().message;
+  {
+    Collector<msg::GraphStatePubSubType> received(*predict, dds::topics::kGraphStates);
+    ASSERT_TRUE((*writer)->wait_for_readers(1, kWait));
+    ASSERT_TRUE((*writer)->write(state(0)).ok());
+    ASSERT_TRUE(wait_until([&] { return received.size() == 1; }, kWait));
+  }
+
+  std::ostringstream prefix;
+  prefix << graph->participant()->guid().guidPrefix;
+  auto spoofer = launch::ChildProcess::spawn("spoofer", {STREAK_SPOOFER, "188", prefix.str()},
+                                             dir_->path() / "spoofer.log");
+  ASSERT_TRUE(spoofer.ok()) << spoofer.error().message;
+  const auto graph_named = [&] {
+    for (const auto& peer : predict->unauthenticated_peers(std::chrono::seconds(1))) {
+      if (peer.participant == prefix.str() && peer.role == dds::Role::kGraph) {
+        return std::find(peer.topics.begin(), peer.topics.end(), dds::topics::kGraphStates.name) !=
+               peer.topics.end();
+      }
+    }
+    return false;
+  };
+  ASSERT_TRUE(wait_until(graph_named, kWait));
+
+  predict.reset();
+  predict = secured(188, "predict");
+  ASSERT_TRUE(predict);
+  Collector<msg::GraphStatePubSubType> received(*predict, dds::topics::kGraphStates);
+  ASSERT_TRUE(wait_until([&] { return received.matched() == 1; }, kWait));
+  for (std::uint32_t k = 1; k < kSamples; ++k) ASSERT_TRUE((*writer)->write(state(k)).ok());
+  // Transient local: the first sample comes again, from the writer's history.
+  ASSERT_TRUE(wait_until([&] { return received.size() == kSamples; }, kWait))
+      << received.size() << " of " << kSamples << " samples";
+  EXPECT_EQ(received.items().back().tick(), kSamples - 1);
 }
 
 TEST_F(SecurityTest, ExpiredCertificateIsRefused) {

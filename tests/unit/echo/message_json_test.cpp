@@ -230,10 +230,20 @@ TEST(MessageJsonTest, StatusAndRejectHaveEveryField) {
   msg::ServiceStatus status;
   status.service("predict");
   status.state(msg::STATE_IDLE);
+  msg::UnauthenticatedPeer peer;
+  peer.role("train");
+  peer.waiting_ms(16000);
+  status.unauthenticated_peers().push_back(peer);
   const json s = to_json(status);
   EXPECT_EQ(s["state"], "STATE_IDLE");
   EXPECT_EQ(keys_of(s), (std::set<std::string>{"service", "state", "uptime_ms", "n_received",
-                                               "n_published", "n_rejected", "detail"}));
+                                               "n_published", "n_rejected", "detail", "participant",
+                                               "unauthenticated_peers"}));
+  ASSERT_EQ(s["unauthenticated_peers"].size(), 1u);
+  EXPECT_EQ(s["unauthenticated_peers"][0]["role"], "train");
+  EXPECT_EQ(s["unauthenticated_peers"][0]["waiting_ms"], 16000);
+  EXPECT_EQ(keys_of(s["unauthenticated_peers"][0]),
+            (std::set<std::string>{"participant", "name", "role", "waiting_ms", "topics"}));
   msg::Reject reject;
   reject.reason("parent vector has 3 entries, expected 4");
   reject.n_rejected(1);

@@ -4,6 +4,7 @@
 // participant), like ROS 2 components; each owns its readers and writers.
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -85,6 +86,23 @@ class ServiceContext {
   bool writer_has_role(const eprosima::fastrtps::rtps::InstanceHandle_t& publication,
                        RoleSet writers) const;
 
+  // With DDS Security: the participants that announce an identity (a certificate subject of a
+  // role, hashing to their GUID prefix) and have been neither authenticated nor refused for at
+  // least `at_least`; nothing flows between them and this participant. Fast DDS 2.9 does not
+  // retry such a handshake: the pair stays cut until one side is a new participant. Empty when
+  // unsecured.
+  struct UnauthenticatedPeer {
+    std::string participant;  // GUID prefix, as Fast DDS prints it
+    std::string name;         // as announced
+    Role role;                // of the subject it announces
+    std::chrono::milliseconds waiting;
+    std::vector<std::string> topics;  // this participant's topics that role writes or reads
+  };
+  std::vector<UnauthenticatedPeer> unauthenticated_peers(std::chrono::milliseconds at_least) const;
+
+  // This participant's GUID prefix, as Fast DDS prints it.
+  std::string participant_key() const;
+
  private:
   explicit ServiceContext(const DdsConfig& config);
   Result<eprosima::fastdds::dds::Topic*> topic_of(
@@ -95,7 +113,7 @@ class ServiceContext {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  std::mutex topics_mutex_;
+  mutable std::mutex topics_mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
 };
 

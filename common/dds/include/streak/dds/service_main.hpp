@@ -12,6 +12,7 @@
 #include "streak/core/result.hpp"
 #include "streak/dds/await_readers.hpp"
 #include "streak/dds/context.hpp"
+#include "streak/dds/peer_watchdog.hpp"
 
 namespace streak::dds {
 
@@ -20,11 +21,16 @@ struct CommonOptions {
   std::string transport = "default";  // default | loopback | shm | udp
   std::string peers;                  // comma-separated host[:port], into dds.peers
   std::string log_level = "info";     // trace, debug, info, warn, error
+  // With DDS Security: a peer that announces an identity and stays unauthenticated this long
+  // stops the service, so that its supervisor starts a participant that authenticates afresh
+  // (PeerWatchdog); 0: never.
+  double peer_timeout_s = 30.0;
 };
 
 // Adds --domain, --transport, --peers, --discovery-server, --profile, --participant-profile,
-// --security, --identity, --log-level. Defaults come from STREAK_DOMAIN_ID, STREAK_TRANSPORT,
-// STREAK_PEERS, STREAK_DISCOVERY_SERVER, STREAK_SECURITY and STREAK_IDENTITY when set
+// --security, --identity, --peer-timeout, --log-level. Defaults come from STREAK_DOMAIN_ID,
+// STREAK_TRANSPORT, STREAK_PEERS, STREAK_DISCOVERY_SERVER, STREAK_SECURITY, STREAK_IDENTITY,
+// STREAK_PEER_TIMEOUT and STREAK_LOG_LEVEL when set
 // (docker-compose passes them). The identity defaults to `identity`, or
 // to the service name when that is empty.
 void add_common_options(CLI::App& app, CommonOptions& options, const std::string& service_name,
@@ -45,15 +51,21 @@ const std::atomic<bool>& stop_requested();
 int run_main(CLI::App& app, int argc, char** argv, const std::function<Status()>& body);
 
 // The body every service's main shares (the "component main" of ROS 2): apply the common options,
-// create the participant, construct the service with its config, run it until SIGINT/SIGTERM.
+// create the participant, construct the service with its config, run it until SIGINT/SIGTERM, or
+// until the PeerWatchdog gives up on a peer (then an error: the supervisor starts it afresh).
 template <class Service, class Config>
 Status run_service(CommonOptions& common, const Config& config) {
   if (auto applied = apply_common_options(common); !applied) return applied;
   auto ctx = ServiceContext::create(common.dds);
   if (!ctx) return ctx.error();
+  PeerWatchdog watchdog(
+      **ctx, std::chrono::milliseconds(static_cast<std::int64_t>(common.peer_timeout_s * 1000)),
+      stop_requested());
   auto service = Service::create(**ctx, config);
   if (!service) return service.error();
-  return (*service)->run(stop_requested());
+  Status ran = (*service)->run(watchdog.stop());
+  if (auto cut = watchdog.failure()) return *cut;
+  return ran;
 }
 
 }  // namespace streak::dds

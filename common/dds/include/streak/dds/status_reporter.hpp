@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// StatusReporter: a service's counters, its heartbeat on streak/status and its rejects on
-// streak/rejects (each also logged). Thread-safe: listener threads and the service thread count.
+// StatusReporter: a service's counters, its heartbeat on streak/status (with the peers it has
+// not authenticated with) and its rejects on streak/rejects (each also logged). Thread-safe:
+// listener threads and the service thread count.
 #pragma once
 
 #include <atomic>
@@ -30,9 +31,11 @@ class StatusReporter {
   std::uint64_t n_rejected() const { return n_rejected_; }
 
  private:
-  StatusReporter(std::string service, std::unique_ptr<Writer<msg::ServiceStatusPubSubType>> status,
+  StatusReporter(const ServiceContext& ctx, std::string service,
+                 std::unique_ptr<Writer<msg::ServiceStatusPubSubType>> status,
                  std::unique_ptr<Writer<msg::RejectPubSubType>> rejects);
 
+  const ServiceContext& ctx_;
   std::string service_;
   std::unique_ptr<Writer<msg::ServiceStatusPubSubType>> status_;
   std::unique_ptr<Writer<msg::RejectPubSubType>> rejects_;
