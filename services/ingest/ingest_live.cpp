@@ -86,9 +86,13 @@ Status IngestService::follow_live(const GraphPosition& position) {
   if (!live_days) return live_days.error();
   live_days_ = std::move(*live_days);
   Status replayed = input_log_->replay(
-      [this](const scene::RobotReport& report) { return live_days_->offer(report); },
+      [this](const scene::RobotReport& report) {
+        newest_robot_time_s_ = std::max(newest_robot_time_s_, report.stamp_s);
+        return live_days_->offer(report);
+      },
       [this](double stamp_s) {
         newest_clock_s_ = std::max(newest_clock_s_, stamp_s);
+        newest_robot_time_s_ = std::max(newest_robot_time_s_, stamp_s);
         return live_days_->clock(stamp_s);
       });
   if (!replayed) return replayed;
@@ -108,6 +112,9 @@ Status IngestService::take(const RobotInput& input) {
       status_->reject(dds::topics::kClock.name, "clock", "stamp is not a finite time");
       return ok_status();
     }
+    auto held = held_as_jump(input, clock->stamp_s());
+    if (!held) return held.error();
+    if (*held) return ok_status();
     // The history a restarted ingest receives holds ticks it had logged: robot time only grows.
     if (clock->stamp_s() <= newest_clock_s_ && held_clocks_.empty()) {
       ++n_redelivered_;
@@ -136,8 +143,12 @@ Status IngestService::take(const RobotInput& input) {
     ++n_redelivered_;
     return release_clocks();
   }
+  auto held = held_as_jump(input, report->stamp_s);
+  if (!held) return held.error();
+  if (*held) return ok_status();
   // Logged before it is used: a crash in between replays it, never loses it.
   if (Status logged = input_log_->append(*report); !logged) return logged;
+  newest_robot_time_s_ = std::max(newest_robot_time_s_, report->stamp_s);
   if (Status offered = live_days_->offer(*report); !offered) return offered;
   return release_clocks();
 }
@@ -145,7 +156,53 @@ Status IngestService::take(const RobotInput& input) {
 Status IngestService::apply_clock(double stamp_s) {
   if (Status logged = input_log_->append_clock(stamp_s); !logged) return logged;
   newest_clock_s_ = std::max(newest_clock_s_, stamp_s);
+  newest_robot_time_s_ = std::max(newest_robot_time_s_, stamp_s);
   return live_days_->clock(stamp_s);
+}
+
+Result<bool> IngestService::held_as_jump(const RobotInput& input, double stamp_s) {
+  const double max_step_s = config_.live_options.max_time_step_s;
+  if (!std::isfinite(newest_robot_time_s_) || stamp_s <= newest_robot_time_s_ + max_step_s) {
+    if (!jump_held_.empty()) {
+      refuse_held_jump(fmt::format("robot time came back to {:.3f} s", stamp_s));
+    }
+    return false;
+  }
+  if (!jump_held_.empty() && std::abs(stamp_s - jump_held_.back().second) > max_step_s) {
+    refuse_held_jump(fmt::format("the next input leapt again, to {:.3f} s", stamp_s));
+  }
+  jump_held_.emplace_back(input, stamp_s);
+  if (jump_held_.size() < kJumpConfirmations) {
+    spdlog::warn(
+        "ingest: robot time leaps {:.0f} s past {:.3f} s (more than --max-time-step {:.0f} s); "
+        "held until {} inputs in a row confirm it",
+        stamp_s - newest_robot_time_s_, newest_robot_time_s_, max_step_s, kJumpConfirmations);
+    return true;
+  }
+  spdlog::warn("ingest: robot time leapt {:.0f} s to {:.3f} s, confirmed by {} inputs; taken",
+               jump_held_.front().second - newest_robot_time_s_, jump_held_.front().second,
+               jump_held_.size());
+  const auto confirmed = std::move(jump_held_);
+  jump_held_.clear();
+  newest_robot_time_s_ = confirmed.front().second;
+  for (const auto& [held, held_stamp_s] : confirmed) {
+    if (Status taken = take(held); !taken) return taken.error();
+  }
+  return true;
+}
+
+void IngestService::refuse_held_jump(const std::string& why) {
+  for (const auto& [held, stamp_s] : jump_held_) {
+    const bool is_clock = std::holds_alternative<msg::RobotClock>(held);
+    status_->reject(
+        is_clock ? dds::topics::kClock.name : dds::topics::kRawObservations.name,
+        fmt::format("{} stamp {:.3f}", is_clock ? "clock" : "observation", stamp_s),
+        fmt::format("a leap of {:.0f} s past robot time {:.3f} s, more than --max-time-step "
+                    "{:.0f} s, not confirmed ({}); not logged",
+                    stamp_s - newest_robot_time_s_, newest_robot_time_s_,
+                    config_.live_options.max_time_step_s, why));
+  }
+  jump_held_.clear();
 }
 
 Status IngestService::release_clocks() {

@@ -87,6 +87,11 @@ class IngestService {
   // Live mode: one input from the robot, logged and then fed to live_days_; a clock tick waits
   // in held_clocks_ until the observations before it are in.
   Status take(const RobotInput& input);
+  // A robot time more than max_time_step_s past the newest (a clock jump, or a forged
+  // far-future stamp) is held, not logged, until kJumpConfirmations inputs in a row confirm it;
+  // input back within the bound refuses what was held. True when `input` was held or refused.
+  Result<bool> held_as_jump(const RobotInput& input, double stamp_s);
+  void refuse_held_jump(const std::string& why);
   Status apply_clock(double stamp_s);
   // Applies the held ticks whose observations are in, or that waited kClockHold for them.
   Status release_clocks();
@@ -151,6 +156,10 @@ class IngestService {
   std::unique_ptr<scene::LiveDays> live_days_;
   std::uint64_t newest_robot_seq_ = 0;  // RobotObservation.seq, newest received (or given up on)
   double newest_clock_s_ = -std::numeric_limits<double>::infinity();  // robot time applied
+  // Newest robot time taken in (a clock applied or a report logged), and a leap held unconfirmed.
+  double newest_robot_time_s_ = -std::numeric_limits<double>::infinity();
+  static constexpr std::size_t kJumpConfirmations = 3;
+  std::vector<std::pair<RobotInput, double>> jump_held_;
   std::uint64_t n_redelivered_ = 0;  // robot input logged before, met again in the history
   struct HeldClock {
     msg::RobotClock tick;

@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
   app.add_option("--reorder", config.live_options.reorder_s,
                  "live: seconds an observation may come late and still be put in order")
       ->capture_default_str();
+  app.add_option("--max-time-step", config.live_options.max_time_step_s,
+                 "live: seconds robot time may leap forward at once; a larger leap is taken only "
+                 "after 3 inputs in a row confirm it, else refused")
+      ->capture_default_str();
   app.add_option("--days-per-session", config.live_options.days_per_session,
                  "live: days of a household per learning session (another household also closes "
                  "one)")

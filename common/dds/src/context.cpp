@@ -217,6 +217,12 @@ Result<std::unique_ptr<ServiceContext>> ServiceContext::create(const DdsConfig& 
     }
   }
   if (auto secured = apply_security(config.security, qos); !secured) return secured.error();
+  if (config.security.dir.empty()) {
+    spdlog::warn(
+        "participant '{}' on domain {} is unsecured: any participant on the domain may read and "
+        "publish its topics (give --security DIR or STREAK_SECURITY for DDS Security)",
+        config.participant_name, config.domain_id);
+  }
   std::unique_ptr<ServiceContext> ctx(new ServiceContext(config));
   // The listener takes participant discovery only (mask none), so readers keep their own
   // on_data_available.

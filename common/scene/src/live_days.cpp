@@ -19,6 +19,10 @@ Status validate_live_options(const LiveOptions& options) {
     return make_error(ErrorCode::kConfig, "days per session {} must be >= 1",
                       options.days_per_session);
   }
+  if (!(options.max_time_step_s > 0.0) || !std::isfinite(options.max_time_step_s)) {
+    return make_error(ErrorCode::kConfig, "largest time step {} s must be a positive number",
+                      options.max_time_step_s);
+  }
   if (!(options.dt_min > 0.0) || options.dt_min > kMinutesPerDay) {
     return make_error(ErrorCode::kConfig, "dt {} min must be in (0, 1440]", options.dt_min);
   }

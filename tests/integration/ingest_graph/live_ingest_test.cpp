@@ -4,7 +4,8 @@
 // its clock; the samples that arrive over DDS must equal those the scene library makes from the
 // same input (LiveDays + LiveRecorder + assemble_day), bad and late reports are rejected with
 // the reason, a clock tick waits for the observations it names (and not for good for lost ones),
-// and a live ingest restarted from its input log continues the same stream.
+// a far-future clock tick is refused unless the robot's next inputs confirm the leap, and a live
+// ingest restarted from its input log continues the same stream.
 #include <optional>
 
 #include <gmock/gmock.h>
@@ -25,6 +26,7 @@ using testing::wait_until;
 
 constexpr int kDomain = 164;  // and kDomain + 1
 constexpr int kClockDomain = 185;
+constexpr int kJumpDomain = 193;
 constexpr double kMonday = 1799020800.0;  // 2027-01-04 00:00 UTC
 constexpr double kDay = 86400.0;
 
@@ -272,6 +274,7 @@ TEST_F(LiveIngestTest, ARestartedLiveIngestReplaysItsLogAndTheStreamGoesOn) {
 }
 
 TEST_F(LiveIngestTest, AClockTickWaitsForTheObservationsItNamesButNotForLostOnes) {
+  options_.max_time_step_s = 3 * kDay;  // its last tick leaps two days: no jump to confirm here
   open_robot_and_graph(kClockDomain);
   if (HasFatalFailure()) return;
   auto ingest_ctx = testing::loopback_context(kClockDomain, "test-ingest");
@@ -309,6 +312,69 @@ TEST_F(LiveIngestTest, AClockTickWaitsForTheObservationsItNamesButNotForLostOnes
   EXPECT_EQ(rejects_->size(), 0U);
   ingest_thread.stop();
   EXPECT_TRUE(ingest_thread.ok());
+}
+
+TEST_F(LiveIngestTest, AFarFutureClockTickIsRefusedUnlessTheNextInputsConfirmTheLeap) {
+  open_robot_and_graph(kJumpDomain);
+  if (HasFatalFailure()) return;
+  const std::string state = (state_.path() / "ingest-live.sqlite").string();
+  auto ingest_ctx = testing::loopback_context(kJumpDomain, "test-ingest");
+  ASSERT_TRUE(ingest_ctx);
+  auto sut = services::IngestService::create(*ingest_ctx, ingest_config(state));
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  testing::Background ingest_thread(**sut);
+  ASSERT_TRUE(matched(**sut));
+
+  // Two days' reports with a tick a year ahead in the middle of the first: taken, it would close
+  // a year of days and make every later report late. Alone, it is refused and never logged.
+  const std::vector<scene::RobotReport> reports = reports_of(logs_, 2);
+  const std::size_t middle = logs_[0].observations.size() / 2;
+  const double wednesday_s = kMonday + 2 * kDay + 6 * 3600.0;
+  scene::LiveRecorder recorder;
+  const auto expected = offline_samples(reports, wednesday_s, recorder);
+  msg::RobotClock tick;
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    ASSERT_TRUE(robot_->write(to_msg(reports[i])).ok());
+    if (i == middle) {
+      ASSERT_TRUE(robot_->wait_for_acknowledgments(std::chrono::seconds(30)));
+      tick.stamp_s(kMonday + 365 * kDay);
+      ASSERT_TRUE(clock_->write(tick).ok());
+      ASSERT_TRUE(clock_->wait_for_acknowledgments(std::chrono::seconds(30)));
+    }
+  }
+  ASSERT_TRUE(robot_->wait_for_acknowledgments(std::chrono::seconds(30)));
+  tick.stamp_s(wednesday_s);
+  ASSERT_TRUE(clock_->write(tick).ok());
+  ASSERT_TRUE(wait_until([&] { return n_session_ends() == 1; }));
+  expect_samples(samples_->items(), expected,
+                 static_cast<std::size_t>(expected_.vocabulary.size()));
+  ASSERT_TRUE(wait_until([&] { return rejects_->size() == 1; }));
+  EXPECT_THAT(rejects_->items()[0].reason(), ::testing::HasSubstr("not confirmed"));
+  EXPECT_THAT(rejects_->items()[0].reason(), ::testing::HasSubstr("not logged"));
+
+  // A robot that was off for two days: its ticks from Friday on confirm the leap (the third is
+  // the confirmation), and Wednesday and Thursday close the next session.
+  for (int k = 0; k < 3; ++k) {
+    tick.stamp_s(kMonday + 4 * kDay + 6 * 3600.0 + 600.0 * k);
+    ASSERT_TRUE(clock_->write(tick).ok());
+  }
+  ASSERT_TRUE(wait_until([&] { return n_session_ends() == 2; }));
+  EXPECT_EQ(rejects_->size(), 1U);
+  ingest_thread.stop();
+  ASSERT_TRUE(ingest_thread.ok());
+
+  // The refused tick is not in the log: a restarted ingest replays the same days and no year.
+  auto log = services::RobotInputLog::open(state);
+  ASSERT_TRUE(log.ok()) << log.error().message;
+  double newest_clock_s = 0.0;
+  ASSERT_TRUE((*log)
+                  ->replay([](const scene::RobotReport&) { return ok_status(); },
+                           [&](double stamp_s) {
+                             newest_clock_s = std::max(newest_clock_s, stamp_s);
+                             return ok_status();
+                           })
+                  .ok());
+  EXPECT_LT(newest_clock_s, kMonday + 5 * kDay);
 }
 
 }  // namespace

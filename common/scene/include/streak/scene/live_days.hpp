@@ -42,6 +42,7 @@ struct LiveOptions {
   double day_start_min = 300.0;       // days begin at 05:00 local time (HOMER's end by 04:46)
   double utc_offset_min = 0.0;        // local time = UTC + this
   double reorder_s = 300.0;           // reports up to this late are put in order; later: refused
+  double max_time_step_s = 86400.0;   // largest leap of robot time taken unconfirmed (ingest)
   std::int32_t days_per_session = 1;  // a learning session closes after this many days
   double dt_min = kDefaultDtMin;      // grid step
 };
