@@ -2,6 +2,7 @@
 // Observations -> grid ticks and samples (see graph_service.hpp).
 #include "graph_service.hpp"
 
+#include <algorithm>
 #include <random>
 #include <thread>
 
@@ -131,8 +132,10 @@ GraphCheckpoint GraphService::checkpoint() const {
 ConsumerMarks GraphService::consumer_marks() const {
   // Without a window there is no such consumer to wait for.
   constexpr std::uint64_t kAll = std::numeric_limits<std::uint64_t>::max();
-  return {config_.sample_window == 0 ? kAll : buffer_next_seq_.load(),
-          config_.state_window == 0 ? kAll : predict_next_seq_.load()};
+  // A consumer cannot have done what this run has not produced: a position past it (a wrong or
+  // forged writer, or a run before a restart) counts only up to it.
+  return {config_.sample_window == 0 ? kAll : std::min(buffer_next_seq_.load(), seq_ + 1),
+          config_.state_window == 0 ? kAll : std::min(predict_next_seq_.load(), state_seq_ + 1)};
 }
 
 Status GraphService::persist() {

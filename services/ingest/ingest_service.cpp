@@ -45,6 +45,14 @@ Result<std::unique_ptr<IngestService>> IngestService::create(dds::ServiceContext
     IngestService* owner = self.get();
     auto snapshots = dds::Reader<msg::ModelSnapshotPubSubType>::create(
         ctx, dds::topics::kModelSnapshots, [owner](msg::ModelSnapshot&& snapshot) {
+          // A huge version would count every later session's model as out.
+          if (std::int64_t{snapshot.version()} != std::int64_t{snapshot.session()} + 1) {
+            owner->status_->reject(
+                dds::topics::kModelSnapshots.name,
+                fmt::format("model v{} (session {})", snapshot.version(), snapshot.session()),
+                "a model's version is its session + 1; not taken as out");
+            return;
+          }
           std::uint32_t seen = owner->newest_model_;
           while (snapshot.version() > seen &&
                  !owner->newest_model_.compare_exchange_weak(seen, snapshot.version())) {

@@ -190,6 +190,14 @@ void PredictService::on_snapshot(msg::ModelSnapshot&& snapshot) {
     if (!config_.await_model) pending_models_.clear();
     const std::uint32_t version = snapshot.version();
     pending_models_.insert_or_assign(version, std::move(snapshot));
+    // The stream needs the lowest versions first; far-future ones are what a flood would add.
+    while (pending_models_.size() > kMaxPendingModels) {
+      const auto newest = std::prev(pending_models_.end());
+      status_->reject(
+          dds::topics::kModelSnapshots.name, fmt::format("model v{}", newest->first),
+          fmt::format("more than {} models wait for their session's states", kMaxPendingModels));
+      pending_models_.erase(newest);
+    }
   }
   inbox_.push(ModelArrived{});
 }
@@ -320,6 +328,8 @@ void PredictService::adopt_pending_model(std::uint32_t max_version) {
   std::string reason;
   if (snapshot->version() == 0) {
     reason = "version 0 is reserved for 'no model yet'";
+  } else if (std::int64_t{snapshot->version()} != std::int64_t{snapshot->session()} + 1) {
+    reason = "a model's version is its session + 1";
   } else if (snapshot->version() <= model_version_) {
     // The trainer's versions only grow (sessions completed); an equal or older one is a replay
     // or a forgery, never a model to go back to.

@@ -119,6 +119,9 @@ class PredictService {
                  scene::Vocabulary vocabulary);
   void on_snapshot(msg::ModelSnapshot&& snapshot);
   static constexpr std::uint32_t kNewestModel = std::numeric_limits<std::uint32_t>::max();
+  // Models waiting for their session's states (await_model): a session each, far more than the
+  // few a pipeline has in flight.
+  static constexpr std::size_t kMaxPendingModels = 64;
   // Adopts the newest waiting snapshot of a version up to max_version, if valid (else rejected
   // and reported); the older waiting ones are dropped.
   void adopt_pending_model(std::uint32_t max_version);

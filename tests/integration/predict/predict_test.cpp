@@ -632,6 +632,28 @@ TEST_F(PredictServiceTest, ForgedSnapshotsAreNeverAdopted) {
   }
 }
 
+// A snapshot whose version is not its session + 1 (a huge version, say, that would block every
+// later model) is rejected, and the next genuine model is adopted.
+TEST_F(PredictServiceTest, ASnapshotWhoseVersionIsNotItsSessionPlusOneIsRejected) {
+  start(194);
+  model::Gtm<float> genuine = sticky_model(21);
+  msg::ModelSnapshot forged;
+  forged.version(4'000'000'000U);
+  forged.session(2);
+  forged.strategy("streak");
+  forged.n_nodes(static_cast<std::uint32_t>(vocabulary_.size()));
+  forged.hidden(model::kHidden);
+  forged.parameters(std::vector<float>(genuine.params().data(),
+                                       genuine.params().data() + genuine.params().size()));
+  ASSERT_TRUE(snapshots_->write(forged).ok());
+  ASSERT_TRUE(wait_until([&] { return sut_->n_rejected() == 1; }, kWait));
+  publish_model(3, genuine.params());
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 3; }, kWait));
+  ASSERT_TRUE(wait_until([&] { return rejects_->size() == 1; }, kWait));
+  EXPECT_NE(rejects_->items()[0].reason().find("version is its session + 1"), std::string::npos)
+      << rejects_->items()[0].reason();
+}
+
 // The answered marks persist (--state): a restarted predictor gets the recent states again from
 // the graph's durable state stream and answers exactly those it had not, and counts a tick that
 // never arrived.
