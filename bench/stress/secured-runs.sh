@@ -6,8 +6,9 @@
 # pair of participants that did not match: a peer whose lease expired, a peer not authenticated
 # in time, the authenticated pairs, a wait for readers or a model that timed out, and a stalled
 # launcher. One line per run, then the totals; exit 1 if any run failed or timed out.
-#   bench/stress/secured-runs.sh [--runs N] [--busy K] [--timeout S] [--domain D] [--out DIR]
-#                                [--build DIR] [-- streak-launch options...]
+#   bench/stress/secured-runs.sh [--runs N] [--busy K] [--timeout S] [--domain D]
+#                                [--transport shm|loopback|udp] [--out DIR] [--build DIR]
+#                                [-- streak-launch options...]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${STREAK_BUILD_DIR:-$root/build}
@@ -15,6 +16,7 @@ runs=10
 busy=2
 timeout_s=900
 domain=61
+transport=shm
 out=$root/out/stress
 extra=()
 while [ $# -gt 0 ]; do
@@ -23,10 +25,11 @@ while [ $# -gt 0 ]; do
     --busy) busy=$2; shift 2 ;;
     --timeout) timeout_s=$2; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
+    --transport) transport=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --build) build=$2; shift 2 ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '3,10p' "$0"; exit 0 ;;
+    -h|--help) sed -n '3,11p' "$0"; exit 0 ;;
     *) echo "secured-runs.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -43,8 +46,8 @@ trap cleanup EXIT
 for _ in $(seq "$busy"); do (while :; do :; done) & pids+=($!); done
 
 # Patterns of a pair that did not match, as the services and the launcher log them.
-signs=("lease expired" "not authenticated after" "reader\\(s\\) of .* after"
-       "nothing new for a minute" "restarting")
+signs=("lease expired" "not authenticated for" "stopping, so that a new participant"
+       "reader\\(s\\) of .* after" "nothing new for a minute" "restarting")
 n_failed=0
 summary=$out/summary.txt
 : > "$summary"
@@ -52,14 +55,14 @@ for run in $(seq "$runs"); do
   dir=$out/run-$run
   rm -rf "$dir"
   mkdir -p "$dir"
-  STREAK_SECURITY= "$echo_tool" streak/predict/relocations --domain "$domain" --transport shm \
+  STREAK_SECURITY= "$echo_tool" streak/predict/relocations --domain "$domain" --transport "$transport" \
     > "$dir/uncredentialed-echo.jsonl" 2> "$dir/uncredentialed-echo.log" &
   echo_pid=$!
   pids+=("$echo_pid")
   start=$(date +%s)
   rc=0
   timeout --signal INT --kill-after 30 "$timeout_s" "$launch" --bin "$build" --out "$dir" \
-    --domain "$domain" "${extra[@]}" > "$dir/launch.out" 2> "$dir/launch.log" || rc=$?
+    --domain "$domain" --transport "$transport" "${extra[@]}" > "$dir/launch.out" 2> "$dir/launch.log" || rc=$?
   seconds=$(( $(date +%s) - start ))
   kill "$echo_pid" 2>/dev/null || true
   wait "$echo_pid" 2>/dev/null || true

@@ -297,6 +297,10 @@ std::vector<ServiceContext::UnauthenticatedPeer> ServiceContext::unauthenticated
   return peers;
 }
 
+bool ServiceContext::authenticated(const std::string& name) const {
+  return !peer_roles_ || peer_roles_->authenticated(name);
+}
+
 std::string ServiceContext::participant_key() const {
   return detail::guid_prefix_text(participant_->guid().guidPrefix);
 }

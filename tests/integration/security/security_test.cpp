@@ -16,6 +16,7 @@
 #include "child_process.hpp"
 #include "dds_test_support.hpp"
 #include "security_fixture.hpp"
+#include "streak/dds/peer_watchdog.hpp"
 #include "streak/dds/writer.hpp"
 
 namespace streak {
@@ -260,6 +261,16 @@ TEST_F(SecurityTest, SpoofedGuidPrefixIsNamedAndANewParticipantAuthenticatesAfre
     return false;
   };
   ASSERT_TRUE(wait_until(graph_named, kWait));
+  // What a service does then: its watchdog gives up on the pair and stops it, naming graph.
+  {
+    const std::atomic<bool> never{false};
+    dds::PeerWatchdog watchdog(*predict, std::chrono::seconds(2), never);
+    ASSERT_TRUE(wait_until([&] { return watchdog.stop().load(); }, kWait));
+    ASSERT_TRUE(watchdog.failure());
+    EXPECT_NE(watchdog.failure()->message.find("graph (test-graph, " + prefix.str()),
+              std::string::npos)
+        << watchdog.failure()->message;
+  }
 
   predict.reset();
   predict = secured(188, "predict");

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The launcher's supervisor: a crashed child is restarted with its command line until the
-// restart budget is spent, then the run fails with the reason; a child that exits 0 is done.
+// restart budget is spent, then the run fails with the reason; a child that exits 0 is done; a
+// child restarted on purpose (a peer it never authenticated) comes back though it exits 0.
 #include "supervisor.hpp"
 
 #include <fstream>
@@ -58,6 +59,20 @@ TEST(SupervisorTest, AKilledChildComesBackAndOneThatExitsZeroIsDone) {
   ASSERT_TRUE(poll_until(supervisor, [&] { return supervisor.done("service"); }).ok());
   EXPECT_EQ(supervisor.restarts("service"), 1);
   EXPECT_EQ(supervisor.total_restarts(), 1);
+}
+
+TEST(SupervisorTest, AChildRestartedOnPurposeComesBackThoughItStopsCleanly) {
+  testing::TempDir dir;
+  Supervisor supervisor(3, kBackOff);
+  const auto marker = dir.path() / "second-run";
+  // SIGTERM ends `sleep` with 0 by the trap; the second run finds the marker and exits 0.
+  const std::string script = "if [ -e '" + marker.string() + "' ]; then exit 0; fi; touch '" +
+                             marker.string() + "'; trap 'exit 0' TERM; sleep 60 & wait";
+  ASSERT_TRUE(supervisor.start("service", {"/bin/sh", "-c", script}, dir.path() / "log").ok());
+  ASSERT_TRUE(poll_until(supervisor, [&] { return std::filesystem::exists(marker); }).ok());
+  supervisor.restart("service", "a peer it never authenticated");
+  ASSERT_TRUE(poll_until(supervisor, [&] { return supervisor.done("service"); }).ok());
+  EXPECT_EQ(supervisor.restarts("service"), 1);
 }
 
 }  // namespace
