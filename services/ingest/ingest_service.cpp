@@ -221,7 +221,7 @@ Status IngestService::stream_dataset(const std::atomic<bool>& stop) {
                 !ready) {
               return ready;
             }
-            if (graph_restarted()) return ok_status();
+            if (stop || graph_restarted()) return ok_status();
           }
         }
       }
@@ -234,10 +234,14 @@ Status IngestService::stream_dataset(const std::atomic<bool>& stop) {
         if (sends_next()) pace(log.observations[row].time_min, stop);
         if (auto offered = offer(log.observations[row], log.where(row)); !offered) return offered;
       }
+      // Stopped, the stream ends where it is, with no day or session end it has not reached: a
+      // restart resumes at the graph's position.
+      if (stop) return ok_status();
       if (auto ended = end_day(log.last_time_min); !ended) return ended;
       status_->heartbeat(msg::STATE_BUSY, fmt::format("{} {} day {}", name,
                                                       scene::split_name(log.split), log.index));
     }
+    if (stop || graph_restarted()) return ok_status();
     if (auto ended = end_session(); !ended) return ended;
   }
   return ok_status();

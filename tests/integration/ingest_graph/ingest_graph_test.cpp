@@ -3,7 +3,8 @@
 // on a private domain, fed synthetic households: every sample that arrives over DDS must equal the
 // one the scene library computes directly (none lost, none reordered, day and session boundaries
 // intact, each day's last state marked as its end), and bad rows mixed into the input are rejected
-// and reported while the rest arrives.
+// and reported while the rest arrives. An ingest stopped while it waits for a model ends its
+// stream there: no empty test day, no session end.
 #include <fstream>
 #include <sstream>
 
@@ -21,6 +22,7 @@ using testing::Collector;
 using testing::wait_until;
 
 constexpr int kDomain = 117;
+constexpr int kStopDomain = 195;
 
 // Appends `lines` to a day file after its line `after_line` (1-based, the header is line 1).
 void insert_lines(const std::filesystem::path& file, int after_line,
@@ -210,6 +212,48 @@ TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
   EXPECT_EQ(ticks_to_day_end, expected_counts);
   graph_thread.stop();
   EXPECT_TRUE(graph_thread.ok());
+}
+
+TEST_F(IngestGraphTest, AnIngestStoppedWhileItWaitsForAModelPublishesNothingMore) {
+  auto graph_ctx = testing::loopback_context(kStopDomain, "test-graph");
+  auto ingest_ctx = testing::loopback_context(kStopDomain, "test-ingest");
+  auto probe_ctx = testing::loopback_context(kStopDomain, "test-probe");
+  ASSERT_TRUE(graph_ctx && ingest_ctx && probe_ctx);
+  Collector<msg::SessionEventPubSubType> events(*probe_ctx, dds::topics::kSessionEvents);
+  Collector<msg::ObservationPubSubType> observations(*probe_ctx, dds::topics::kObservations);
+  services::GraphConfig graph_config;
+  graph_config.data_dir = clean_.path();
+  graph_config.sample_window = 0;
+  graph_config.state_window = 0;
+  auto graph = services::GraphService::create(*graph_ctx, graph_config);
+  ASSERT_TRUE(graph.ok()) << graph.error().message;
+  testing::Background graph_thread(**graph);
+  services::IngestConfig ingest_config;
+  ingest_config.data_dir = clean_.path();
+  ingest_config.await_model = true;  // and no trainer: it waits for model 1 until stopped
+  auto sut = services::IngestService::create(*ingest_ctx, ingest_config);
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  ASSERT_TRUE(wait_until([&] {
+    return events.matched() > 0 && observations.matched() > 0 &&
+           (*graph)->n_observation_writers() > 0;
+  }));
+  {
+    testing::Background ingest_thread(**sut);
+    ASSERT_TRUE(wait_until([&] {
+      const auto items = events.items();
+      return !items.empty() && items.back().kind() == msg::TRAIN_END;
+    }));
+    ingest_thread.stop();
+    EXPECT_TRUE(ingest_thread.ok());
+  }
+  // Once all it published (observations and events) arrived, the last is still the end of
+  // household0's training days.
+  ASSERT_TRUE(
+      wait_until([&] { return observations.size() + events.size() == (*sut)->n_published(); }));
+  const auto items = events.items();
+  EXPECT_EQ(items.back().kind(), msg::TRAIN_END);
+  EXPECT_EQ(items.back().session(), 0);
+  for (const auto& event : items) EXPECT_NE(event.kind(), msg::SESSION_END);
 }
 
 }  // namespace
