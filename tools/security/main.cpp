@@ -15,6 +15,11 @@ int main(int argc, char** argv) {
                "streak-security"};
   app.require_subcommand(1);
   auto* governance = app.add_subcommand("governance", "the domain rules of the pipeline");
+  std::string rtps_protection = "SIGN";
+  governance
+      ->add_option("--rtps-protection", rtps_protection,
+                   "rtps_protection_kind: SIGN (every RTPS message signed) or NONE")
+      ->capture_default_str();
   auto* permissions = app.add_subcommand(
       "permissions", "what one identity may publish and subscribe, from the topic table");
   streak::security::Grant grant;
@@ -28,7 +33,9 @@ int main(int argc, char** argv) {
   permissions->add_option("--not-after", grant.not_after, "UTC YYYY-MM-DDTHH:MM:SS")->required();
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
     if (governance->parsed()) {
-      std::cout << streak::security::governance_xml();
+      auto protection = streak::security::parse_rtps_protection(rtps_protection);
+      if (!protection) return protection.error();
+      std::cout << streak::security::governance_xml(*protection);
       return streak::ok_status();
     }
     auto parsed = streak::dds::parse_role(role);

@@ -64,7 +64,13 @@ std::string topics_xml(const char* element, InSet in_set) {
 
 }  // namespace
 
-std::string governance_xml() {
+Result<RtpsProtection> parse_rtps_protection(const std::string& text) {
+  if (text == "SIGN") return RtpsProtection::kSign;
+  if (text == "NONE") return RtpsProtection::kNone;
+  return make_error(ErrorCode::kConfig, "rtps protection '{}' is not SIGN or NONE", text);
+}
+
+std::string governance_xml(RtpsProtection rtps_protection) {
   return fmt::format(R"({}
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
   <domain_access_rules>
@@ -73,7 +79,7 @@ std::string governance_xml() {
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>NONE</rtps_protection_kind>
+      <rtps_protection_kind>{}</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
           <topic_expression>*</topic_expression>
@@ -89,7 +95,8 @@ std::string governance_xml() {
   </domain_access_rules>
 </dds>
 )",
-                     kHeader, domains_xml("      "));
+                     kHeader, domains_xml("      "),
+                     rtps_protection == RtpsProtection::kSign ? "SIGN" : "NONE");
 }
 
 Result<std::string> permissions_xml(const Grant& grant) {

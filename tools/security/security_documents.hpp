@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The DDS Security documents of the pipeline, as XML to be signed (S/MIME) by the permissions CA:
-// the governance (one rule for every domain: only authenticated participants join; discovery,
-// liveliness and every topic encrypted and access-controlled) and the permissions of one
+// the governance (one rule for every domain: only authenticated participants join; endpoint
+// discovery, liveliness and every topic encrypted and access-controlled; every RTPS message
+// between authenticated participants signed, unless NONE is asked for) and the permissions of one
 // identity, generated from the topic table (streak/dds/topics.hpp): it may publish exactly the
 // topics its role writes and subscribe to exactly those its role reads; everything else is
 // denied.
@@ -22,7 +23,16 @@ struct Grant {
   std::string not_after;
 };
 
-std::string governance_xml();
+// rtps_protection_kind: with kSign every RTPS message to an authenticated participant carries a
+// GMAC of the whole message (its header and INFO submessages too, which no topic rule covers);
+// kNone leaves only the per-topic and discovery protection. Signed, not encrypted: the topic
+// rules already encrypt the data and metadata.
+enum class RtpsProtection { kSign, kNone };
+
+// kConfig unless `text` is "SIGN" or "NONE", the governance's spelling.
+Result<RtpsProtection> parse_rtps_protection(const std::string& text);
+
+std::string governance_xml(RtpsProtection rtps_protection = RtpsProtection::kSign);
 
 // kConfig if the subject is empty or a validity time is not "YYYY-MM-DDTHH:MM:SS".
 Result<std::string> permissions_xml(const Grant& grant);

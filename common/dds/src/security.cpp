@@ -50,7 +50,17 @@ Status apply_security(const SecurityConfig& config,
     if (!uri) return uri.error();
     properties.emplace_back(name, *uri);
   }
-  if (auto valid = detail::check_certificate(dir / "ca" / "ca.pem", identity / "cert.pem");
+  // With the CA's revocation list, Fast DDS refuses a revoked peer in the handshake (and its own
+  // revoked certificate); make-certs.sh always writes one, older folders may lack it.
+  fs::path crl = dir / "ca" / "crl.pem";
+  if (std::error_code error; fs::exists(crl, error)) {
+    auto uri = file_uri(crl);
+    if (!uri) return uri.error();
+    properties.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", *uri);
+  } else {
+    crl.clear();
+  }
+  if (auto valid = detail::check_certificate(dir / "ca" / "ca.pem", identity / "cert.pem", crl);
       !valid) {
     return valid;
   }

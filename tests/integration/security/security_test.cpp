@@ -1,14 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
-// DDS Security over loopback, each test on its own domain (170-175, 188), with a security folder
-// made once per run by the project's script: a permitted writer/reader pair gets every sample
-// through; a participant without certificates neither reads nor gets anything through; an identity
-// is refused a writer its permissions do not grant (echo may not publish snapshots); expired
-// certificates and certificates of another CA are refused, with the reason, before a participant
-// exists; and a writer that access control let in by a permissions mistake is still dropped by
-// the readers when its certificate's role may not write the topic. A participant without
+// DDS Security over loopback, each test on its own domain (170-175, 188-192), with a security
+// folder made once per run by the project's script: a permitted writer/reader pair gets every
+// sample through; a participant without certificates neither reads nor gets anything through; an
+// identity is refused a writer its permissions do not grant (echo may not publish snapshots);
+// expired certificates and certificates of another CA are refused, with the reason, before a
+// participant exists; and a writer that access control let in by a permissions mistake is still
+// dropped by the readers when its certificate's role may not write the topic. A participant without
 // certificates that announces an authenticated participant's GUID prefix cuts that pair in Fast
 // DDS 2.9; the cut pair is named, and a new participant authenticates afresh. A folder exported for
 // one identity (make-certs.sh --export, one per container) holds that key and no other, and works.
+// A revoked identity (make-certs.sh --revoke) is refused at start, naming the revocation list, and
+// a participant started after the revocation never authenticates it; keys are the owner's only;
+// identity certificates last 90 days by default; and a second make-certs.sh run regenerates
+// permissions and governance that streak-security would now write differently.
 #include <algorithm>
 #include <sstream>
 #include <vector>
@@ -120,8 +124,9 @@ TEST_F(SecurityTest, ExportedIdentityHoldsOnlyItsOwnKeyAndWorks) {
     }
   }
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<std::string>{"ca/ca.pem", "governance.p7s", "graph/cert.pem",
-                                             "graph/key.pem", "graph/permissions.p7s"}));
+  EXPECT_EQ(files,
+            (std::vector<std::string>{"ca/ca.pem", "ca/crl.pem", "governance.p7s", "graph/cert.pem",
+                                      "graph/key.pem", "graph/permissions.p7s"}));
 
   auto graph = testing::secured_context(175, exported() / "graph", "graph");
   auto predict = testing::secured_context(175, exported() / "predict", "predict");
@@ -306,6 +311,174 @@ TEST_F(SecurityTest, MissingIdentityNamesTheFile) {
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("kitchen-robot/cert.pem: missing"), std::string::npos)
       << missing.error().message;
+}
+
+// A security folder of this test's own, for the tests that revoke or edit what is in it.
+Result<std::filesystem::path> own_folder(const std::filesystem::path& root, const char* name,
+                                         const std::string& identities) {
+  const std::filesystem::path dir = root / name;
+  if (auto made = testing::make_certs(dir, "", identities); !made) return made.error();
+  return dir;
+}
+
+bool any_tick_at_least(const std::vector<msg::GraphState>& samples, std::uint32_t tick) {
+  return std::any_of(samples.begin(), samples.end(),
+                     [tick](const msg::GraphState& sample) { return sample.tick() >= tick; });
+}
+
+TEST_F(SecurityTest, RevokedIdentityIsRefusedAtStartNamingTheRevocationList) {
+  auto dir = own_folder(dir_->path(), "revoked-at-start", "graph doomed:graph");
+  ASSERT_TRUE(dir.ok()) << dir.error().message;
+  const auto crl = *dir / "ca" / "crl.pem";
+  // Made with the CA, empty, and valid (every other test's participants load such a list; no
+  // participant is spent on it: Fast DDS 2.9 never reuses a participant id in a process, and
+  // loopback discovery probes the first 32).
+  ASSERT_TRUE(std::filesystem::is_regular_file(crl));
+  EXPECT_TRUE(testing::command_output(
+                  fmt::format("openssl verify -crl_check -CAfile '{}' -CRLfile '{}' '{}'",
+                              (*dir / "ca" / "ca.pem").string(), crl.string(),
+                              (*dir / "doomed" / "cert.pem").string()))
+                  .ok());
+
+  auto revoked = testing::revoke(*dir, "doomed");
+  ASSERT_TRUE(revoked.ok()) << revoked.error().message;
+  EXPECT_NE(revoked->find("revoked doomed"), std::string::npos) << *revoked;
+  EXPECT_TRUE(testing::revoke(*dir, "doomed").ok());  // again: nothing to do, not an error
+
+  auto doomed = testing::secured_context(191, *dir, "doomed");
+  ASSERT_FALSE(doomed.ok());
+  EXPECT_NE(doomed.error().message.find("doomed/cert.pem: the certificate is revoked (" +
+                                        crl.string() + ")"),
+            std::string::npos)
+      << doomed.error().message;
+  // The others of that CA still start, Fast DDS taking the list that names doomed.
+  auto graph = testing::secured_context(191, *dir, "graph");
+  EXPECT_TRUE(graph.ok()) << graph.error().message;
+}
+
+// Fast DDS checks the peer's certificate against its own revocation list in the handshake. graph
+// is revoked after its participant exists (so our own check at start cannot stop it): echo, up
+// since before, keeps it (a participant reads the list when it starts), while predict, started
+// after the revocation, never authenticates it and gets only the samples of another graph
+// identity.
+TEST_F(SecurityTest, RevokedPeerIsNotAuthenticatedByAParticipantStartedAfterTheRevocation) {
+  auto dir = own_folder(dir_->path(), "revoked-peer", "graph predict echo graph-b:graph");
+  ASSERT_TRUE(dir.ok()) << dir.error().message;
+  auto graph = testing::participant(189, *dir, "graph");
+  auto echo = testing::participant(189, *dir, "echo");
+  ASSERT_TRUE(graph && echo);
+  Collector<msg::GraphStatePubSubType> at_echo(*echo, dds::topics::kGraphStates);
+  auto writer = dds::Writer<msg::GraphStatePubSubType>::create(*graph, dds::topics::kGraphStates);
+  ASSERT_TRUE(writer.ok()) << writer.error().message;
+  ASSERT_TRUE((*writer)->wait_for_readers(1, kWait));
+  ASSERT_TRUE((*writer)->write(state(100)).ok());
+  ASSERT_TRUE(wait_until([&] { return at_echo.size() == 1; }, kWait));
+
+  auto revoked = testing::revoke(*dir, "graph");
+  ASSERT_TRUE(revoked.ok()) << revoked.error().message;
+  EXPECT_FALSE(testing::secured_context(189, *dir, "graph").ok());  // not a second time
+
+  auto predict = testing::participant(189, *dir, "predict");
+  auto graph_b = testing::participant(189, *dir, "graph-b");
+  ASSERT_TRUE(predict && graph_b);
+  Collector<msg::GraphStatePubSubType> at_predict(*predict, dds::topics::kGraphStates);
+  auto writer_b =
+      dds::Writer<msg::GraphStatePubSubType>::create(*graph_b, dds::topics::kGraphStates);
+  ASSERT_TRUE(writer_b.ok()) << writer_b.error().message;
+  ASSERT_TRUE((*writer_b)->wait_for_readers(2, kWait));  // echo and predict
+  for (std::uint32_t k = 0; k < kSamples; ++k) {
+    ASSERT_TRUE((*writer_b)->write(state(k)).ok());
+    ASSERT_TRUE((*writer)->write(state(101 + k)).ok());
+  }
+  ASSERT_TRUE(wait_until([&] { return at_predict.size() >= kSamples; }, kWait));
+  ASSERT_TRUE(wait_until([&] { return at_echo.size() == 1 + 2 * kSamples; }, kWait))
+      << at_echo.size();  // graph's samples went out, to the peer that authenticated it
+
+  // graph's history is transient local: had predict authenticated it, all of it would come.
+  EXPECT_FALSE(wait_until(
+      [&] { return any_tick_at_least(at_predict.items(), 100) || (*writer)->matched() > 1; },
+      std::chrono::seconds(5)));
+  EXPECT_EQ(at_predict.size(), kSamples);
+  EXPECT_EQ((*writer)->matched(), 1);  // echo's reader only
+}
+
+TEST_F(SecurityTest, KeysAndTheCaFolderAreTheOwnersOnly) {
+  EXPECT_EQ(testing::mode_of(pipeline() / "ca"), 0700u);
+  EXPECT_EQ(testing::mode_of(pipeline() / "ca" / "ca.key"), 0600u);
+  for (const char* name :
+       {"ingest", "graph", "buffer", "train", "predict", "echo", "robot", "expired", "misissued"}) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(testing::mode_of(pipeline() / name / "key.pem"), 0600u);
+    EXPECT_EQ(testing::mode_of(pipeline() / name), 0700u);  // the umask, not only the key
+  }
+  for (const char* name : {"ingest", "graph", "buffer", "train", "predict", "echo", "robot"}) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(testing::mode_of(exported() / name / name / "key.pem"), 0600u);
+  }
+}
+
+TEST_F(SecurityTest, IdentityCertificatesLast90DaysByDefaultAndTheCa3650) {
+  EXPECT_EQ(testing::lifetime_days(pipeline() / "graph" / "cert.pem"), 90);
+  EXPECT_EQ(testing::lifetime_days(pipeline() / "ca" / "ca.pem"), 3650);
+  // notAfter is 90 days from now (openssl x509 -checkend: 0 when it is still valid then).
+  const std::string cert = (pipeline() / "graph" / "cert.pem").string();
+  EXPECT_TRUE(testing::command_output(
+                  fmt::format("openssl x509 -in '{}' -noout -checkend {}", cert, 89 * 86400))
+                  .ok());
+  EXPECT_FALSE(testing::command_output(
+                   fmt::format("openssl x509 -in '{}' -noout -checkend {}", cert, 91 * 86400))
+                   .ok());
+  const auto week = dir_->path() / "week";
+  ASSERT_TRUE(testing::make_certs(week, "--days 7", "echo").ok());
+  EXPECT_EQ(testing::lifetime_days(week / "echo" / "cert.pem"), 7);
+}
+
+// What streak-security generates for an identity changed (here: its stored permissions.xml and
+// .p7s lost the graph states, as if made from an older topic table): a second run of
+// make-certs.sh says so, writes and signs the table's permissions again, and the writer the
+// stale ones refused is granted. Same for the governance. A third run has nothing to do.
+TEST_F(SecurityTest, ChangedPermissionsAndGovernanceAreRegeneratedByTheNextRun) {
+  auto dir = own_folder(dir_->path(), "regenerated", "graph");
+  ASSERT_TRUE(dir.ok()) << dir.error().message;
+  const auto xml = *dir / "graph" / "permissions.xml";
+  const std::string fresh = testing::read_text(xml);
+  const std::string topic = fmt::format("<topic>{}</topic>", dds::topics::kGraphStates.name);
+  std::string stale = fresh;
+  const auto at = stale.find(topic);
+  ASSERT_NE(at, std::string::npos);
+  stale.erase(at, topic.size());
+  testing::write_text(xml, stale);
+  ASSERT_TRUE(testing::sign_with_ca(*dir, xml, *dir / "graph" / "permissions.p7s").ok());
+  const auto governance = *dir / "governance.xml";
+  std::string old_governance = testing::read_text(governance);
+  const auto sign = old_governance.find("<rtps_protection_kind>SIGN");
+  ASSERT_NE(sign, std::string::npos);
+  old_governance.replace(sign, std::char_traits<char>::length("<rtps_protection_kind>SIGN"),
+                         "<rtps_protection_kind>NONE");
+  testing::write_text(governance, old_governance);
+  {
+    auto graph = testing::participant(192, *dir, "graph");
+    ASSERT_TRUE(graph);
+    EXPECT_FALSE(
+        dds::Writer<msg::GraphStatePubSubType>::create(*graph, dds::topics::kGraphStates).ok());
+  }
+
+  auto rerun = testing::run_make_certs(fmt::format("'{}' graph", dir->string()));
+  ASSERT_TRUE(rerun.ok()) << rerun.error().message;
+  EXPECT_NE(rerun->find("regenerated the permissions of graph"), std::string::npos) << *rerun;
+  EXPECT_NE(rerun->find("regenerated the governance"), std::string::npos) << *rerun;
+  EXPECT_EQ(testing::read_text(xml), fresh);
+  EXPECT_NE(testing::read_text(governance).find("<rtps_protection_kind>SIGN"), std::string::npos);
+  {
+    auto graph = testing::participant(192, *dir, "graph");
+    ASSERT_TRUE(graph);
+    auto writer = dds::Writer<msg::GraphStatePubSubType>::create(*graph, dds::topics::kGraphStates);
+    EXPECT_TRUE(writer.ok()) << writer.error().message;
+  }
+
+  auto again = testing::run_make_certs(fmt::format("'{}' graph", dir->string()));
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(again->find("regenerated"), std::string::npos) << *again;
 }
 
 }  // namespace

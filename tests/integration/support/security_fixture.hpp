@@ -5,6 +5,7 @@
 // identity of it.
 #pragma once
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -30,6 +31,66 @@ inline Status make_certs(const std::filesystem::path& dir, const std::string& op
   std::stringstream text;
   text << in.rdbuf();
   return make_error(ErrorCode::kIo, "{} failed:\n{}", command, text.str());
+}
+
+// Runs `command` in the shell; what it printed (stdout and stderr), or an error carrying it.
+inline Result<std::string> command_output(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return make_error(ErrorCode::kIo, "cannot run {}", command);
+  std::string output;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) {
+    output.append(buffer, n);
+  }
+  if (pclose(pipe) != 0) return make_error(ErrorCode::kIo, "{} failed:\n{}", command, output);
+  return output;
+}
+
+// Runs make-certs.sh ARGUMENTS (already quoted for the shell); its output.
+inline Result<std::string> run_make_certs(const std::string& arguments) {
+  return command_output(
+      fmt::format("bash '{}' --tool '{}' {}", STREAK_MAKE_CERTS, STREAK_SECURITY_TOOL, arguments));
+}
+
+// make-certs.sh --revoke NAME DIR: revokes that identity and rewrites DIR/ca/crl.pem.
+inline Result<std::string> revoke(const std::filesystem::path& dir, const std::string& name) {
+  return run_make_certs(fmt::format("--revoke '{}' '{}'", name, dir.string()));
+}
+
+// Signs `xml` into `p7s` with the CA of the security folder `dir`, as make-certs.sh does.
+inline Status sign_with_ca(const std::filesystem::path& dir, const std::filesystem::path& xml,
+                           const std::filesystem::path& p7s) {
+  auto output = command_output(fmt::format(
+      "openssl smime -sign -text -in '{}' -out '{}' -signer '{}/ca/ca.pem' -inkey '{}/ca/ca.key'",
+      xml.string(), p7s.string(), dir.string(), dir.string()));
+  if (!output) return output.error();
+  return ok_status();
+}
+
+inline std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::trunc) << text;
+}
+
+// The permission bits of `path`, e.g. 0600.
+inline unsigned mode_of(const std::filesystem::path& path) {
+  return static_cast<unsigned>(std::filesystem::status(path).permissions()) & 0777u;
+}
+
+// A certificate's lifetime in whole days (notAfter - notBefore, from openssl x509), or -1.
+inline long lifetime_days(const std::filesystem::path& certificate) {
+  auto days = command_output(
+      fmt::format("end=$(openssl x509 -in '{0}' -noout -enddate | cut -d= -f2) && "
+                  "start=$(openssl x509 -in '{0}' -noout -startdate | cut -d= -f2) && "
+                  "echo $(( ($(date -u -d \"$end\" +%s) - $(date -u -d \"$start\" +%s)) / 86400 ))",
+                  certificate.string()));
+  return days ? std::stol(*days) : -1;
 }
 
 // A participant over 127.0.0.1 with `identity` of the security folder `dir`.

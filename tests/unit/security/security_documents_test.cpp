@@ -83,5 +83,26 @@ TEST(SecurityDocumentsTest, GovernanceRefusesUnauthenticatedParticipantsAndEncry
   EXPECT_NE(sut.find("<discovery_protection_kind>ENCRYPT"), std::string::npos);
 }
 
+TEST(SecurityDocumentsTest, GovernanceSignsEveryRtpsMessageUnlessNoneIsAskedFor) {
+  const std::string sign = governance_xml();
+  EXPECT_NE(sign.find("<rtps_protection_kind>SIGN</rtps_protection_kind>"), std::string::npos);
+  EXPECT_EQ(governance_xml(RtpsProtection::kSign), sign);
+  std::string none = governance_xml(RtpsProtection::kNone);
+  const auto at = none.find("<rtps_protection_kind>NONE</rtps_protection_kind>");
+  ASSERT_NE(at, std::string::npos);
+  none.replace(at, std::char_traits<char>::length("<rtps_protection_kind>NONE"),
+               "<rtps_protection_kind>SIGN");
+  EXPECT_EQ(none, sign);  // that one element is the only difference
+}
+
+TEST(SecurityDocumentsTest, RtpsProtectionIsSignOrNoneInTheGovernancesSpelling) {
+  EXPECT_EQ(parse_rtps_protection("SIGN").value(), RtpsProtection::kSign);
+  EXPECT_EQ(parse_rtps_protection("NONE").value(), RtpsProtection::kNone);
+  for (const char* bad : {"sign", "ENCRYPT", ""}) {
+    SCOPED_TRACE(bad);
+    EXPECT_FALSE(parse_rtps_protection(bad).ok());
+  }
+}
+
 }  // namespace
 }  // namespace streak::security
