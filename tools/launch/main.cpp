@@ -168,15 +168,6 @@ Status launch_pipeline(LaunchOptions& options) {
       return s;
     }
     names.push_back(service.name);
-    // One new secured participant at a time: when all start at once, Fast DDS 2.9 leaves one
-    // handshake in a few runs stalled for good (bench/stress/secured-runs.sh). The next starts
-    // once the watcher authenticated this one, or after a bound (the PeerWatchdog heals the rest).
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (!(*ctx)->authenticated("streak-" + service.name) && !sdds::stop_requested() &&
-           std::chrono::steady_clock::now() < deadline) {
-      if (auto polled = supervisor.poll(); !polled) return polled;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
   }
   auto chaos = options.chaos_seed ? chaos_plan(*options.chaos_seed, options.chaos_window_s, names)
                                   : std::vector<std::pair<double, std::string>>{};

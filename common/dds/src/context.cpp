@@ -48,6 +48,17 @@ void use_loopback_discovery(fdds::DomainParticipantQos& qos) {
   qos.wire_protocol().builtin.initialPeersList.push_back(peer);
 }
 
+// Discovery and the DDS Security handshake over UDP on 127.0.0.1 only; the topics' data still
+// goes by shared memory. Over shared memory, on a loaded machine, a PKI-DH handshake message of
+// Fast DDS 2.9.1 can be lost and is not sent again: the pair never authenticates
+// (bench/stress/secured-runs.sh, in the README).
+void use_loopback_metatraffic(fdds::DomainParticipantQos& qos) {
+  eprosima::fastrtps::rtps::Locator_t udp;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(udp, 127, 0, 0, 1);
+  udp.port = 0;  // Fast DDS gives it the participant's well-known metatraffic port
+  qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(udp);
+}
+
 void apply_transport(Transport transport, fdds::DomainParticipantQos& qos) {
   switch (transport) {
     case Transport::kDefault: return;
@@ -62,6 +73,7 @@ void apply_transport(Transport transport, fdds::DomainParticipantQos& qos) {
           std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
       qos.transport().user_transports.push_back(loopback_udp());
       use_loopback_discovery(qos);
+      use_loopback_metatraffic(qos);
       return;
     case Transport::kUdp:
       qos.transport().use_builtin_transports = false;
@@ -295,10 +307,6 @@ std::vector<ServiceContext::UnauthenticatedPeer> ServiceContext::unauthenticated
     peers.push_back(std::move(peer));
   }
   return peers;
-}
-
-bool ServiceContext::authenticated(const std::string& name) const {
-  return !peer_roles_ || peer_roles_->authenticated(name);
 }
 
 std::string ServiceContext::participant_key() const {

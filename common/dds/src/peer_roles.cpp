@@ -117,13 +117,6 @@ std::optional<Role> PeerRoles::role_of(const rtps::GuidPrefix_t& participant) co
   return it->second.role;
 }
 
-bool PeerRoles::authenticated(const std::string& name) const {
-  std::lock_guard lock(mutex_);
-  return std::any_of(peers_.begin(), peers_.end(), [&name](const auto& entry) {
-    return entry.second.authenticated && entry.second.name == name;
-  });
-}
-
 std::vector<PeerRoles::Pending> PeerRoles::pending(
     std::chrono::steady_clock::duration at_least) const {
   const auto now = std::chrono::steady_clock::now();

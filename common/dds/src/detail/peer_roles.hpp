@@ -48,9 +48,6 @@ class PeerRoles final : public eprosima::fastdds::dds::DomainParticipantListener
     Role role;         // of the subject it announces
     std::chrono::steady_clock::duration waiting;
   };
-  // Whether a participant of that (announced) name has authenticated and is here now.
-  bool authenticated(const std::string& name) const;
-
   // Participants that announce an identity of some role and have been neither authenticated nor
   // refused for at least `at_least` since they were discovered.
   std::vector<Pending> pending(std::chrono::steady_clock::duration at_least) const;

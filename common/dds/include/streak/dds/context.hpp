@@ -100,10 +100,6 @@ class ServiceContext {
   };
   std::vector<UnauthenticatedPeer> unauthenticated_peers(std::chrono::milliseconds at_least) const;
 
-  // With DDS Security, whether a participant announcing `name` has authenticated with this one
-  // (the name is the participant's own claim; the authentication is Fast DDS's); unsecured: true.
-  bool authenticated(const std::string& name) const;
-
   // This participant's GUID prefix, as Fast DDS prints it.
   std::string participant_key() const;
 
