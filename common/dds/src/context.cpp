@@ -49,9 +49,8 @@ void use_loopback_discovery(fdds::DomainParticipantQos& qos) {
 }
 
 // Discovery and the DDS Security handshake over UDP on 127.0.0.1 only; the topics' data still
-// goes by shared memory. Over shared memory, on a loaded machine, a PKI-DH handshake message of
-// Fast DDS 2.9.1 can be lost and is not sent again: the pair never authenticates
-// (bench/stress/secured-runs.sh, in the README).
+// goes by shared memory. With the handshake on shared memory too, secured pairs of Fast DDS 2.9.1
+// on a loaded machine stalled unauthenticated for good (bench/stress/secured-runs.sh; README).
 void use_loopback_metatraffic(fdds::DomainParticipantQos& qos) {
   eprosima::fastrtps::rtps::Locator_t udp;
   eprosima::fastrtps::rtps::IPLocator::setIPv4(udp, 127, 0, 0, 1);
