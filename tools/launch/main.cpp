@@ -207,10 +207,12 @@ Status launch_pipeline(LaunchOptions& options) {
     }
     // The services give up on their own peers (PeerWatchdog); a service the watcher never
     // authenticated with is started afresh here.
-    for (const auto& peer : (*ctx)->unauthenticated_peers(peer_timeout)) {
+    const auto watcher_peers = peer_timeout.count() > 0
+                                   ? (*ctx)->unauthenticated_peers(peer_timeout)
+                                   : std::vector<sdds::ServiceContext::UnauthenticatedPeer>{};
+    for (const auto& peer : watcher_peers) {
       const std::string service = peer.name.rfind("streak-", 0) == 0 ? peer.name.substr(7) : "";
-      if (peer_timeout.count() > 0 &&
-          std::find(names.begin(), names.end(), service) != names.end() &&
+      if (std::find(names.begin(), names.end(), service) != names.end() &&
           restarted_for.insert(peer.participant).second) {
         supervisor.restart(service, "the launcher's watcher and it: " + sdds::describe(peer));
       }
