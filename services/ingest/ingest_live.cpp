@@ -43,6 +43,8 @@ Status IngestService::run_live(const std::atomic<bool>& stop) {
       live.utc_offset_min, live.reorder_s, live.days_per_session,
       config_.state_path.empty() ? "in memory" : config_.state_path,
       config_.await_model ? "; each session's model is awaited before the next day" : "");
+  // The observations are volatile: graph must be matched on this side before the first one.
+  if (auto ready = wait_for_readers(stop); !ready || stop) return ready;
   auto position = await_graph_position(stop);
   if (!position) return position.error();
   if (stop) return ok_status();
@@ -123,6 +125,8 @@ Status IngestService::take(const RobotInput& input) {
     // A tick may overtake the observations before it (another topic): it waits for them.
     if (!held_clocks_.empty() || clock->last_seq() > newest_robot_seq_) {
       held_clocks_.push_back({*clock, std::chrono::steady_clock::now()});
+      // Held for order, not as a leap: the next tick's step is measured from this one.
+      newest_robot_time_s_ = std::max(newest_robot_time_s_, clock->stamp_s());
       return ok_status();
     }
     return apply_clock(clock->stamp_s());
@@ -206,16 +210,21 @@ void IngestService::refuse_held_jump(const std::string& why) {
 }
 
 Status IngestService::release_clocks() {
-  // Observations lost on the way (while ingest was down) must not hold the clock for good.
+  // Observations lost on the way (while ingest was down) must not hold the clock for good, nor
+  // may the ticks held grow without bound.
   constexpr auto kClockHold = std::chrono::seconds(2);
   while (!held_clocks_.empty()) {
     const HeldClock& front = held_clocks_.front();
     if (front.tick.last_seq() > newest_robot_seq_) {
-      if (std::chrono::steady_clock::now() - front.since < kClockHold) return ok_status();
+      const bool room = held_clocks_.size() < kMaxHeldClocks;
+      if (room && std::chrono::steady_clock::now() - front.since < kClockHold) return ok_status();
       spdlog::warn(
-          "ingest: clock tick {:.0f} s waited {} s for the robot's observation {} (it "
-          "has {}); taking it without",
-          front.tick.stamp_s(), kClockHold.count(), front.tick.last_seq(), newest_robot_seq_);
+          "ingest: clock tick {:.0f} s waited {} for the robot's observation {} (it has {}); "
+          "taking it without",
+          front.tick.stamp_s(),
+          room ? fmt::format("{} s", kClockHold.count())
+               : fmt::format("with {} ticks held", held_clocks_.size()),
+          front.tick.last_seq(), newest_robot_seq_);
       newest_robot_seq_ = front.tick.last_seq();
     }
     const double stamp_s = front.tick.stamp_s();

@@ -156,7 +156,8 @@ class IngestService {
   std::unique_ptr<scene::LiveDays> live_days_;
   std::uint64_t newest_robot_seq_ = 0;  // RobotObservation.seq, newest received (or given up on)
   double newest_clock_s_ = -std::numeric_limits<double>::infinity();  // robot time applied
-  // Newest robot time taken in (a clock applied or a report logged), and a leap held unconfirmed.
+  // Newest robot time taken in (a clock applied or held for its observations, a report logged),
+  // and a leap held unconfirmed.
   double newest_robot_time_s_ = -std::numeric_limits<double>::infinity();
   static constexpr std::size_t kJumpConfirmations = 3;
   std::vector<std::pair<RobotInput, double>> jump_held_;
@@ -166,6 +167,7 @@ class IngestService {
     std::chrono::steady_clock::time_point since;
   };
   std::deque<HeldClock> held_clocks_;
+  static constexpr std::size_t kMaxHeldClocks = 10000;  // the clock topic's history
 
   // The open session and day.
   std::string household_;

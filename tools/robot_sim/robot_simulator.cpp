@@ -66,7 +66,8 @@ RobotSimulator::RobotSimulator(const RobotSimConfig& config, scene::DatasetSourc
 }
 
 Status RobotSimulator::run(const std::atomic<bool>& stop) {
-  // Both topics are volatile: a reader matched late would miss the first days or ticks.
+  // Both topics keep their history (TRANSIENT_LOCAL), but a reader matched late gets the first
+  // days late, after the clock ticks ingest then takes without them: wait for the readers.
   const std::string hint = "start streak-ingest --live, or lower --readers";
   const auto idle = [] {};
   if (auto matched = dds::await_readers(*observations_, config_.readers, stop, idle, hint);

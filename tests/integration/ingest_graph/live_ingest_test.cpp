@@ -274,7 +274,6 @@ TEST_F(LiveIngestTest, ARestartedLiveIngestReplaysItsLogAndTheStreamGoesOn) {
 }
 
 TEST_F(LiveIngestTest, AClockTickWaitsForTheObservationsItNamesButNotForLostOnes) {
-  options_.max_time_step_s = 3 * kDay;  // its last tick leaps two days: no jump to confirm here
   open_robot_and_graph(kClockDomain);
   if (HasFatalFailure()) return;
   auto ingest_ctx = testing::loopback_context(kClockDomain, "test-ingest");
@@ -284,18 +283,24 @@ TEST_F(LiveIngestTest, AClockTickWaitsForTheObservationsItNamesButNotForLostOnes
   testing::Background ingest_thread(**sut);
   ASSERT_TRUE(matched(**sut));
 
-  // Two days' reports with the robot's seqs 1..n, and a tick of Wednesday 06:00 that names the
-  // last of them, written first: taken first, it would make every report hours late.
+  // Two days' reports with the robot's seqs 1..n: the first, then ticks every 12 hours up to
+  // Wednesday 06:00 that name the last report, then the others. Taken first, the ticks would
+  // make every report hours late; measured from the first report alone, they would leap more
+  // than --max-time-step (a day) and be refused.
   const std::vector<scene::RobotReport> reports = reports_of(logs_, 2);
   const double wednesday_s = kMonday + 2 * kDay + 6 * 3600.0;
   scene::LiveRecorder recorder;
   const auto expected = offline_samples(reports, wednesday_s, recorder);
+  ASSERT_TRUE(robot_->write(to_msg(reports[0], 1)).ok());
+  ASSERT_TRUE(robot_->wait_for_acknowledgments(std::chrono::seconds(30)));
   msg::RobotClock tick;
-  tick.stamp_s(wednesday_s);
   tick.last_seq(reports.size());
-  ASSERT_TRUE(clock_->write(tick).ok());
+  for (double stamp_s = kMonday + 18 * 3600.0; stamp_s <= wednesday_s; stamp_s += kDay / 2) {
+    tick.stamp_s(stamp_s);
+    ASSERT_TRUE(clock_->write(tick).ok());
+  }
   ASSERT_TRUE(clock_->wait_for_acknowledgments(std::chrono::seconds(30)));
-  for (std::size_t i = 0; i < reports.size(); ++i) {
+  for (std::size_t i = 1; i < reports.size(); ++i) {
     ASSERT_TRUE(robot_->write(to_msg(reports[i], i + 1)).ok());
   }
   ASSERT_TRUE(wait_until([&] { return n_session_ends() == 1; }));
@@ -303,11 +308,13 @@ TEST_F(LiveIngestTest, AClockTickWaitsForTheObservationsItNamesButNotForLostOnes
                  static_cast<std::size_t>(expected_.vocabulary.size()));
   EXPECT_EQ(rejects_->size(), 0U);
 
-  // A tick naming three observations that never come (lost while ingest was down, say) is held
+  // Ticks naming three observations that never come (lost while ingest was down, say) are held
   // for a while, then taken without them: Wednesday and Thursday close the next session.
-  tick.stamp_s(kMonday + 4 * kDay + 6 * 3600.0);
   tick.last_seq(reports.size() + 3);
-  ASSERT_TRUE(clock_->write(tick).ok());
+  for (const double stamp_s : {kMonday + 3 * kDay + 6 * 3600.0, kMonday + 4 * kDay + 6 * 3600.0}) {
+    tick.stamp_s(stamp_s);
+    ASSERT_TRUE(clock_->write(tick).ok());
+  }
   ASSERT_TRUE(wait_until([&] { return n_session_ends() == 2; }));
   EXPECT_EQ(rejects_->size(), 0U);
   ingest_thread.stop();

@@ -126,9 +126,10 @@ class LivePipelineTest : public ::testing::Test {
     predict_thread_.emplace(*predict_);
     graph_thread_.emplace(*graph_);
     ingest_thread_.emplace(*ingest_);
+    // Ingest's side of the robot's match too: the robot starts writing once its own side is.
     ASSERT_TRUE(wait_until([&] {
       return graph_->n_observation_writers() > 0 && predict_->n_state_writers() > 0 &&
-             predict_->n_prediction_readers() > 0;
+             predict_->n_prediction_readers() > 0 && ingest_->n_raw_writers() > 0;
     }));
     robot_thread_.emplace(*robot_sim_);
     ASSERT_TRUE(wait_until([&] { return robot_thread_->finished(); }, std::chrono::seconds(240)));
