@@ -8,8 +8,8 @@
 //     reader has them all.
 //   bash deploy/security/make-certs.sh --tool build/tools/security/streak-security /tmp/sec
 //   build/bench/security/bench_security --security /tmp/sec
-// The governance signs every RTPS message (rtps_protection_kind SIGN); a folder made with
-// make-certs.sh --rtps-protection NONE gives the cost without it, to compare run by run.
+// The default governance does not sign every RTPS message (rtps_protection_kind NONE); a folder
+// made with make-certs.sh --rtps-protection SIGN gives the cost with it, to compare run by run.
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>

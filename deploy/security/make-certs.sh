@@ -22,8 +22,10 @@
 # --revoke NAME (repeatable) revokes DIR/NAME/cert.pem (openssl ca -revoke) and rewrites
 # DIR/ca/crl.pem; nothing else is made. Copy crl.pem to every host (a run with --export updates
 # the exports) and restart the services: a participant reads it when it starts.
-# --rtps-protection: SIGN (default) signs every RTPS message between authenticated participants;
-# NONE does not. Give NONE on every run: a run without it regenerates the SIGN governance.
+# --rtps-protection: NONE (default) or SIGN, which signs every RTPS message between authenticated
+# participants; Debian's Fast DDS 2.9.1 then aborts (an assertion in add_statistics_submessage)
+# when participants join and leave beside a secured pair (README). Give SIGN on every run: a run
+# without it regenerates the NONE governance.
 # --export ROOT also writes ROOT/NAME for each identity: a security folder of the same layout
 # holding only the CA certificate, its revocation list, the governance and that one identity,
 # without the CA's key or any other identity's, for a container that must hold its own key and
@@ -38,7 +40,7 @@ start=""
 end=""
 days=90
 crl_days=365
-rtps_protection=SIGN
+rtps_protection=NONE
 export_root=""
 revoke=()
 die() { echo "make-certs.sh: $*" >&2; exit 1; }

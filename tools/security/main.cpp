@@ -15,10 +15,11 @@ int main(int argc, char** argv) {
                "streak-security"};
   app.require_subcommand(1);
   auto* governance = app.add_subcommand("governance", "the domain rules of the pipeline");
-  std::string rtps_protection = "SIGN";
+  std::string rtps_protection = "NONE";
   governance
       ->add_option("--rtps-protection", rtps_protection,
-                   "rtps_protection_kind: SIGN (every RTPS message signed) or NONE")
+                   "rtps_protection_kind: NONE, or SIGN (every RTPS message signed; Fast DDS 2.9.1 "
+                   "aborts with it when participants join and leave, see the README)")
       ->capture_default_str();
   auto* permissions = app.add_subcommand(
       "permissions", "what one identity may publish and subscribe, from the topic table");

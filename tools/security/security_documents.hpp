@@ -32,7 +32,8 @@ enum class RtpsProtection { kSign, kNone };
 // kConfig unless `text` is "SIGN" or "NONE", the governance's spelling.
 Result<RtpsProtection> parse_rtps_protection(const std::string& text);
 
-std::string governance_xml(RtpsProtection rtps_protection = RtpsProtection::kSign);
+// kNone by default: with kSign, Fast DDS 2.9.1 aborts when participants join and leave (README).
+std::string governance_xml(RtpsProtection rtps_protection = RtpsProtection::kNone);
 
 // kConfig if the subject is empty or a validity time is not "YYYY-MM-DDTHH:MM:SS".
 Result<std::string> permissions_xml(const Grant& grant);

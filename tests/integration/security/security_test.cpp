@@ -14,7 +14,9 @@
 // identity certificates last 90 days by default; and a second make-certs.sh run regenerates
 // permissions and governance that streak-security would now write differently.
 #include <algorithm>
+#include <atomic>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 #include "child_process.hpp"
@@ -289,6 +291,43 @@ TEST_F(SecurityTest, SpoofedGuidPrefixIsNamedAndANewParticipantAuthenticatesAfre
   EXPECT_EQ(received.items().back().tick(), kSamples - 1);
 }
 
+// Participants joining and leaving while a secured pair streams: a hundred without certificates
+// and ten with the echo identity (each one a handshake). Every sample arrives, in order, and the
+// pair has no peer left unauthenticated.
+TEST_F(SecurityTest, ParticipantsJoiningAndLeavingAHundredTimesLoseNothing) {
+  constexpr int kDomain = 196;
+  constexpr std::uint32_t kStates = 400;
+  auto graph = secured(kDomain, "graph");
+  auto predict = secured(kDomain, "predict");
+  ASSERT_TRUE(graph && predict);
+  Collector<msg::GraphStatePubSubType> received(*predict, dds::topics::kGraphStates);
+  auto writer = dds::Writer<msg::GraphStatePubSubType>::create(*graph, dds::topics::kGraphStates);
+  ASSERT_TRUE(writer.ok()) << writer.error().message;
+  ASSERT_TRUE((*writer)->wait_for_readers(1, kWait));
+  std::atomic<bool> churned{false};
+  std::thread churn([&] {
+    for (int k = 0; k < 110; ++k) {
+      if (k % 11 == 10) {
+        auto echo = testing::secured_context(kDomain, pipeline(), "echo");
+        EXPECT_TRUE(echo.ok());
+      } else {
+        EXPECT_TRUE(testing::loopback_context(kDomain, "test-churn"));
+      }
+    }
+    churned = true;
+  });
+  std::uint32_t k = 0;
+  bool written = true;
+  for (; written && (k < kStates || !churned); ++k) written = (*writer)->write(state(k)).ok();
+  churn.join();
+  ASSERT_TRUE(written) << "state " << k - 1 << " not written";
+  ASSERT_TRUE(wait_until([&] { return received.size() == k; }, kWait))
+      << received.size() << " of " << k << " samples";
+  const auto items = received.items();
+  for (std::uint32_t i = 0; i < k; ++i) ASSERT_EQ(items[i].tick(), i);
+  EXPECT_TRUE(predict->unauthenticated_peers(std::chrono::milliseconds(0)).empty());
+}
+
 TEST_F(SecurityTest, ExpiredCertificateIsRefused) {
   auto expired = testing::secured_context(173, pipeline(), "expired");
   ASSERT_FALSE(expired.ok());
@@ -451,10 +490,10 @@ TEST_F(SecurityTest, ChangedPermissionsAndGovernanceAreRegeneratedByTheNextRun) 
   ASSERT_TRUE(testing::sign_with_ca(*dir, xml, *dir / "graph" / "permissions.p7s").ok());
   const auto governance = *dir / "governance.xml";
   std::string old_governance = testing::read_text(governance);
-  const auto sign = old_governance.find("<rtps_protection_kind>SIGN");
-  ASSERT_NE(sign, std::string::npos);
-  old_governance.replace(sign, std::char_traits<char>::length("<rtps_protection_kind>SIGN"),
-                         "<rtps_protection_kind>NONE");
+  const auto none = old_governance.find("<rtps_protection_kind>NONE");
+  ASSERT_NE(none, std::string::npos);
+  old_governance.replace(none, std::char_traits<char>::length("<rtps_protection_kind>NONE"),
+                         "<rtps_protection_kind>SIGN");
   testing::write_text(governance, old_governance);
   {
     auto graph = testing::participant(192, *dir, "graph");
@@ -468,7 +507,7 @@ TEST_F(SecurityTest, ChangedPermissionsAndGovernanceAreRegeneratedByTheNextRun) 
   EXPECT_NE(rerun->find("regenerated the permissions of graph"), std::string::npos) << *rerun;
   EXPECT_NE(rerun->find("regenerated the governance"), std::string::npos) << *rerun;
   EXPECT_EQ(testing::read_text(xml), fresh);
-  EXPECT_NE(testing::read_text(governance).find("<rtps_protection_kind>SIGN"), std::string::npos);
+  EXPECT_NE(testing::read_text(governance).find("<rtps_protection_kind>NONE"), std::string::npos);
   {
     auto graph = testing::participant(192, *dir, "graph");
     ASSERT_TRUE(graph);

@@ -83,11 +83,11 @@ TEST(SecurityDocumentsTest, GovernanceRefusesUnauthenticatedParticipantsAndEncry
   EXPECT_NE(sut.find("<discovery_protection_kind>ENCRYPT"), std::string::npos);
 }
 
-TEST(SecurityDocumentsTest, GovernanceSignsEveryRtpsMessageUnlessNoneIsAskedFor) {
-  const std::string sign = governance_xml();
+TEST(SecurityDocumentsTest, GovernanceSignsEveryRtpsMessageOnlyWhenSignIsAskedFor) {
+  const std::string sign = governance_xml(RtpsProtection::kSign);
   EXPECT_NE(sign.find("<rtps_protection_kind>SIGN</rtps_protection_kind>"), std::string::npos);
-  EXPECT_EQ(governance_xml(RtpsProtection::kSign), sign);
-  std::string none = governance_xml(RtpsProtection::kNone);
+  std::string none = governance_xml();
+  EXPECT_EQ(governance_xml(RtpsProtection::kNone), none);
   const auto at = none.find("<rtps_protection_kind>NONE</rtps_protection_kind>");
   ASSERT_NE(at, std::string::npos);
   none.replace(at, std::char_traits<char>::length("<rtps_protection_kind>NONE"),
