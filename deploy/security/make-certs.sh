@@ -9,11 +9,14 @@
 # to the table), and says which. Everything is written under umask 077 (every key and the CA folder
 # are the owner's only). Layout: see common/dds/include/streak/dds/security.hpp.
 #   make-certs.sh [--tool streak-security] [--days N] [--start YYYYMMDDHHMMSSZ --end YYYYMMDDHHMMSSZ]
-#                 [--crl-days N] [--rtps-protection SIGN|NONE] [--export ROOT] DIR [NAME[:ROLE] ...]
+#                 [--crl-days N] [--rtps-protection SIGN|NONE] [--export ROOT] DIR
+#                 [NAME[:ROLE[:HOUSEHOLD,...]] ...]
 #   make-certs.sh [--crl-days N] --revoke NAME DIR
 # NAME defaults to the seven roles (ingest graph buffer train predict echo robot); ROLE defaults
 # to NAME, e.g. `make-certs.sh out/security kitchen-robot:robot`; a certificate's subject is
-# O=STREAK, OU=ROLE, CN=NAME. New identity certificates are valid from now for --days N (default
+# O=STREAK, OU=ROLE, CN=NAME, and an L=HOUSEHOLD for each household given: the services then take
+# from it only samples of those households (`kitchen-robot:robot:household3` reports household3
+# and no other). New identity certificates are valid from now for --days N (default
 # 90 days); --start/--end set their validity instead. The CA's own certificate lasts 3650 days.
 # DIR/ca/crl.pem, the CA's revocation list, always exists (empty at first; every service loads
 # it) and is valid for --crl-days N (default 365): a run rewrites it when a certificate was
@@ -140,8 +143,8 @@ fi
 
 mkdir -p "$ca/issued"
 chmod 700 "$ca"  # also a CA folder made before the umask
-if [ ! -f "$cnf" ]; then
-  cat > "$cnf" <<CNF
+# Written on every run: a folder made by an older version gets this one's policy (L=HOUSEHOLD).
+cat > "$cnf" <<CNF
 [ ca ]
 default_ca = streak_ca
 [ streak_ca ]
@@ -160,6 +163,7 @@ x509_extensions = identity_ext
 [ policy_any ]
 organizationName = supplied
 organizationalUnitName = supplied
+localityName = optional
 commonName = supplied
 [ identity_ext ]
 basicConstraints = critical, CA:FALSE
@@ -172,6 +176,7 @@ subjectKeyIdentifier = hash
 distinguished_name = req_dn
 [ req_dn ]
 CNF
+if [ ! -f "$ca/index.txt" ]; then
   : > "$ca/index.txt"
   echo 1000 > "$ca/serial"
   echo 1000 > "$ca/crlnumber"
@@ -231,8 +236,20 @@ fi
 declare -A made=()
 for entry in "${identities[@]}"; do
   name=${entry%%:*}
-  role=${entry#*:}
+  rest=${entry#*:}
+  role=${rest%%:*}
+  households=""
+  [[ $rest == *:* ]] && households=${rest#*:}
   check_name "$name"
+  # L=HOUSEHOLD for each household the identity is limited to (the readers drop its other ones).
+  places=""
+  if [ -n "$households" ]; then
+    IFS=, read -r -a list <<< "$households"
+    for household in "${list[@]}"; do
+      [[ $household =~ ^[A-Za-z0-9_.-]+$ ]] || usage "bad household name '$household' in $entry"
+      places+="/L=$household"
+    done
+  fi
   id=$dir/$name
   if [ -f "$id/permissions.p7s" ]; then
     # An identity's role is its certificate's: changing it takes a new certificate.
@@ -244,7 +261,7 @@ for entry in "${identities[@]}"; do
   fi
   mkdir -p "$id"
   new_key "$id/key.pem"
-  openssl req -config "$cnf" -new -key "$id/key.pem" -subj "/O=STREAK/OU=$role/CN=$name" -out "$id/cert.csr"
+  openssl req -config "$cnf" -new -key "$id/key.pem" -subj "/O=STREAK/OU=$role$places/CN=$name" -out "$id/cert.csr"
   if ! signed=$(openssl ca -batch -config "$cnf" -notext -in "$id/cert.csr" -out "$id/cert.pem" \
     -days "$days" ${start:+-startdate "$start"} ${end:+-enddate "$end"} 2>&1); then
     echo "make-certs.sh: cannot sign $id/cert.pem: $signed" >&2

@@ -12,6 +12,7 @@
 #include "live_publisher.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/scene/event_log.hpp"
+#include "streak/scene/limits.hpp"
 
 namespace streak::services {
 namespace {
@@ -43,14 +44,27 @@ Result<std::unique_ptr<IngestService>> IngestService::create(dds::ServiceContext
   self->status_ = std::move(*status);
   if (config.await_model) {
     IngestService* owner = self.get();
+    // A dataset's stream has one session per household; the robot's sessions are not known
+    // ahead, only bounded.
+    const std::int64_t n_sessions =
+        config.live ? std::int64_t{scene::kMaxSessions}
+                    : static_cast<std::int64_t>(config.households.empty()
+                                                    ? self->source_->household_names().size()
+                                                    : config.households.size());
     auto snapshots = dds::Reader<msg::ModelSnapshotPubSubType>::create(
-        ctx, dds::topics::kModelSnapshots, [owner](msg::ModelSnapshot&& snapshot) {
+        ctx, dds::topics::kModelSnapshots, [owner, n_sessions](msg::ModelSnapshot&& snapshot) {
           // A huge version would count every later session's model as out.
+          std::string reason;
           if (std::int64_t{snapshot.version()} != std::int64_t{snapshot.session()} + 1) {
+            reason = "a model's version is its session + 1";
+          } else if (snapshot.session() < 0 || snapshot.session() >= n_sessions) {
+            reason = fmt::format("the stream has {} sessions", n_sessions);
+          }
+          if (!reason.empty()) {
             owner->status_->reject(
                 dds::topics::kModelSnapshots.name,
                 fmt::format("model v{} (session {})", snapshot.version(), snapshot.session()),
-                "a model's version is its session + 1; not taken as out");
+                reason + "; not taken as out");
             return;
           }
           std::uint32_t seen = owner->newest_model_;

@@ -53,7 +53,9 @@ struct IngestConfig {
   // the predictions on those days come from a model that has seen the household. Live mode: the
   // stream holds at each session's end until that session's model is out (the robot's input is
   // still logged meanwhile), so every day is predicted by the model of the sessions before it,
-  // whatever the machine's speed (a reproducible run; a robot would rather not wait).
+  // whatever the machine's speed (a reproducible run; a robot would rather not wait). A snapshot
+  // counts only if its version is its session + 1 and, in dataset mode, that session is one of
+  // the stream's households (a forged far-future version is rejected, not taken as out).
   bool await_model = false;
   double await_timeout_s = 3600.0;
 };

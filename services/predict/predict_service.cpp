@@ -145,7 +145,18 @@ bool PredictService::admit(const msg::GraphState& state) {
                     fmt::format("{} ticks never arrived: not answered", missed));
   }
   last = state.seq();
+  newest_state_session_ = std::max<std::int64_t>(newest_state_session_, state.session());
   return true;
+}
+
+std::uint32_t PredictService::newest_model_in_reach() const {
+  if (newest_state_session_ < 0) return kNewestModel;
+  // The model of session k comes after k's training-day states: v(k + 1) at most; and the
+  // version after the one in use, as the trainer publishes them.
+  const std::int64_t by_states = newest_state_session_ + 1;
+  const std::int64_t next = std::int64_t{model_version_.load()} + 1;
+  return static_cast<std::uint32_t>(
+      std::min<std::int64_t>(std::max(by_states, next), std::numeric_limits<std::uint32_t>::max()));
 }
 
 Status PredictService::mark_answered(const msg::GraphState& state) {
@@ -180,17 +191,10 @@ PredictCounts PredictService::counts() const {
 void PredictService::on_snapshot(msg::ModelSnapshot&& snapshot) {
   {
     std::lock_guard lock(pending_mutex_);
-    // An older snapshot arriving before the newer pending one was adopted must not displace it.
-    if (!config_.await_model && !pending_models_.empty() &&
-        snapshot.version() <= pending_models_.rbegin()->first) {
-      spdlog::warn("predict: model v{} dropped: v{} is already waiting to be adopted",
-                   snapshot.version(), pending_models_.rbegin()->first);
-      return;
-    }
-    if (!config_.await_model) pending_models_.clear();
     const std::uint32_t version = snapshot.version();
     pending_models_.insert_or_assign(version, std::move(snapshot));
-    // The stream needs the lowest versions first; far-future ones are what a flood would add.
+    // Adoption takes the newest a state allows and drops the older ones; far-future versions
+    // (a forged one waits here for good) are what a flood would add.
     while (pending_models_.size() > kMaxPendingModels) {
       const auto newest = std::prev(pending_models_.end());
       status_->reject(
@@ -214,7 +218,7 @@ Status PredictService::run(const std::atomic<bool>& stop) {
     auto item = inbox_.pop(std::chrono::milliseconds(100));
     // Without await_model the newest model serves every prediction from here on; with it the
     // states choose (release_held_states).
-    if (!config_.await_model) adopt_pending_model(kNewestModel);
+    if (!config_.await_model) adopt_pending_model(newest_model_in_reach());
     if (auto released = release_held_states(); !released) return released;
     if (!item) {
       status_->heartbeat(msg::STATE_IDLE, fmt::format("model v{}", model_version_.load()));

@@ -13,7 +13,9 @@
 // width or parameter count does not fit the vocabulary, version 0 or not newer than the version
 // in use, non-finite parameters or any beyond +-1e3) is rejected with a logged reason on
 // streak/rejects and counted; the service keeps running and a rejected snapshot leaves the
-// previous model in place. With DDS Security only the train identity may publish snapshots.
+// previous model in place. A snapshot of a session past the one the states reached (and past the
+// version after the one in use) waits until they reach it: a forged far-future version never
+// blocks the genuine ones. With DDS Security only the train identity may publish snapshots.
 // Crash safety: the seq of the last state answered (the graph's state stream) is persisted
 // (--state FILE) after each answer and published on streak/predict/position, so the graph
 // service keeps what the predictor has not answered: its durable state history holds the recent
@@ -119,8 +121,8 @@ class PredictService {
                  scene::Vocabulary vocabulary);
   void on_snapshot(msg::ModelSnapshot&& snapshot);
   static constexpr std::uint32_t kNewestModel = std::numeric_limits<std::uint32_t>::max();
-  // Models waiting for their session's states (await_model): a session each, far more than the
-  // few a pipeline has in flight.
+  // Models waiting for their session's states: a session each, far more than the few a pipeline
+  // has in flight.
   static constexpr std::size_t kMaxPendingModels = 64;
   // Adopts the newest waiting snapshot of a version up to max_version, if valid (else rejected
   // and reported); the older waiting ones are dropped.
@@ -129,6 +131,11 @@ class PredictService {
   // With await_model, the newest model that may answer a state of session k: v(k+1), trained
   // on it, for its test days; v(k), trained before it, for its training days.
   static std::uint32_t newest_model_for(const msg::GraphState& state);
+  // Without await_model, the newest version a snapshot may have to be adopted now: any before
+  // the first state; after it, the model of the newest session the states reached or the version
+  // after the one in use, so a snapshot of a session the stream has not begun (a forged huge
+  // version) waits among the pending ones and never blocks the genuine models behind it.
+  std::uint32_t newest_model_in_reach() const;
   // A state before the model newest_model_for(state) is in use.
   bool needs_newer_model(const msg::GraphState& state) const;
   void hold(msg::GraphState&& state);
@@ -171,7 +178,7 @@ class PredictService {
   dds::Inbox<Item> inbox_;
 
   std::mutex pending_mutex_;
-  // Snapshots not yet adopted by version: the newest only, or with await_model all of them.
+  // Snapshots not yet adopted, by version (at most kMaxPendingModels).
   std::map<std::uint32_t, msg::ModelSnapshot> pending_models_;
 
   std::unique_ptr<model::Gtm<float>> model_;  // service thread only
@@ -180,6 +187,7 @@ class PredictService {
   std::optional<std::chrono::steady_clock::time_point> front_blocked_since_;
   std::uint64_t answered_seq_ = 0;                  // last state seq answered
   std::uint64_t admitted_seq_ = 0;                  // last state seq taken in (answered or held)
+  std::int64_t newest_state_session_ = -1;          // of the states taken in (-1: none yet)
   eval::PrequentialScorer scorer_;                  // service thread only
   std::unique_ptr<store::ScoreStore> score_store_;  // null without scores_path
   std::uint64_t scored_next_seq_ = 1;               // every state seq below it is scored

@@ -2,6 +2,7 @@
 // Participant creation with the chosen transport, and the topic cache.
 #include "streak/dds/context.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <sstream>
@@ -277,13 +278,20 @@ ServiceContext::~ServiceContext() {
   }
 }
 
-bool ServiceContext::writer_has_role(const eprosima::fastrtps::rtps::InstanceHandle_t& publication,
-                                     RoleSet writers) const {
-  if (!peer_roles_) return true;
+WriterCheck ServiceContext::check_writer(
+    const eprosima::fastrtps::rtps::InstanceHandle_t& publication, RoleSet writers,
+    const std::string* household) const {
+  if (!peer_roles_) return WriterCheck::kAllowed;
   const auto writer = eprosima::fastrtps::rtps::iHandle2GUID(publication);
-  if (writer.guidPrefix == participant_->guid().guidPrefix) return true;
-  const std::optional<Role> role = peer_roles_->role_of(writer.guidPrefix);
-  return role && writers.contains(*role);
+  if (writer.guidPrefix == participant_->guid().guidPrefix) return WriterCheck::kAllowed;
+  const auto identity = peer_roles_->identity_of(writer.guidPrefix);
+  if (!identity || !writers.contains(identity->role)) return WriterCheck::kRoleMayNotWrite;
+  const auto& households = identity->households;
+  if (household == nullptr || households.empty() ||
+      std::find(households.begin(), households.end(), *household) != households.end()) {
+    return WriterCheck::kAllowed;
+  }
+  return WriterCheck::kOtherHousehold;
 }
 
 std::vector<ServiceContext::UnauthenticatedPeer> ServiceContext::unauthenticated_peers(

@@ -90,10 +90,12 @@ void PeerRoles::onParticipantAuthentication(eprosima::fastdds::dds::DomainPartic
   peer.authenticated = true;
   peer.disagreement_logged = false;
   peer.role.reset();
+  peer.households.clear();
   for (const std::string& subject : peer.subjects) {
     if (!subject_matches_participant_key(subject, prefix)) continue;
     if (auto role = role_of_subject(subject)) {
       peer.role = *role;
+      peer.households = households_of_subject(subject);
       spdlog::info("participant {} ('{}') authenticated as {} ({})", guid_prefix_text(prefix),
                    peer.name, role_name(*role), subject);
     } else {
@@ -110,11 +112,12 @@ void PeerRoles::onParticipantAuthentication(eprosima::fastdds::dds::DomainPartic
   peer.subjects.clear();
 }
 
-std::optional<Role> PeerRoles::role_of(const rtps::GuidPrefix_t& participant) const {
+std::optional<PeerRoles::Identity> PeerRoles::identity_of(
+    const rtps::GuidPrefix_t& participant) const {
   std::lock_guard lock(mutex_);
   const auto it = peers_.find(participant);
-  if (it == peers_.end() || !it->second.authenticated) return std::nullopt;
-  return it->second.role;
+  if (it == peers_.end() || !it->second.authenticated || !it->second.role) return std::nullopt;
+  return Identity{*it->second.role, it->second.households};
 }
 
 std::vector<PeerRoles::Pending> PeerRoles::pending(

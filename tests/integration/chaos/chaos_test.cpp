@@ -15,10 +15,9 @@
 #include <set>
 #include <sstream>
 
-#include "child_process.hpp"
 #include "dds_test_support.hpp"
+#include "launch_run.hpp"
 #include "live_script.hpp"
-#include "offline_learning.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/eval/evaluation.hpp"
 #include "streak/learn/gtm_predictor.hpp"
@@ -37,62 +36,25 @@ using testing::wait_until;
 
 constexpr int kDomain = 166;
 constexpr int kLiveDomain = 187;
-constexpr int kEpochs = 20;
-constexpr std::uint64_t kSeed = 3;
 
 std::uint64_t chaos_seed() {
   const char* text = std::getenv("STREAK_CHAOS_SEED");
   return text != nullptr ? std::strtoull(text, nullptr, 10) : 20261218;
 }
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// streak-launch with the chaos seed and `args` on `domain` (loopback, unsecured, kEpochs, kSeed)
-// into out; its log is returned after it ended with 0 and killed and restarted every one of
-// `killed` once.
+// streak-launch unsecured with the chaos seed and `args` on `domain`; its log is returned after
+// it ended with 0 and killed and restarted every one of `killed` once.
 void run_chaos_launch(int domain, const testing::TempDir& dir, std::vector<std::string> args,
                       const std::vector<std::string>& killed, std::string& output) {
   const std::uint64_t seed = chaos_seed();
   std::printf("chaos seed %llu (replay with STREAK_CHAOS_SEED=%llu)\n",
               static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed));
-  std::vector<std::string> command{STREAK_LAUNCH_EXE,
-                                   "--bin",
-                                   STREAK_BUILD_DIR,
-                                   "--out",
-                                   (dir.path() / "out").string(),
-                                   "--data",
-                                   (dir.path() / "data").string(),
-                                   "--domain",
-                                   std::to_string(domain),
-                                   "--transport",
-                                   "loopback",
-                                   "--insecure",
-                                   "--epochs",
-                                   std::to_string(kEpochs),
-                                   "--seed",
-                                   std::to_string(kSeed),
-                                   "--chaos",
-                                   std::to_string(seed)};
-  command.insert(command.end(), args.begin(), args.end());
-  const std::filesystem::path log = dir.path() / "launch.log";
-  auto launch = launch::ChildProcess::spawn("launch", command, log);
-  ASSERT_TRUE(launch.ok()) << launch.error().message;
-  std::optional<int> code;
-  ASSERT_TRUE(
-      wait_until([&] { return (code = launch->poll()).has_value(); }, std::chrono::seconds(600)));
-  output = read_text(log);
-  for (const char* summary : {"restarts:", "pipeline done"}) {  // for the record
-    const auto at = output.find(summary);
-    if (at != std::string::npos) {
-      std::printf("%s\n", output.substr(at, output.find('\n', at) - at).c_str());
-    }
-  }
-  ASSERT_EQ(*code, 0) << output;
+  args.insert(args.begin(), {"--insecure", "--chaos", std::to_string(seed)});
+  testing::LaunchRun run;
+  testing::run_launch(domain, dir, args, run);
+  if (::testing::Test::HasFatalFailure()) return;
+  output = run.output;
+  ASSERT_EQ(run.code.value_or(-1), 0) << output;
   EXPECT_NE(output.find(fmt::format("chaos kills {0} of {0}", killed.size())), std::string::npos)
       << output;
   for (const std::string& name : killed) {
@@ -100,30 +62,6 @@ void run_chaos_launch(int domain, const testing::TempDir& dir, std::vector<std::
         << name << " was not restarted\n"
         << output;
   }
-}
-
-// The services' default preset, as the launcher runs it.
-learn::StrategyConfig chaos_config() {
-  learn::StrategyConfig config = *learn::strategy_preset("streak");
-  config.n_epochs = kEpochs;
-  config.seed = kSeed;
-  return config;
-}
-
-// The final checkpoint's weights and the buffer's memory in out are the offline core's.
-void expect_offline_result(const std::filesystem::path& out, std::size_t n_sessions,
-                           std::int32_t n_nodes, const testing::OfflineLearning& offline) {
-  auto final_checkpoint = learn::load_strategy_checkpoint(
-      out / "checkpoints" / fmt::format("session_{}", n_sessions - 1));
-  ASSERT_TRUE(final_checkpoint.ok()) << final_checkpoint.error().message;
-  const Eigen::VectorXf& expected = offline.runner->model().params();
-  const Eigen::VectorXf& weights = final_checkpoint->model.params;
-  ASSERT_EQ(weights.size(), expected.size());
-  EXPECT_TRUE((weights.array() == expected.array()).all())
-      << "max |difference| " << (weights - expected).cwiseAbs().maxCoeff();
-  auto store = store::BufferStore::open(out / "buffer.db", n_nodes);
-  ASSERT_TRUE(store.ok()) << store.error().message;
-  testing::expect_same_memory(offline.memory, **store);
 }
 
 TEST(ChaosTest, EveryServiceKilledOnceAndRestartedEndsAsTheUninterruptedRun) {
@@ -145,9 +83,10 @@ TEST(ChaosTest, EveryServiceKilledOnceAndRestartedEndsAsTheUninterruptedRun) {
 
   // The uninterrupted result.
   testing::OfflineLearning offline;
-  testing::learn_offline(*dataset, chaos_config(), offline);
+  testing::learn_offline(*dataset, testing::launch_config(), offline);
   if (::testing::Test::HasFatalFailure()) return;
-  expect_offline_result(out, dataset->households.size(), dataset->vocabulary.size(), offline);
+  testing::expect_offline_result(out, dataset->households.size(), dataset->vocabulary.size(),
+                                 offline);
   auto store = store::BufferStore::open(out / "buffer.db", dataset->vocabulary.size());
   ASSERT_TRUE(store.ok()) << store.error().message;
 
@@ -228,17 +167,8 @@ TEST(ChaosTest, LiveModeEveryServiceKilledOnceLearnsTheRobotsDaysAsTheOfflineCor
   testing::TempDir dir;
   auto dataset = testing::write_synthetic(dir.path() / "data", 2, 4, 0);
   ASSERT_TRUE(dataset.ok()) << dataset.error().message;
-  // The launcher's robot and ingest settings: two days a session, days cut at 05:00.
-  scene::LiveOptions live;
-  live.day_start_min = 300.0;
-  live.days_per_session = 2;
-  robot_sim::RobotSimConfig robot;
-  robot.data_dir = (dir.path() / "data").string();
-  scene::LiveRecorder recorder;
-  testing::record_live_days(*dataset, live, robot, recorder);
-  if (::testing::Test::HasFatalFailure()) return;
   std::vector<scene::Household> sessions;
-  testing::closed_live_sessions(recorder, *dataset, sessions);
+  testing::launcher_live_sessions(*dataset, dir.path() / "data", sessions);
   if (::testing::Test::HasFatalFailure()) return;
   ASSERT_EQ(sessions.size(), 5U);  // as LivePipelineTest: household0's 2 + 1, household1's 2
 
@@ -253,14 +183,9 @@ TEST(ChaosTest, LiveModeEveryServiceKilledOnceLearnsTheRobotsDaysAsTheOfflineCor
   if (::testing::Test::HasFatalFailure()) return;
 
   testing::OfflineLearning offline;
-  offline.runner = std::make_unique<learn::StrategyRunner>(learn::model_mask(dataset->vocabulary),
-                                                           chaos_config(), offline.memory);
-  std::vector<std::vector<learn::SessionSample>> samples;
-  for (std::size_t k = 0; k < sessions.size(); ++k) {
-    samples.push_back(learn::session_samples(sessions[k], static_cast<std::int32_t>(k)));
-    ASSERT_TRUE(offline.runner->run_session(samples).ok()) << "session " << k;
-  }
-  expect_offline_result(out, sessions.size(), dataset->vocabulary.size(), offline);
+  testing::learn_sessions_offline(dataset->vocabulary, sessions, testing::launch_config(), offline);
+  if (::testing::Test::HasFatalFailure()) return;
+  testing::expect_offline_result(out, sessions.size(), dataset->vocabulary.size(), offline);
 
   // Every closed day scored online once: its samples' ticks, over the versions that answered.
   auto scores = store::ScoreStore::open(out / "predict-scores.db", dataset->vocabulary.size());

@@ -214,6 +214,9 @@ TEST_F(IngestGraphTest, SamplesOverDdsEqualTheLibraryAndBadRowsAreRejected) {
   EXPECT_TRUE(graph_thread.ok());
 }
 
+// It waits for model 1 with no trainer on the domain: a snapshot of a session the two-household
+// stream does not have (a forged version past it, whose version is its session + 1) is rejected
+// and not taken as out, and a stop ends the wait with nothing more published.
 TEST_F(IngestGraphTest, AnIngestStoppedWhileItWaitsForAModelPublishesNothingMore) {
   auto graph_ctx = testing::loopback_context(kStopDomain, "test-graph");
   auto ingest_ctx = testing::loopback_context(kStopDomain, "test-ingest");
@@ -221,6 +224,10 @@ TEST_F(IngestGraphTest, AnIngestStoppedWhileItWaitsForAModelPublishesNothingMore
   ASSERT_TRUE(graph_ctx && ingest_ctx && probe_ctx);
   Collector<msg::SessionEventPubSubType> events(*probe_ctx, dds::topics::kSessionEvents);
   Collector<msg::ObservationPubSubType> observations(*probe_ctx, dds::topics::kObservations);
+  Collector<msg::RejectPubSubType> rejects(*probe_ctx, dds::topics::kRejects);
+  auto snapshots =
+      dds::Writer<msg::ModelSnapshotPubSubType>::create(*probe_ctx, dds::topics::kModelSnapshots);
+  ASSERT_TRUE(snapshots.ok()) << snapshots.error().message;
   services::GraphConfig graph_config;
   graph_config.data_dir = clean_.path();
   graph_config.sample_window = 0;
@@ -230,13 +237,20 @@ TEST_F(IngestGraphTest, AnIngestStoppedWhileItWaitsForAModelPublishesNothingMore
   testing::Background graph_thread(**graph);
   services::IngestConfig ingest_config;
   ingest_config.data_dir = clean_.path();
-  ingest_config.await_model = true;  // and no trainer: it waits for model 1 until stopped
+  ingest_config.await_model = true;
   auto sut = services::IngestService::create(*ingest_ctx, ingest_config);
   ASSERT_TRUE(sut.ok()) << sut.error().message;
   ASSERT_TRUE(wait_until([&] {
     return events.matched() > 0 && observations.matched() > 0 &&
            (*graph)->n_observation_writers() > 0;
   }));
+  msg::ModelSnapshot forged;
+  forged.version(60'000);
+  forged.session(59'999);
+  ASSERT_TRUE((*snapshots)->write(forged).ok());
+  ASSERT_TRUE(wait_until([&] { return rejects.size() == 1; }));
+  EXPECT_NE(rejects.items()[0].reason().find("the stream has 2 sessions"), std::string::npos)
+      << rejects.items()[0].reason();
   {
     testing::Background ingest_thread(**sut);
     ASSERT_TRUE(wait_until([&] {

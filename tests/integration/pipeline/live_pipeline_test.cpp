@@ -149,13 +149,8 @@ class LivePipelineTest : public ::testing::Test {
   // must be the pipeline's, bit for bit.
   void expect_offline_equality(const std::vector<scene::Household>& sessions) {
     testing::OfflineLearning offline;
-    offline.runner = std::make_unique<learn::StrategyRunner>(learn::model_mask(dataset_.vocabulary),
-                                                             config_, offline.memory);
-    std::vector<std::vector<learn::SessionSample>> samples;
-    for (std::size_t k = 0; k < sessions.size(); ++k) {
-      samples.push_back(learn::session_samples(sessions[k], static_cast<std::int32_t>(k)));
-      ASSERT_TRUE(offline.runner->run_session(samples).ok()) << "session " << k;
-    }
+    testing::learn_sessions_offline(dataset_.vocabulary, sessions, config_, offline);
+    if (HasFatalFailure()) return;
     const auto models = snapshots_->items();
     ASSERT_EQ(models.size(), sessions.size());
     const Eigen::VectorXf& expected = offline.runner->model().params();

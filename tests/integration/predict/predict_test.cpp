@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-predict in a test process over loopback, each test on its own domain (150-155, 159-163,
-// 176, 177, 181, 182), fed synthetic graph states: one prediction per state tick (model version 0
-// and no relocations before any model), the newest snapshot used as soon as it arrived, the
-// relocations equal to a rollout written here from algorithm.md with the model library (and to a
-// hand-built model whose one move is certain), requests answered with their id and n_steps, and
+// 176, 177, 181, 182, 194, 197), fed synthetic graph states: one prediction per state tick (model
+// version 0 and no relocations before any model), the newest snapshot used as soon as it arrived,
+// the relocations equal to a rollout written here from algorithm.md with the model library (and to
+// a hand-built model whose one move is certain), requests answered with their id and n_steps, and
 // bad states, requests and snapshots rejected and counted while the service keeps answering, and
 // forged snapshots (an older or equal version, weights beyond the bound) never adopted. A day's
 // online score equals the offline evaluation of that day, also across a restart in its middle.
@@ -157,9 +157,14 @@ class PredictServiceTest : public ::testing::Test {
 
   void publish_model(std::uint32_t version, const Eigen::VectorXf& params,
                      std::uint32_t n_nodes = 0) {
+    publish_snapshot(version, static_cast<std::int32_t>(version) - 1, params, n_nodes);
+  }
+  // A snapshot of any version and session (a genuine one's version is its session + 1).
+  void publish_snapshot(std::uint32_t version, std::int32_t session, const Eigen::VectorXf& params,
+                        std::uint32_t n_nodes = 0) {
     msg::ModelSnapshot snapshot;
     snapshot.version(version);
-    snapshot.session(static_cast<std::int32_t>(version) - 1);
+    snapshot.session(session);
     snapshot.strategy("streak");
     snapshot.n_nodes(n_nodes != 0 ? n_nodes : static_cast<std::uint32_t>(vocabulary_.size()));
     snapshot.hidden(model::kHidden);
@@ -566,7 +571,7 @@ TEST_F(PredictServiceTest, BadInputIsRejectedAndCountedAndTheServiceKeepsAnsweri
   Eigen::VectorXf too_short = good.params().head(good.params().size() - 1);
   publish_model(2, too_short);
   ASSERT_TRUE(wait_until([&] { return sut_->n_rejected() == 8; }, kWait));
-  publish_model(3, good.params(), static_cast<std::uint32_t>(n) + 1);
+  publish_model(2, good.params(), static_cast<std::uint32_t>(n) + 1);
   ASSERT_TRUE(wait_until([&] { return sut_->n_rejected() == 9; }, kWait));
   EXPECT_EQ(sut_->model_version(), 1u);
 
@@ -637,21 +642,37 @@ TEST_F(PredictServiceTest, ForgedSnapshotsAreNeverAdopted) {
 TEST_F(PredictServiceTest, ASnapshotWhoseVersionIsNotItsSessionPlusOneIsRejected) {
   start(194);
   model::Gtm<float> genuine = sticky_model(21);
-  msg::ModelSnapshot forged;
-  forged.version(4'000'000'000U);
-  forged.session(2);
-  forged.strategy("streak");
-  forged.n_nodes(static_cast<std::uint32_t>(vocabulary_.size()));
-  forged.hidden(model::kHidden);
-  forged.parameters(std::vector<float>(genuine.params().data(),
-                                       genuine.params().data() + genuine.params().size()));
-  ASSERT_TRUE(snapshots_->write(forged).ok());
+  publish_snapshot(4'000'000'000U, 2, genuine.params());
   ASSERT_TRUE(wait_until([&] { return sut_->n_rejected() == 1; }, kWait));
   publish_model(3, genuine.params());
   ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 3; }, kWait));
   ASSERT_TRUE(wait_until([&] { return rejects_->size() == 1; }, kWait));
   EXPECT_NE(rejects_->items()[0].reason().find("version is its session + 1"), std::string::npos)
       << rejects_->items()[0].reason();
+}
+
+// A snapshot of a session the states have not reached (here a forged huge version that is its
+// session + 1, from a writer with the train role) waits and does not block the genuine models
+// behind it: once the states reach session 1, v2 serves them.
+TEST_F(PredictServiceTest, ASnapshotAheadOfTheStatesWaitsAndTheGenuineModelsAreAdopted) {
+  start(197);
+  model::Gtm<float> genuine = sticky_model(21);
+  publish_state_of(0, 0, scene::Split::kTrain);
+  ASSERT_TRUE(wait_predictions(1));
+  publish_snapshot(60'000, 59'999, genuine.params());
+  publish_model(1, genuine.params());
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 1; }, kWait));
+  publish_state_of(1, 1, scene::Split::kTrain);
+  ASSERT_TRUE(wait_predictions(2));
+  publish_model(2, genuine.params());
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 2; }, kWait));
+  publish_state_of(2, 1, scene::Split::kTest);
+  ASSERT_TRUE(wait_predictions(3));
+  const auto predictions = predictions_->items();
+  EXPECT_EQ(predictions[1].model_version(), 1u);
+  EXPECT_EQ(predictions[2].model_version(), 2u);
+  EXPECT_EQ(sut_->counts().n_models, 2u);
+  EXPECT_EQ(sut_->n_rejected(), 0u);
 }
 
 // The answered marks persist (--state): a restarted predictor gets the recent states again from

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// DDS Security over loopback, each test on its own domain (170-175, 188-192), with a security
-// folder made once per run by the project's script: a permitted writer/reader pair gets every
-// sample through; a participant without certificates neither reads nor gets anything through; an
-// identity is refused a writer its permissions do not grant (echo may not publish snapshots);
+// DDS Security over loopback, each test on its own domain (170-175, 188-192, 196, 199), with a
+// security folder made once per run by the project's script: a permitted writer/reader pair gets
+// every sample through; a participant without certificates neither reads nor gets anything through;
+// an identity is refused a writer its permissions do not grant (echo may not publish snapshots);
 // expired certificates and certificates of another CA are refused, with the reason, before a
 // participant exists; and a writer that access control let in by a permissions mistake is still
-// dropped by the readers when its certificate's role may not write the topic. A participant without
+// dropped by the readers when its certificate's role may not write the topic, and a robot whose
+// certificate names its households is read only for them. A participant without
 // certificates that announces an authenticated participant's GUID prefix cuts that pair in Fast
 // DDS 2.9; the cut pair is named, and a new participant authenticates afresh. A folder exported for
 // one identity (make-certs.sh --export, one per container) holds that key and no other, and works.
@@ -51,6 +52,7 @@ class SecurityTest : public ::testing::Test {
     }
     if (made) made = testing::make_certs(root / "pipeline", "", "misissued:robot");
     if (made) made = misissue_graph_permissions(root / "pipeline");
+    if (made) made = testing::make_certs(root / "pipeline", "", "hall-robot:robot:household1");
     if (made) made = testing::make_certs(root / "pipeline", "--export " + exported().string());
     made_ = new Status(made);
   }
@@ -235,11 +237,48 @@ TEST_F(SecurityTest, ReaderDropsSamplesOfAWriterWhoseCertificateRoleMayNotWriteT
   for (const msg::GraphState& sample : received.items()) EXPECT_LT(sample.tick(), 200u);
 }
 
+// A robot whose certificate names household1 (make-certs.sh hall-robot:robot:household1): ingest
+// takes its reports of household1 and drops those it sends for household0; the robot identity
+// without households reports any.
+TEST_F(SecurityTest, ARobotLimitedToItsHouseholdsIsReadOnlyForThem) {
+  constexpr int kDomain = 199;
+  auto ingest = secured(kDomain, "ingest");
+  auto hall_robot = secured(kDomain, "hall-robot");
+  auto robot = secured(kDomain, "robot");
+  ASSERT_TRUE(ingest && hall_robot && robot);
+  Collector<msg::RobotObservationPubSubType> received(*ingest, dds::topics::kRawObservations);
+  auto limited = dds::Writer<msg::RobotObservationPubSubType>::create(
+      *hall_robot, dds::topics::kRawObservations);
+  auto unlimited =
+      dds::Writer<msg::RobotObservationPubSubType>::create(*robot, dds::topics::kRawObservations);
+  ASSERT_TRUE(limited.ok() && unlimited.ok());
+  ASSERT_TRUE((*limited)->wait_for_readers(1, kWait) && (*unlimited)->wait_for_readers(1, kWait));
+  const auto report = [](const char* household, std::uint64_t seq) {
+    msg::RobotObservation message;
+    message.household(household);
+    message.seq(seq);
+    message.stamp_s(1.7e9);
+    return message;
+  };
+  for (std::uint64_t k = 1; k <= kSamples; ++k) {
+    ASSERT_TRUE((*limited)->write(report(k % 2 == 0 ? "household1" : "household0", k)).ok());
+  }
+  ASSERT_TRUE((*unlimited)->write(report("household0", 100)).ok());
+  ASSERT_TRUE((*limited)->wait_for_acknowledgments(kWait));  // delivered, then dropped
+  ASSERT_TRUE(wait_until([&] { return received.size() == kSamples / 2 + 1; }, kWait));
+  ASSERT_TRUE((*unlimited)->wait_for_acknowledgments(kWait));
+  const auto items = received.items();
+  ASSERT_EQ(items.size(), kSamples / 2 + 1);
+  for (const msg::RobotObservation& item : items) {
+    EXPECT_TRUE(item.household() == "household1" || item.seq() == 100) << item.seq();
+  }
+}
+
 // A participant without certificates announcing graph's GUID prefix (from another process, as an
-// attacker's would be) makes Fast DDS 2.9 drop the authenticated graph at predict and discover it
-// again, and the two never authenticate again: no sample flows. That must not be silent: predict
-// names graph as a peer it cannot authenticate, and a new predict participant (what the
-// PeerWatchdog's restart makes) authenticates afresh and gets every sample.
+// attacker's would be), then leaving, makes Fast DDS 2.9 drop the authenticated graph at predict
+// and discover it again, and the two never authenticate again: no sample flows. That must not be
+// silent: predict names graph as a peer it cannot authenticate, and a new predict participant (what
+// the PeerWatchdog's restart makes) authenticates afresh and gets every sample.
 TEST_F(SecurityTest, SpoofedGuidPrefixIsNamedAndANewParticipantAuthenticatesAfresh) {
   auto graph = secured(188, "graph");
   auto predict = secured(188, "predict");
@@ -258,6 +297,15 @@ TEST_F(SecurityTest, SpoofedGuidPrefixIsNamedAndANewParticipantAuthenticatesAfre
   auto spoofer = launch::ChildProcess::spawn("spoofer", {STREAK_SPOOFER, "188", prefix.str()},
                                              dir_->path() / "spoofer.log");
   ASSERT_TRUE(spoofer.ok()) << spoofer.error().message;
+  // While it announces, predict ignores the identity it claims; when it leaves, Fast DDS drops
+  // the prefix at predict, the genuine graph with it, and the pair never authenticates again.
+  ASSERT_TRUE(wait_until(
+      [&] {
+        return testing::read_text(dir_->path() / "spoofer.log").find("announcing") !=
+               std::string::npos;
+      },
+      kWait));
+  EXPECT_EQ(spoofer->stop(), 0);
   const auto graph_named = [&] {
     for (const auto& peer : predict->unauthenticated_peers(std::chrono::seconds(1))) {
       if (peer.participant == prefix.str() && peer.role == dds::Role::kGraph) {

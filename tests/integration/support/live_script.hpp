@@ -78,4 +78,20 @@ inline void closed_live_sessions(const scene::LiveRecorder& recorder, const scen
   }
 }
 
+// The closed sessions of streak-launch --live --days-per-session 2 (its robot's settings, days
+// cut at its default 05:00) on the dataset written to data_dir.
+inline void launcher_live_sessions(const scene::Dataset& dataset,
+                                   const std::filesystem::path& data_dir,
+                                   std::vector<scene::Household>& out) {
+  scene::LiveOptions live;
+  live.day_start_min = 300.0;
+  live.days_per_session = 2;
+  robot_sim::RobotSimConfig robot;
+  robot.data_dir = data_dir.string();
+  scene::LiveRecorder recorder;
+  record_live_days(dataset, live, robot, recorder);
+  if (::testing::Test::HasFatalFailure()) return;
+  closed_live_sessions(recorder, dataset, out);
+}
+
 }  // namespace streak::testing

@@ -21,16 +21,24 @@ struct OfflineLearning {
   std::unique_ptr<learn::StrategyRunner> runner;
 };
 
-// Runs every session of dataset with config into out (ASSERTs that each session succeeds).
+// Runs `sessions` (households' training days, session k = the k-th) with config into out
+// (ASSERTs that each session succeeds).
+inline void learn_sessions_offline(const scene::Vocabulary& vocabulary,
+                                   const std::vector<scene::Household>& sessions,
+                                   const learn::StrategyConfig& config, OfflineLearning& out) {
+  out.runner =
+      std::make_unique<learn::StrategyRunner>(learn::model_mask(vocabulary), config, out.memory);
+  std::vector<std::vector<learn::SessionSample>> samples;
+  for (std::size_t k = 0; k < sessions.size(); ++k) {
+    samples.push_back(learn::session_samples(sessions[k], static_cast<std::int32_t>(k)));
+    ASSERT_TRUE(out.runner->run_session(samples).ok()) << "session " << k;
+  }
+}
+
+// Every session of dataset, one per household in order.
 inline void learn_offline(const scene::Dataset& dataset, const learn::StrategyConfig& config,
                           OfflineLearning& out) {
-  out.runner = std::make_unique<learn::StrategyRunner>(learn::model_mask(dataset.vocabulary),
-                                                       config, out.memory);
-  std::vector<std::vector<learn::SessionSample>> sessions;
-  for (std::size_t k = 0; k < dataset.households.size(); ++k) {
-    sessions.push_back(learn::session_samples(dataset.households[k], static_cast<std::int32_t>(k)));
-    ASSERT_TRUE(out.runner->run_session(sessions).ok()) << "session " << k;
-  }
+  learn_sessions_offline(dataset.vocabulary, dataset.households, config, out);
 }
 
 // The same samples kept, in the same order with the same ranks.

@@ -25,6 +25,16 @@ TEST(RolesTest, SubjectWithoutARoleIsRefused) {
   EXPECT_FALSE(role_of_subject("").ok());
 }
 
+TEST(RolesTest, HouseholdsOfSubjectAreItsLocalities) {
+  using Names = std::vector<std::string>;
+  EXPECT_EQ(households_of_subject("/O=STREAK/OU=robot/L=household0/L=household1/CN=kitchen-robot"),
+            (Names{"household0", "household1"}));
+  EXPECT_EQ(households_of_subject("CN=kitchen-robot,L=household1,L=household0,OU=robot,O=STREAK"),
+            (Names{"household1", "household0"}));
+  EXPECT_TRUE(households_of_subject("/O=STREAK/OU=robot/CN=robot").empty());
+  EXPECT_TRUE(households_of_subject("/O=STREAK/OU=robot/CN=HALL=x").empty());
+}
+
 TEST(RolesTest, RoleSetHoldsExactlyItsRoles) {
   constexpr RoleSet sut{Role::kGraph, Role::kEcho};
   static_assert(sut.contains(Role::kGraph) && sut.contains(Role::kEcho));

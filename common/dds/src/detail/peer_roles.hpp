@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// PeerRoles: with DDS Security, the role of every authenticated remote participant, so a reader
-// can check per sample that the writer's participant has a role the topic table lets write the
-// topic. Access control already refuses other writers; this is the second line of defence.
+// PeerRoles: with DDS Security, the role of every authenticated remote participant (and the
+// households its certificate limits it to), so a reader can check per sample that the writer's
+// participant has a role the topic table lets write the topic, and names one of its households.
+// Access control already refuses other writers; this is the second line of defence.
 //
 // Participant discovery data is not authenticated (anyone can announce any GUID prefix and any
 // identity token, and every announcement overwrites the last), so a role is bound only when Fast
@@ -38,9 +39,15 @@ class PeerRoles final : public eprosima::fastdds::dds::DomainParticipantListener
       eprosima::fastdds::dds::DomainParticipant* participant,
       eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
 
-  // The role of an authenticated participant; empty if unknown (not authenticated, or no subject
-  // with an OU role that hashes to its key).
-  std::optional<Role> role_of(const eprosima::fastrtps::rtps::GuidPrefix_t& participant) const;
+  // What an authenticated participant's certificate says: its role and the households it limits
+  // it to (none: not limited). Empty if unknown (not authenticated, or no subject with an OU role
+  // that hashes to its key).
+  struct Identity {
+    Role role;
+    std::vector<std::string> households;
+  };
+  std::optional<Identity> identity_of(
+      const eprosima::fastrtps::rtps::GuidPrefix_t& participant) const;
 
   struct Pending {
     eprosima::fastrtps::rtps::GuidPrefix_t prefix;
@@ -58,9 +65,10 @@ class PeerRoles final : public eprosima::fastdds::dds::DomainParticipantListener
   static constexpr std::size_t kMaxSubjects = 8;
 
   struct Peer {
-    std::string name;                   // as announced: for the log only
-    std::vector<std::string> subjects;  // announced before authentication, first ones kept
-    std::optional<Role> role;           // bound at authentication
+    std::string name;                     // as announced: for the log only
+    std::vector<std::string> subjects;    // announced before authentication, first ones kept
+    std::optional<Role> role;             // bound at authentication
+    std::vector<std::string> households;  // of the certificate, bound with the role
     bool authenticated = false;
     bool refused = false;  // failed authentication
     bool disagreement_logged = false;

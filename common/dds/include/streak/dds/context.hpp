@@ -61,6 +61,9 @@ std::vector<std::string> split_list(const std::string& text);
 // for a name that does not resolve now, kConfig for a malformed entry.
 Result<eprosima::fastrtps::rtps::Locator_t> udp_locator(const std::string& host_port);
 
+// Why a received sample is taken or dropped (ServiceContext::check_writer).
+enum class WriterCheck { kAllowed, kRoleMayNotWrite, kOtherHousehold };
+
 class ServiceContext {
  public:
   static Result<std::unique_ptr<ServiceContext>> create(const DdsConfig& config);
@@ -80,11 +83,12 @@ class ServiceContext {
   int domain_id() const { return config_.domain_id; }
   const SecurityConfig& security() const { return config_.security; }
 
-  // Whether the writer of a received sample (SampleInfo::publication_handle) may write a topic
-  // written by `writers`: always when unsecured; with DDS Security, when it is one of ours or its
-  // participant's certificate names one of those roles (OU=ROLE).
-  bool writer_has_role(const eprosima::fastrtps::rtps::InstanceHandle_t& publication,
-                       RoleSet writers) const;
+  // Whether the writer of a received sample (SampleInfo::publication_handle) may write it, on a
+  // topic written by `writers`, for `household` (null: the sample names none): always when
+  // unsecured; with DDS Security, when it is one of ours, or its participant's certificate names
+  // one of those roles (OU=ROLE) and either no households (L=...) or that one.
+  WriterCheck check_writer(const eprosima::fastrtps::rtps::InstanceHandle_t& publication,
+                           RoleSet writers, const std::string* household) const;
 
   // With DDS Security: the participants that announce an identity (a certificate subject of a
   // role, hashing to their GUID prefix) and have been neither authenticated nor refused for at

@@ -2,11 +2,13 @@
 // Reader<T>: a DataReader on a topic of the table, with the topic's QoS, handing every valid
 // sample to a callback on Fast DDS's listener thread. Services keep that callback short: they
 // push into their Inbox and do the work on their own thread. With DDS Security a sample whose
-// writer's participant has no role the table lets write the topic is dropped and logged.
+// writer's participant has no role the table lets write the topic, or (a sample naming a
+// household) whose certificate limits it to other households, is dropped and logged.
 #pragma once
 
 #include <functional>
 #include <memory>
+#include <string>
 
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -60,10 +62,17 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&data, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      if (ctx_.writer_has_role(info.publication_handle, writers_)) {
+      const std::string* household = nullptr;
+      if constexpr (requires { data.household(); }) household = &data.household();
+      const WriterCheck check = ctx_.check_writer(info.publication_handle, writers_, household);
+      if (check == WriterCheck::kAllowed) {
         on_sample_(std::move(data));
       } else if (n_refused_++ == 0) {  // once per reader: a flood must not flood the log
-        spdlog::warn("{}: dropped a sample from a writer whose role may not write it", name_);
+        spdlog::warn(
+            "{}: dropped a sample from a writer {}", name_,
+            check == WriterCheck::kRoleMayNotWrite
+                ? "whose role may not write it"
+                : fmt::format("whose certificate does not name household '{}'", *household));
       }
       data = Data();
     }

@@ -8,7 +8,9 @@
 #include <array>
 #include <cstdint>
 #include <initializer_list>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "streak/core/result.hpp"
 
@@ -37,6 +39,11 @@ Result<Role> parse_role(std::string_view text);
 // in OpenSSL's one-line form ("/O=STREAK/OU=robot/CN=kitchen-robot") or RFC 2253
 // ("CN=kitchen-robot,OU=robot,O=STREAK"); kValidation without an OU naming a role.
 Result<Role> role_of_subject(std::string_view subject);
+
+// The households a certificate subject limits its holder to: its L attributes (make-certs.sh
+// NAME:robot:household0,household1 issues L=household0, L=household1), in subject order; empty
+// when it names none, and then the holder is not limited to any.
+std::vector<std::string> households_of_subject(std::string_view subject);
 
 // A set of roles, written as a list in the topic table: RoleSet{Role::kGraph, Role::kEcho}.
 class RoleSet {
