@@ -2,6 +2,9 @@
 // Sample storage, training-set publication and memory curation (see buffer_service.hpp).
 #include "buffer_service.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <spdlog/spdlog.h>
 
 #include "streak/dds/wire.hpp"
@@ -206,12 +209,21 @@ Status BufferService::store_item(const Item& item) {
   }
   const auto& features = std::get<msg::SampleFeatures>(item);
   for (const msg::SampleFeature& row : features.features()) {
+    std::string reason;
     if (row.feature().size() != static_cast<std::size_t>(model::kFeatureLength)) {
+      reason = fmt::format("feature of length {}, expected {}", row.feature().size(),
+                           model::kFeatureLength);
+    } else if (const auto bad = std::find_if(row.feature().begin(), row.feature().end(),
+                                             [](float v) { return !std::isfinite(v); });
+               bad != row.feature().end()) {
+      // A NaN would sort anywhere in the curation ranking.
+      reason = fmt::format("feature value {} is not finite", bad - row.feature().begin());
+    }
+    if (!reason.empty()) {
       status_->reject(dds::topics::kSampleFeatures.name,
                       fmt::format("session {} sample ({}, {}, {})", features.session(),
                                   row.source_session(), row.day(), row.index_in_day()),
-                      fmt::format("feature of length {}, expected {}", row.feature().size(),
-                                  model::kFeatureLength));
+                      reason);
       continue;
     }
     const learn::SampleKey key{row.source_session(), row.day(),

@@ -100,6 +100,7 @@ Status TrainService::run(const std::atomic<bool>& stop) {
       auto ready = pending_.find(next);
       if (ready == pending_.end() || !ready->second.complete()) break;
       auto set = assemble(next, ready->second);
+      forget(ready->second);
       pending_.erase(ready);
       if (!set) {
         status_->reject(dds::topics::kTrainingSets.name, fmt::format("session {}", next),
@@ -126,14 +127,40 @@ void TrainService::receive(msg::TrainingSet&& chunk) {
   }
   // A set for a session trained before is a redelivery (after a restart of either side): only the
   // newest one matters, to send its features again in case the buffer did not get them.
-  if (session < learner_->n_completed_sessions() - 1) return;
+  const std::int32_t completed = learner_->n_completed_sessions();
+  if (session < completed - 1) return;
+  // Partial sets of sessions trained since (a redelivery cut short) will never complete.
+  for (auto old = pending_.begin(); old != pending_.end() && old->first < completed - 1;) {
+    forget(old->second);
+    old = pending_.erase(old);
+  }
+  // What waits is bounded: a forged flood of far sessions, huge chunk counts or samples is
+  // refused with the reason, as no genuine buffer sends one.
+  std::string refused;
+  if (std::int64_t{session} >= std::int64_t{completed} + kMaxQueuedSessions) {
+    refused =
+        fmt::format("more than {} sessions ahead of the {} trained", kMaxQueuedSessions, completed);
+  } else if (chunk.n_chunks() > kMaxChunks) {
+    refused = fmt::format("{} chunks, more than {}", chunk.n_chunks(), kMaxChunks);
+  } else if (n_pending_samples_ + chunk.samples().size() > kMaxPendingSamples) {
+    refused = fmt::format("the sets waiting already hold {} samples (at most {})",
+                          n_pending_samples_, kMaxPendingSamples);
+  }
+  if (!refused.empty()) {
+    status_->reject(dds::topics::kTrainingSets.name, source, refused);
+    return;
+  }
   PendingSet& pending = pending_[session];
   if (pending.n_chunks != chunk.n_chunks()) {
     // A republished set replaces a partial one.
-    pending = PendingSet{};
+    forget(pending);
     pending.n_chunks = chunk.n_chunks();
   }
   const std::uint32_t index = chunk.chunk();
+  if (const auto replaced = pending.chunks.find(index); replaced != pending.chunks.end()) {
+    n_pending_samples_ -= replaced->second.samples().size();
+  }
+  n_pending_samples_ += chunk.samples().size();
   pending.chunks[index] = std::move(chunk);
   if (pending.complete()) {
     spdlog::info("train: training set of session {} received ({} chunks){}", session,
@@ -141,11 +168,17 @@ void TrainService::receive(msg::TrainingSet&& chunk) {
   }
 }
 
+void TrainService::forget(PendingSet& pending) {
+  for (const auto& [index, chunk] : pending.chunks) n_pending_samples_ -= chunk.samples().size();
+  pending = PendingSet{};
+}
+
 Status TrainService::resend_features() {
   const std::int32_t last = learner_->n_completed_sessions() - 1;
   auto done = pending_.find(last);
   if (last < 0 || done == pending_.end() || !done->second.complete()) return ok_status();
   auto set = assemble(last, done->second);
+  forget(done->second);
   pending_.erase(done);
   if (!set || config_.training.strategy != learn::Strategy::kStreak) return ok_status();
   spdlog::info("train: features of session {} sent again", last);

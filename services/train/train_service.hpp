@@ -4,7 +4,8 @@
 // StrategyRunner trains with offline, so equal inputs give equal weights). After each session it
 // checkpoints (weights, Adam state, Fisher, anchor, session), publishes a versioned model snapshot
 // (durable: a late predictor gets the newest), the curation features of the set under the new
-// model, and per-epoch progress. Sets that arrive while it trains queue up; a restart resumes after
+// model, and per-epoch progress. Sets that arrive while it trains queue up (bounded: see
+// kMaxQueuedSessions; a chunk past a bound is rejected with the reason); a restart resumes after
 // the last checkpointed session.
 #pragma once
 
@@ -58,6 +59,13 @@ class TrainService {
   TrainService(dds::ServiceContext& ctx, const TrainServiceConfig& config);
   Status resume_from_checkpoint();
   void receive(msg::TrainingSet&& chunk);
+  // Empties a pending set, out of the samples count.
+  void forget(PendingSet& pending);
+  // Bounds on what waits (receive): far more than a genuine buffer's sets in flight (a live
+  // trainer lagging tens of sessions behind, sets of thousands of samples).
+  static constexpr std::int32_t kMaxQueuedSessions = 1024;
+  static constexpr std::uint32_t kMaxChunks = 1 << 16;
+  static constexpr std::size_t kMaxPendingSamples = std::size_t{1} << 22;
   Result<SessionSet> assemble(std::int32_t session, const PendingSet& pending) const;
   Status train(std::int32_t session, const SessionSet& set);
   Status publish_features(std::int32_t session, const SessionSet& set);
@@ -74,6 +82,7 @@ class TrainService {
   std::unique_ptr<dds::StatusReporter> status_;
   dds::Inbox<msg::TrainingSet> inbox_;
   std::map<std::int32_t, PendingSet> pending_;
+  std::size_t n_pending_samples_ = 0;  // in pending_
   std::int32_t n_nodes_ = 0;
   // Last, so they are destroyed first: their callbacks use the members above.
   std::unique_ptr<dds::Reader<msg::TrainingSetPubSubType>> sets_;

@@ -4,7 +4,8 @@
 // per session equals the quotas, one model version per session, a prediction for every state tick,
 // and the final weights equal, bit for bit, those of the offline learning core (StrategyRunner on
 // the same data, seed and settings), also with DDS Security on (each service with its own
-// identity, certificates made at test time). Bad samples on the wire are rejected and counted.
+// identity, certificates made at test time). Bad samples and curation features on the wire are
+// rejected and counted.
 #include <cmath>
 #include <ostream>
 
@@ -299,6 +300,50 @@ TEST_F(PipelineTest, BadSamplesOnTheWireAreRejectedAndTheBufferKeepsRunning) {
   ASSERT_TRUE(sessions.ok());
   ASSERT_EQ(sessions->size(), 1u) << "a rejected sample creates no session";
   EXPECT_EQ((*sessions)[0].household, "household0");
+  thread.stop();
+  EXPECT_TRUE(thread.ok());
+}
+
+// Curation features from the trainer: one of the wrong length and one with a NaN (it would sort
+// anywhere in the ranking) are rejected with the reason, and nothing of them is stored.
+TEST_F(PipelineTest, BadCurationFeaturesAreRejectedAndNotStored) {
+  constexpr int kFeatureDomain = 206;
+  auto probe = testing::loopback_context(kFeatureDomain, "probe");
+  auto buffer_ctx = testing::loopback_context(kFeatureDomain, "buffer");
+  ASSERT_TRUE(probe && buffer_ctx);
+  Collector<msg::RejectPubSubType> rejects(*probe, dds::topics::kRejects);
+  auto writer =
+      dds::Writer<msg::SampleFeaturesPubSubType>::create(*probe, dds::topics::kSampleFeatures);
+  ASSERT_TRUE(writer.ok());
+  services::BufferServiceConfig config;
+  config.data_dir = data();
+  config.db_path = (dir_.path() / "features.db").string();
+  auto sut = services::BufferService::create(*buffer_ctx, config);
+  ASSERT_TRUE(sut.ok()) << sut.error().message;
+  testing::Background thread(**sut);
+  ASSERT_TRUE((*writer)->wait_for_readers(1, std::chrono::seconds(30)));
+
+  msg::SampleFeatures features;
+  features.session(0);
+  features.n_chunks(1);
+  features.n_features(2);
+  msg::SampleFeature short_row;
+  short_row.feature(std::vector<float>(model::kFeatureLength - 1, 0.5F));
+  msg::SampleFeature nan_row;
+  nan_row.index_in_day(1);
+  nan_row.feature(std::vector<float>(model::kFeatureLength, 0.5F));
+  nan_row.feature()[7] = std::nanf("");
+  features.features({short_row, nan_row});
+  ASSERT_TRUE((*writer)->write(features).ok());
+  ASSERT_TRUE(wait_until([&] { return rejects.size() == 2; }));
+  const auto reported = rejects.items();
+  EXPECT_NE(reported[0].reason().find("feature of length 53, expected 54"), std::string::npos)
+      << reported[0].reason();
+  EXPECT_NE(reported[1].reason().find("feature value 7 is not finite"), std::string::npos)
+      << reported[1].reason();
+  auto stored = (*sut)->store().count_features(0);
+  ASSERT_TRUE(stored.ok()) << stored.error().message;
+  EXPECT_EQ(*stored, 0);
   thread.stop();
   EXPECT_TRUE(thread.ok());
 }
