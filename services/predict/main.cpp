@@ -18,8 +18,12 @@ int main(int argc, char** argv) {
   app.add_option("--scores", config.scores_path,
                  "SQLite file of the online scores per day and model version, with the open "
                  "day's pending predictions: a restart continues the day (none: published only)");
-  app.add_option("--threshold", config.threshold,
+  app.add_option("--threshold", config.rule.threshold,
                  "a move counts only if its probability exceeds this")
+      ->capture_default_str();
+  app.add_option("--move-ratio", config.rule.move_ratio,
+                 "a node moves when its most probable other parent has at least this times the "
+                 "probability of its current one (1: the paper's argmax rule; < 1: more moves)")
       ->capture_default_str();
   app.add_flag("--await-model", config.await_model,
                "hold each session's test-day states until that session's model is in use "

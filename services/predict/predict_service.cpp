@@ -29,7 +29,7 @@ std::string clock_of(double time_min) {
 
 Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceContext& ctx,
                                                                const PredictConfig& config) {
-  const RolloutOptions options{config.n_steps, config.dt_min, config.threshold};
+  const RolloutOptions options{config.n_steps, config.dt_min, config.rule};
   if (auto valid = validate_rollout_options(options); !valid) return valid.error();
   auto source = scene::DatasetSource::open(config.data_dir);
   if (!source) return source.error();
@@ -68,9 +68,11 @@ Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceConte
       [owner](msg::PredictionRequest&& request) { owner->inbox_.push(std::move(request)); });
   if (!requests) return requests.error();
   self->requests_ = std::move(*requests);
-  spdlog::info("predict: {} nodes ({} evaluated), {} steps of {} min, threshold {}; GTM kernels {}",
-               self->vocabulary_.size(), self->mask_.n_evaluated(), config.n_steps, config.dt_min,
-               config.threshold, model::kernel_isa());
+  spdlog::info(
+      "predict: {} nodes ({} evaluated), {} steps of {} min, move ratio {}, threshold {}; GTM "
+      "kernels {}",
+      self->vocabulary_.size(), self->mask_.n_evaluated(), config.n_steps, config.dt_min,
+      config.rule.move_ratio, config.rule.threshold, model::kernel_isa());
   return self;
 }
 
@@ -502,7 +504,7 @@ Result<std::vector<PredictedMove>> PredictService::predict(const scene::ParentVe
   prediction.model_version(model_ ? model_version_.load() : 0U);
   std::vector<PredictedMove> moves;
   if (model_) {
-    const RolloutOptions options{n_steps, config_.dt_min, config_.threshold};
+    const RolloutOptions options{n_steps, config_.dt_min, config_.rule};
     moves = rollout_moves(*model_, state, prediction.time_min(), options);
     for (const PredictedMove& move : moves) {
       msg::ObjectRelocation relocation;

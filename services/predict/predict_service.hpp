@@ -59,7 +59,7 @@ struct PredictConfig {
   std::string data_dir;  // dataset directory: the vocabulary (node ids, names, dynamic mask)
   std::int32_t n_steps = scene::kMaxLookahead;  // rollout steps of dt for tick predictions, 1..L
   double dt_min = scene::kDefaultDtMin;         // grid step in minutes
-  double threshold = 0.0;  // a move counts only if its probability exceeds it, [0, 1)
+  eval::DecisionRule rule;  // which parent a rollout step predicts (the paper's argmax rule)
   // Take no state before this many readers of streak/predict/relocations matched (the robot, a
   // watcher): predictions are volatile, one written before they match is lost to them.
   dds::ReaderWait prediction_readers;

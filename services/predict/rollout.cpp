@@ -16,7 +16,7 @@ Status validate_rollout_options(const RolloutOptions& options) {
                       scene::kMaxLookahead);
   }
   if (!(options.dt_min > 0.0)) return make_error(ErrorCode::kConfig, "dt must be > 0");
-  return eval::validate_threshold(options.threshold);
+  return eval::validate_rule(options.rule);
 }
 
 std::vector<PredictedMove> rollout_moves(model::Gtm<float>& model, const scene::ParentVector& state,
@@ -24,7 +24,7 @@ std::vector<PredictedMove> rollout_moves(model::Gtm<float>& model, const scene::
   STREAK_CHECK(static_cast<std::int32_t>(state.size()) == model.n_nodes(),
                "state must have N entries");
   STREAK_CHECK(validate_rollout_options(options).ok(), "rollout options must be valid");
-  eval::FirstMoveScorer first_moves(model.mask().evaluated_rows(), options.threshold);
+  eval::FirstMoveScorer first_moves(model.mask().evaluated_rows(), options.rule);
   first_moves.start(state);
 
   Eigen::MatrixXf edges = model::one_hot_edges<float>(state);  // N x N

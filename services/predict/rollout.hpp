@@ -3,9 +3,9 @@
 // the GTM is rolled forward n_steps steps of dt. Step 0 takes the one-hot edges of G, step i > 0
 // the previous step's output probabilities as soft edges; step i predicts the state at
 // tau + (i + 1) dt, so that is the time it is given (the state at tau is the input of the sample
-// whose target time is tau + dt). For each evaluated node the first step whose argmax parent
-// differs from the node's parent in G, with a probability above the threshold, is its predicted
-// move: eval::FirstMoveScorer, the rule the evaluation scores. The rollout stops early once every
+// whose target time is tau + dt). For each evaluated node the first step whose predicted parent
+// (the decision rule's) differs from the node's parent in G is its predicted move:
+// eval::FirstMoveScorer, the rule the evaluation scores. The rollout stops early once every
 // evaluated node has moved, which cannot change the result.
 #pragma once
 
@@ -23,10 +23,10 @@ namespace streak::services {
 struct RolloutOptions {
   std::int32_t n_steps = scene::kMaxLookahead;  // rollout steps of dt, 1 .. L, as evaluated
   double dt_min = scene::kDefaultDtMin;         // grid step in minutes
-  double threshold = 0.0;                       // a move counts only if its probability exceeds it
+  eval::DecisionRule rule;                      // as evaluated (first_move.hpp)
 };
 
-// kConfig unless 1 <= n_steps <= scene::kMaxLookahead, dt_min > 0 and 0 <= threshold < 1.
+// kConfig unless 1 <= n_steps <= scene::kMaxLookahead, dt_min > 0 and the rule is valid.
 Status validate_rollout_options(const RolloutOptions& options);
 
 using eval::PredictedMove;

@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
 # streak-experiment: the paper's protocol (run), its tables and plots (report), checkpoint
-# evaluation (evaluate) and the summary over sweep directories (summarize). The commands live in the streak_experiment library so that tests can
+# evaluation (evaluate), the summary over sweep directories (summarize) and the decision rule's
+# calibration on validation days (calibrate). The commands live in the streak_experiment library so that tests can
 # run them in process; main.cpp is the CLI.
 streak_add_library(NAME experiment
   SOURCES
+    src/calibrate.cpp
     src/evaluate.cpp
     src/io.cpp
     src/plots.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // streak-experiment: `run` the continual-learning protocol, `report` the tables and plots,
-// `evaluate` a saved checkpoint, `summarize` run directories of a sweep. The work is in the
+// `evaluate` a saved checkpoint, `summarize` run directories of a sweep, `calibrate` the decision
+// rule on a validation run. The work is in the
 // streak_experiment library.
 #include <iostream>
 #include <map>
@@ -21,6 +22,20 @@ int finish(const Status& status) {
   if (status.ok()) return 0;
   spdlog::error("{}", status.error().message);
   return 1;
+}
+
+// The decision rule's options (eval::DecisionRule) of `run` and `evaluate`.
+void add_rule_options(CLI::App& cmd, eval::DecisionRule& rule, std::vector<double>& sweep) {
+  cmd.add_option("--threshold", rule.threshold, "confidence threshold of a predicted move")
+      ->capture_default_str();
+  cmd.add_option("--move-ratio", rule.move_ratio,
+                 "a node moves when its most probable other parent has at least this times the "
+                 "probability of its current one (1: the paper's argmax rule; < 1: more moves)")
+      ->capture_default_str();
+  cmd.add_option("--sweep-ratios", sweep,
+                 "also score these move ratios on the same rollouts (results.json by_move_ratio; "
+                 "for choosing --move-ratio on validation days)")
+      ->delimiter(',');
 }
 
 }  // namespace
@@ -47,8 +62,7 @@ int main(int argc, char** argv) try {
   learn::add_strategy_options(*run_cmd, run.overrides);  // unset: each preset's value
   run_cmd->add_option("--horizon-min", run.horizon_min, "table horizon in minutes (10..120)")
       ->capture_default_str();
-  run_cmd->add_option("--threshold", run.threshold, "confidence threshold of a predicted move")
-      ->capture_default_str();
+  add_rule_options(*run_cmd, run.rule, run.sweep_ratios);
   run_cmd->add_option("--seed", run.seed, "model initialisation, shuffle and random-selection seed")
       ->capture_default_str();
   run_cmd->add_flag("--baselines,!--no-baselines", run.baselines, "evaluate the five baselines too")
@@ -112,8 +126,7 @@ int main(int argc, char** argv) try {
       ->delimiter(',');
   evaluate_cmd->add_option("--horizon-min", evaluate.horizon_min, "table horizon in minutes")
       ->capture_default_str();
-  evaluate_cmd->add_option("--threshold", evaluate.threshold, "confidence threshold")
-      ->capture_default_str();
+  add_rule_options(*evaluate_cmd, evaluate.rule, evaluate.sweep_ratios);
   evaluate_cmd->add_flag("--json", evaluate.json, "print JSON instead of Markdown");
   evaluate_cmd
       ->add_option("--threads", evaluate.n_threads,
@@ -131,12 +144,29 @@ int main(int argc, char** argv) try {
       ->capture_default_str();
   summarize_cmd->add_flag("--json", summarize.json, "print JSON instead of Markdown");
 
+  experiment::CalibrateOptions calibrate;
+  auto* calibrate_cmd = app.add_subcommand(
+      "calibrate",
+      "choose the move ratio per strategy from a validation run made with --sweep-ratios: the "
+      "best mean Moved Correct after the last session among the ratios that keep Unmoved "
+      "Correct at the bound (calibration.md, .json and plots in OUT)");
+  calibrate_cmd->add_option("--out", calibrate.out_dir, "the run's --out")->required();
+  calibrate_cmd->add_option("--horizon-min", calibrate.horizon_min, "horizon in minutes")
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--min-unmoved-correct", calibrate.min_unmoved_correct,
+                   "the lowest mean Unmoved Correct (%) a chosen ratio may have")
+      ->capture_default_str();
+  calibrate_cmd->add_flag("--plots,!--no-plots", calibrate.plots, "write the trade-off plots")
+      ->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   if (run_cmd->parsed()) {
     return finish(experiment::run_experiment(run));
   }
   if (report_cmd->parsed()) return finish(experiment::write_report(report));
   if (summarize_cmd->parsed()) return finish(experiment::summarize_runs(summarize, std::cout));
+  if (calibrate_cmd->parsed()) return finish(experiment::calibrate(calibrate, std::cout));
   return finish(experiment::evaluate_checkpoint(evaluate, std::cout));
 } catch (const std::exception& e) {
   spdlog::error("{}", e.what());

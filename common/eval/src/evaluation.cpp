@@ -36,6 +36,24 @@ void add_outcomes(const std::vector<FirstChanges>& changes, bool with_breakdown,
   }
 }
 
+// The outcomes of `changes` with the predicted first changes of `scorer` instead.
+void add_swept_outcomes(const FirstMoveScorer& scorer, std::vector<FirstChanges> changes,
+                        std::vector<OutcomeCounts>& by_lookahead) {
+  const auto n_lookahead = static_cast<std::int32_t>(by_lookahead.size());
+  for (std::size_t e = 0; e < changes.size(); ++e) {
+    FirstChanges& c = changes[e];
+    c.predicted_step = n_lookahead;
+    c.predicted_location = -1;
+    if (const std::optional<FirstMove>& move = scorer.move(e)) {
+      c.predicted_step = move->step;
+      c.predicted_location = move->location;
+    }
+    for (std::int32_t k = 0; k < n_lookahead; ++k) {
+      by_lookahead[static_cast<std::size_t>(k)] += outcome_at(c, k);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<scene::NodeIndex> evaluated_rows(const Eigen::MatrixXf& dynamic_mask) {
@@ -83,9 +101,14 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
   STREAK_CHECK(!with_breakdown || static_cast<Eigen::Index>(home_locations.size()) == n,
                "evaluate: home_locations must be empty or of size N");
 
-  FirstMoveScorer predicted(evaluated_rows(dynamic_mask), options.confidence_threshold);
+  const std::vector<scene::NodeIndex> evaluated = evaluated_rows(dynamic_mask);
+  FirstMoveScorer predicted(evaluated, options.rule);
   const std::span<const scene::NodeIndex> rows = predicted.rows();
   const std::int32_t n_lookahead = options.n_lookahead;
+  std::vector<FirstMoveScorer> swept;  // one per options.sweep_ratios, on the same rollouts
+  for (const double ratio : options.sweep_ratios) {
+    swept.emplace_back(evaluated, DecisionRule{ratio, options.rule.threshold});
+  }
 
   EvaluationResult result;
   result.predictor = predictor.name();
@@ -93,6 +116,10 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
   result.n_evaluated_nodes = static_cast<std::int64_t>(rows.size());
   result.by_lookahead.assign(static_cast<std::size_t>(n_lookahead), OutcomeCounts{});
   if (with_breakdown) result.by_change_type.assign(static_cast<std::size_t>(n_lookahead), {});
+  for (const double ratio : options.sweep_ratios) {
+    result.by_ratio.push_back({ratio, std::vector<OutcomeCounts>(
+                                          static_cast<std::size_t>(n_lookahead), OutcomeCounts{})});
+  }
 
   std::vector<FirstChanges> changes(rows.size());
   std::vector<std::vector<scene::ChangeType>> day_change_types;  // per sample of the day, size N
@@ -112,6 +139,7 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
       const scene::Sample& first = day.samples[static_cast<std::size_t>(s)];
       check_state(first.before, n);
       predicted.start(first.before);
+      for (FirstMoveScorer& scorer : swept) scorer.start(first.before);
       for (FirstChanges& c : changes) {
         c = FirstChanges{n_lookahead, -1, n_lookahead, -1, scene::ChangeType::kNone};
       }
@@ -125,6 +153,7 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
         STREAK_CHECK(output.rows() == n && output.cols() == n,
                      "evaluate: the predictor must return N x N");
         predicted.score(output, i);
+        for (FirstMoveScorer& scorer : swept) scorer.score(output, i);
         for (std::size_t e = 0; e < rows.size(); ++e) {
           const scene::NodeIndex row = rows[e];
           FirstChanges& c = changes[e];
@@ -149,6 +178,9 @@ EvaluationResult evaluate(RelocationPredictor& predictor, std::span<const scene:
         }
       }
       add_outcomes(changes, with_breakdown, result);
+      for (std::size_t r = 0; r < swept.size(); ++r) {
+        add_swept_outcomes(swept[r], changes, result.by_ratio[r].by_lookahead);
+      }
       ++result.n_samples;
     }
   }

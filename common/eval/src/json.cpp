@@ -6,7 +6,8 @@ namespace streak::eval {
 
 void to_json(nlohmann::json& j, const EvaluationOptions& options) {
   j = nlohmann::json{{"n_lookahead", options.n_lookahead},
-                     {"confidence_threshold", options.confidence_threshold}};
+                     {"confidence_threshold", options.rule.threshold},
+                     {"move_ratio", options.rule.move_ratio}};
 }
 
 void to_json(nlohmann::json& j, const OutcomeCounts& counts) {
@@ -37,6 +38,13 @@ void to_json(nlohmann::json& j, const EvaluationResult& result) {
       {"options", result.options},        {"n_days", result.n_days},
       {"n_samples", result.n_samples},    {"n_evaluated_nodes", result.n_evaluated_nodes},
       {"lookahead", result.by_lookahead}, {"by_change_type", std::move(by_change_type)}};
+  if (!result.by_ratio.empty()) {
+    nlohmann::json by_ratio = nlohmann::json::array();
+    for (const auto& swept : result.by_ratio) {
+      by_ratio.push_back({{"move_ratio", swept.move_ratio}, {"lookahead", swept.by_lookahead}});
+    }
+    j["by_move_ratio"] = std::move(by_ratio);
+  }
 }
 
 }  // namespace streak::eval

@@ -13,6 +13,7 @@ namespace streak::eval {
 void add_counts(const EvaluationResult& part, EvaluationResult& total) {
   STREAK_CHECK(part.by_lookahead.size() == total.by_lookahead.size() &&
                    part.by_change_type.size() == total.by_change_type.size() &&
+                   part.by_ratio.size() == total.by_ratio.size() &&
                    part.n_evaluated_nodes == total.n_evaluated_nodes,
                "add_counts: evaluations of different shapes");
   total.n_days += part.n_days;
@@ -23,6 +24,11 @@ void add_counts(const EvaluationResult& part, EvaluationResult& total) {
   for (std::size_t k = 0; k < part.by_change_type.size(); ++k) {
     for (std::size_t t = 0; t < kNumChangeTypes; ++t) {
       total.by_change_type[k][t] += part.by_change_type[k][t];
+    }
+  }
+  for (std::size_t r = 0; r < part.by_ratio.size(); ++r) {
+    for (std::size_t k = 0; k < part.by_ratio[r].by_lookahead.size(); ++k) {
+      total.by_ratio[r].by_lookahead[k] += part.by_ratio[r].by_lookahead[k];
     }
   }
 }

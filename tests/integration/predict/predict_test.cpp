@@ -357,7 +357,7 @@ TEST_F(PredictServiceTest, HandBuiltModelPredictsTheOneCertainMove) {
   // 0, so the mug moves to the target with p = 1 / (1 + (n_allowed - 1) e^-50) ~ 1 and every other
   // node's best move has p = 1 / n_allowed < 0.5 = threshold.
   services::PredictConfig config;
-  config.threshold = 0.5;
+  config.rule.threshold = 0.5;
   spdlog::set_level(spdlog::level::debug);  // exercises the per-relocation log line
   start(152, config);
   const scene::ParentVector& state = states_[0];

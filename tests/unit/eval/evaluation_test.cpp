@@ -96,7 +96,7 @@ class EvaluationTest : public ::testing::Test {
  protected:
   EvaluationResult run(const std::vector<scene::Day>& days, std::int32_t n_lookahead,
                        double threshold = 0.0, std::span<const scene::NodeIndex> home = {}) {
-    return evaluate(sut, days, mask(), home, EvaluationOptions{n_lookahead, threshold});
+    return evaluate(sut, days, mask(), home, EvaluationOptions{n_lookahead, {1.0, threshold}, {}});
   }
 
   TimetablePredictor sut;
@@ -240,6 +240,31 @@ TEST_F(EvaluationTest, SerialisesEveryCountAndPercentageToJson) {
   EXPECT_EQ(j.at("options").at("n_lookahead"), 2);
 }
 
+// The swept move ratios on one rollout give what an evaluation with each rule alone gives; the
+// mug at 0.6 on its place and 0.4 elsewhere moves at ratios up to 2/3, and the ratio 1 of the
+// sweep is the paper's argmax rule.
+TEST_F(EvaluationTest, SweptMoveRatiosEqualAnEvaluationWithEachRule) {
+  const std::vector<scene::Day> days = {day(kTable, {kShelf, kShelf, kTable, kTable}),
+                                        day(kTable, {kTable, kRoom, kRoom})};
+  sut.timetable[10] = {kShelf, 0.4f};
+  sut.timetable[20] = {kRoom, 0.55f};
+  sut.timetable[30] = {kRoom, 0.3f};
+  const std::vector<double> ratios = {0.1, 0.5, 0.7, 1.0, 1.5};
+  const EvaluationResult swept = evaluate(sut, days, mask(), {}, {3, {}, ratios});
+  ASSERT_EQ(swept.by_ratio.size(), ratios.size());
+  for (std::size_t r = 0; r < ratios.size(); ++r) {
+    TimetablePredictor alone;
+    alone.timetable = sut.timetable;
+    const EvaluationResult expected = evaluate(alone, days, mask(), {}, {3, {ratios[r], 0.0}, {}});
+    EXPECT_EQ(swept.by_ratio[r].move_ratio, ratios[r]);
+    EXPECT_EQ(swept.by_ratio[r].by_lookahead, expected.by_lookahead) << "ratio " << ratios[r];
+  }
+  EXPECT_EQ(swept.by_ratio[3].by_lookahead, swept.by_lookahead);  // 1: the argmax rule
+  // The ratios make a difference here: 0.1 moves the mug at 10 min, 1.5 not at 20.
+  EXPECT_NE(swept.by_ratio[0].by_lookahead, swept.by_lookahead);
+  EXPECT_NE(swept.by_ratio[4].by_lookahead, swept.by_lookahead);
+}
+
 TEST(ParallelEvaluationTest, GivesTheOneThreadCountsForAnyNumberOfThreads) {
   // Five days with moves, stays and returns; the predictor moves the mug at three times, one of
   // them below the threshold.
@@ -248,7 +273,7 @@ TEST(ParallelEvaluationTest, GivesTheOneThreadCountsForAnyNumberOfThreads) {
       day(kTable, {kTable, kTable, kTable, kShelf, kShelf}), day(kRoom, {kTable}),
       day(kTable, {kShelf, kRoom, kTable, kShelf, kTable, kTable})};
   const scene::ParentVector home = state(kTable);
-  const EvaluationOptions options{4, 0.3};
+  const EvaluationOptions options{4, {1.0, 0.3}, {0.5, 2.0}};
   const PredictorFactory make_predictor = [] {
     auto predictor = std::make_unique<TimetablePredictor>();
     predictor->timetable[10] = {kShelf};
@@ -269,12 +294,17 @@ TEST(ParallelEvaluationTest, GivesTheOneThreadCountsForAnyNumberOfThreads) {
     EXPECT_EQ(sut.n_evaluated_nodes, serial.n_evaluated_nodes) << n_threads << " threads";
     EXPECT_EQ(sut.by_lookahead, serial.by_lookahead) << n_threads << " threads";
     EXPECT_EQ(sut.by_change_type, serial.by_change_type) << n_threads << " threads";
+    ASSERT_EQ(sut.by_ratio.size(), 2U);
+    for (std::size_t r = 0; r < 2; ++r) {
+      EXPECT_EQ(sut.by_ratio[r].by_lookahead, serial.by_ratio[r].by_lookahead)
+          << n_threads << " threads, ratio " << sut.by_ratio[r].move_ratio;
+    }
   }
 }
 
 TEST(ParallelEvaluationTest, EvaluatesNoDaysToEmptyCounts) {
   const PredictorFactory make_predictor = [] { return std::make_unique<TimetablePredictor>(); };
-  const EvaluationResult sut = evaluate_in_parallel(make_predictor, {}, mask(), {}, {3, 0.0}, 2);
+  const EvaluationResult sut = evaluate_in_parallel(make_predictor, {}, mask(), {}, {3, {}, {}}, 2);
   EXPECT_EQ(sut.n_days, 0);
   EXPECT_EQ(sut.by_lookahead, std::vector<OutcomeCounts>(3));
 }

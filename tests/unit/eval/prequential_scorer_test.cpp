@@ -79,7 +79,7 @@ scene::Day random_day(std::mt19937& rng, std::int32_t n_samples) {
 std::vector<ScoredTick> ticks_of(const scene::Day& day, std::int32_t day_index,
                                  RelocationPredictor& predictor, bool mark_end,
                                  std::uint32_t model_version = 1) {
-  FirstMoveScorer first_moves(evaluated_rows(dynamic_mask()), 0.0);
+  FirstMoveScorer first_moves(evaluated_rows(dynamic_mask()), DecisionRule{});
   std::vector<ScoredTick> ticks;
   const std::size_t n_ticks = day.samples.size() + 1;
   for (std::size_t s = 0; s < n_ticks; ++s) {

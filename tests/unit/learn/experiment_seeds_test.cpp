@@ -3,10 +3,13 @@
 // (different weights, resumed per seed); the report over seeds is the mean ± sample sd of the
 // seeds that have each cell, and `summarize` gives per session the mean, newest and backward
 // transfer Moved Correct, best run first. The numbers are checked on hand-made results files
-// where Moved Correct is exactly the "correct" count (correct + missed = 100).
+// where Moved Correct is exactly the "correct" count (correct + missed = 100). `calibrate` picks
+// the move ratio with the best mean Moved Correct whose Unmoved Correct keeps the bound.
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -246,6 +249,96 @@ TEST(ExperimentSeeds, SummarizeRefusesADirectoryWithoutResults) {
   ASSERT_FALSE(sut.ok());
   EXPECT_EQ(sut.error().code, ErrorCode::kIo);
   EXPECT_NE(sut.error().message.find("no results"), std::string::npos);
+}
+
+// A run with --sweep-ratios records each ratio's counts beside the rule's; ratio 1 is the
+// default (the paper's) rule, and calibrate reads the run.
+TEST(ExperimentSeeds, ARunWithSweptRatiosRecordsTheirCountsForCalibrate) {
+  const fs::path out = learn::testing::fresh_temp_dir("sweep_run");
+  RunOptions options;
+  options.out_dir = out;
+  options.synthetic = learn::testing::tiny_config();
+  options.n_epochs = 1;
+  options.strategies = {"streak"};
+  options.baselines = false;
+  options.sweep_ratios = {0.05, 1.0};
+  const Status status = run_experiment(options);
+  ASSERT_TRUE(status.ok()) << status.error().message;
+  const json doc = json::parse(read_text(out / "streak" / "results.json"));
+  EXPECT_EQ(doc.at("settings").at("sweep_ratios"), json({0.05, 1.0}));
+  std::int64_t more_moves = 0;
+  for (const json& session : doc.at("sessions")) {
+    for (const json& evaluation : session.at("evaluations")) {
+      const json& swept = evaluation.at("by_move_ratio");
+      ASSERT_EQ(swept.size(), 2U);
+      EXPECT_EQ(swept[1].at("lookahead"), evaluation.at("lookahead"));
+      more_moves += swept[0].at("lookahead")[0].at("fp").get<std::int64_t>() -
+                    swept[1].at("lookahead")[0].at("fp").get<std::int64_t>();
+    }
+  }
+  EXPECT_GT(more_moves, 0) << "ratio 0.05 predicts more moves than the argmax rule";
+  std::ostringstream printed;
+  ASSERT_TRUE(calibrate({.out_dir = out, .plots = false}, printed).ok());
+  EXPECT_TRUE(fs::exists(out / "calibration.json"));
+}
+
+// Adds to every evaluation of the last session of OUT/SEED/streak/results.json the swept move
+// ratios {ratio, moved correct of 100, unmoved correct of 1000}.
+void add_sweep(const fs::path& results, const std::vector<std::tuple<double, int, int>>& sweep) {
+  json doc = json::parse(read_text(results));
+  for (json& evaluation : doc["sessions"].back()["evaluations"]) {
+    json swept = json::array();
+    for (const auto& [ratio, correct, unmoved_correct] : sweep) {
+      const json counts{{"correct", correct},
+                        {"wrong", 0},
+                        {"missed", 100 - correct},
+                        {"fp", 1000 - unmoved_correct},
+                        {"tn", unmoved_correct}};
+      swept.push_back({{"move_ratio", ratio}, {"lookahead", std::vector<json>(12, counts)}});
+    }
+    evaluation["by_move_ratio"] = swept;
+  }
+  write_text(results, doc.dump(1));
+}
+
+// Ratio 0.2 finds the most moves but drops Unmoved Correct below 99 %; 0.5 is the best of the
+// others (mean over the two seeds 29 %, Unmoved Correct 99.1 %), above the paper's rule (21 %).
+TEST(ExperimentSeeds, CalibrateChoosesTheBestMoveRatioThatKeepsUnmovedCorrect) {
+  const fs::path out = learn::testing::fresh_temp_dir("calibrate_by_hand");
+  for (const int seed : {1, 2}) {
+    write_results(out / fmt::format("seed_{}", seed), "streak", streak_settings(seed, 50, 0.0),
+                  {{60}, {40, 80}});
+  }
+  add_sweep(out / "seed_1" / "streak" / "results.json",
+            {{0.2, 40, 980}, {0.5, 30, 992}, {1.0, 20, 998}});
+  add_sweep(out / "seed_2" / "streak" / "results.json",
+            {{0.2, 44, 981}, {0.5, 28, 990}, {1.0, 22, 999}});
+  std::ostringstream printed;
+  ASSERT_TRUE(calibrate({.out_dir = out, .plots = false}, printed).ok());
+  const std::string report = read_text(out / "calibration.md");
+  EXPECT_EQ(report, printed.str());
+  for (const char* expected : {
+           "| **STREAK** | 1 | 0.5 | 29.00 ± 1.41 | 99.10 ± 0.14 | 21.00 ± 1.41 | "
+           "99.85 ± 0.07 |",
+           "| 0.2 | 42.00 ± 2.83 | 98.05 ± 0.07 |",
+           "| 0.5 (chosen) | 29.00 ± 1.41 | 99.10 ± 0.14 |",
+       }) {
+    EXPECT_NE(report.find(expected), std::string::npos) << expected << "\n" << report;
+  }
+  const json chosen = json::parse(read_text(out / "calibration.json"));
+  EXPECT_EQ(chosen.at("chosen").at("streak").at("move_ratio"), 0.5);
+  EXPECT_EQ(chosen.at("chosen").at("streak").at("n_seeds"), 2);
+}
+
+TEST(ExperimentSeeds, CalibrateRefusesARunWithoutSweptRatios) {
+  const fs::path out = write_single_seed_run();
+  std::ostringstream printed;
+  const Status sut = calibrate({.out_dir = out, .plots = false}, printed);
+  ASSERT_FALSE(sut.ok());
+  EXPECT_NE(sut.error().message.find("no strategy result with swept move ratios"),
+            std::string::npos)
+      << sut.error().message;
+  EXPECT_NE(printed.str().find("run with --sweep-ratios"), std::string::npos) << printed.str();
 }
 
 }  // namespace

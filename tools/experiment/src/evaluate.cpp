@@ -39,7 +39,9 @@ fs::path checkpoint_base(const fs::path& given) {
 Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
   const auto horizon = scene::Horizon::from_minutes(options.horizon_min);
   if (!horizon) return horizon.error();
-  if (Status status = eval::validate_threshold(options.threshold); !status) return status;
+  if (Status status = validate_rule_options(options.rule, options.sweep_ratios); !status) {
+    return status;
+  }
   if (Status status = validate_threads(options.n_threads); !status) return status;
   const fs::path base = checkpoint_base(options.checkpoint);
   auto checkpoint = learn::load_strategy_checkpoint(base);
@@ -65,7 +67,8 @@ Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out) {
   const std::int32_t n_threads = evaluation_threads(options.n_threads);
   const Eigen::MatrixXf eval_mask = dataset->vocabulary.dynamic_mask();
   eval::EvaluationOptions eval_options;
-  eval_options.confidence_threshold = options.threshold;
+  eval_options.rule = options.rule;
+  eval_options.sweep_ratios = options.sweep_ratios;
 
   std::vector<std::int32_t> households = options.households;
   const auto n_households = static_cast<std::int32_t>(dataset->households.size());

@@ -43,6 +43,16 @@ Status validate_threads(std::int32_t requested) {
                     requested);
 }
 
+Status validate_rule_options(const eval::DecisionRule& rule, const std::vector<double>& sweep) {
+  if (Status status = eval::validate_rule(rule); !status) return status;
+  for (const double ratio : sweep) {
+    if (Status status = eval::validate_rule({ratio, rule.threshold}); !status) {
+      return make_error(ErrorCode::kConfig, "--sweep-ratios: {}", status.error().message);
+    }
+  }
+  return ok_status();
+}
+
 std::int32_t evaluation_threads(std::int32_t requested) {
   if (requested > 0) return requested;
   return static_cast<std::int32_t>(std::max(1u, std::thread::hardware_concurrency()));

@@ -6,11 +6,13 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "streak/core/atomic_file.hpp"
 #include "streak/core/result.hpp"
+#include "streak/eval/first_move.hpp"
 
 namespace streak::experiment {
 
@@ -23,6 +25,8 @@ std::string format_duration(double seconds);
 
 // kConfig unless the --threads value is >= 0.
 Status validate_threads(std::int32_t requested);
+// kConfig unless the decision rule and every swept move ratio are valid (eval::validate_rule).
+Status validate_rule_options(const eval::DecisionRule& rule, const std::vector<double>& sweep);
 // Evaluation threads for a valid --threads value: n when n >= 1, one per core when 0.
 std::int32_t evaluation_threads(std::int32_t requested);
 

@@ -113,7 +113,7 @@ Status run_baselines(const RunOptions& options, const RunData& data) {
     doc = std::move(*stored);
   }
   eval::EvaluationOptions eval_options;
-  eval_options.confidence_threshold = options.threshold;
+  eval_options.rule = options.rule;
   for (std::size_t k = 0; k < data.session_households.size(); ++k) {
     const scene::Household& household = data.household(static_cast<std::int32_t>(k));
     const std::string fingerprint = household_fingerprint(household);
@@ -324,7 +324,8 @@ class StrategyRun {
 
     const auto eval_start = std::chrono::steady_clock::now();
     eval::EvaluationOptions eval_options;
-    eval_options.confidence_threshold = options_.threshold;
+    eval_options.rule = options_.rule;
+    eval_options.sweep_ratios = options_.sweep_ratios;
     const eval::PredictorFactory copy_of_model = [&] {
       return learn::gtm_predictor_copy(runner.model(), name_);
     };
@@ -407,7 +408,9 @@ Status validate_run_options(const RunOptions& options) {
   if (auto horizon = scene::Horizon::from_minutes(options.horizon_min); !horizon) {
     return horizon.error();
   }
-  if (Status status = eval::validate_threshold(options.threshold); !status) return status;
+  if (Status status = validate_rule_options(options.rule, options.sweep_ratios); !status) {
+    return status;
+  }
   if (options.out_dir.empty()) return make_error(ErrorCode::kConfig, "--out must not be empty");
   if (options.validation_days < 0) {
     return make_error(ErrorCode::kConfig, "--validation-days must be >= 0, got {}",

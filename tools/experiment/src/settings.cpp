@@ -45,6 +45,13 @@ void add_days(Fnv1a& fnv, const std::vector<scene::Day>& days) {
   }
 }
 
+// The decision rule beyond the paper's (so that the settings of earlier runs stay equal), and
+// the move ratios also scored.
+void add_rule_settings(const RunOptions& options, nlohmann::json& doc) {
+  if (options.rule.move_ratio != 1.0) doc["move_ratio"] = options.rule.move_ratio;
+  if (!options.sweep_ratios.empty()) doc["sweep_ratios"] = options.sweep_ratios;
+}
+
 }  // namespace
 
 std::string household_fingerprint(const scene::Household& household) {
@@ -90,11 +97,12 @@ nlohmann::json strategy_settings(const std::string& preset, const learn::Strateg
                      {"seed", config.seed},
                      {"learning_rate", config.adam.learning_rate},
                      {"batch_size", 1},
-                     {"threshold", options.threshold},
+                     {"threshold", options.rule.threshold},
                      {"n_lookahead", scene::kMaxLookahead},
                      {"n_nodes", dataset.vocabulary.size()},
                      {"vocabulary", vocabulary_fingerprint(dataset.vocabulary)},
                      {"sessions", sessions}};
+  add_rule_settings(options, doc);
   if (config.strategy != learn::Strategy::kJoint) doc["reset_adam"] = config.reset_adam;
   if (options.start_session > 0) doc["start_session"] = options.start_session;
   if (config.strategy == learn::Strategy::kStreak) {
@@ -151,10 +159,12 @@ std::string settings_mismatch(const nlohmann::json& stored, const nlohmann::json
 }
 
 nlohmann::json baseline_settings(const RunOptions& options, const scene::Dataset& dataset) {
-  return nlohmann::json{{"threshold", options.threshold},
-                        {"n_lookahead", scene::kMaxLookahead},
-                        {"n_nodes", dataset.vocabulary.size()},
-                        {"vocabulary", vocabulary_fingerprint(dataset.vocabulary)}};
+  nlohmann::json doc{{"threshold", options.rule.threshold},
+                     {"n_lookahead", scene::kMaxLookahead},
+                     {"n_nodes", dataset.vocabulary.size()},
+                     {"vocabulary", vocabulary_fingerprint(dataset.vocabulary)}};
+  add_rule_settings(options, doc);
+  return doc;
 }
 
 }  // namespace streak::experiment

@@ -3,8 +3,8 @@
 // (golden/household0-baselines.json "semantics"). For every test day and grid step s the
 // predictor is rolled forward over samples s .. min(s + L - 1, last sample of the day): step 0
 // sees sample s's before-state one-hot, step i > 0 its own previous output, at sample (s+i)'s
-// time. Per evaluated node, the predicted first change is the first step whose argmax differs
-// from the node's location at s with probability above the confidence threshold; the true first
+// time. Per evaluated node, the predicted first change is the first step at which the decision
+// rule (first_move.hpp) predicts another location than the node's at s; the true first
 // change is the first step whose after-state differs from it. At lookahead k a node counts as
 // moved (prediction / truth) if that first change is at a step <= k, giving the five outcomes.
 #pragma once
@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "streak/eval/first_move.hpp"
 #include "streak/eval/predictor.hpp"
 #include "streak/scene/dataset.hpp"
 #include "streak/scene/time_grid.hpp"
@@ -26,7 +27,10 @@ namespace streak::eval {
 
 struct EvaluationOptions {
   std::int32_t n_lookahead = scene::kMaxLookahead;  // L: rollout steps
-  double confidence_threshold = 0.0;  // a predicted move counts if its probability exceeds it
+  DecisionRule rule;  // the paper's argmax rule by default (first_move.hpp)
+  // Also score these move ratios (with rule.threshold) on the same rollouts: the trade-off
+  // between moves found and false moves, for choosing the rule on validation days.
+  std::vector<double> sweep_ratios;
 };
 
 // Raw counts of one (lookahead, breakdown) cell, over evaluated nodes and test steps.
@@ -89,6 +93,12 @@ struct EvaluationResult {
   std::int64_t n_evaluated_nodes = 0;
   std::vector<OutcomeCounts> by_lookahead;       // size L; each sums to n_samples x n_nodes
   std::vector<ChangeTypeCounts> by_change_type;  // size L if home locations were given, else 0
+  // One per options.sweep_ratios, in its order: that move ratio's counts, size L each.
+  struct RatioCounts {
+    double move_ratio = 1.0;
+    std::vector<OutcomeCounts> by_lookahead;
+  };
+  std::vector<RatioCounts> by_ratio;
 };
 
 // Evaluates `predictor` on `test_days` (states of size N). dynamic_mask: N x N; the evaluated

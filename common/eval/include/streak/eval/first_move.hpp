@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// The first-move rule of a rollout, the one the evaluation scores and the predict service
-// publishes (algorithm.md section 5, the published confidence path results[threshold]): a node's
-// predicted move is the first rollout step whose argmax parent differs from the node's location
-// at the rollout's start AND whose probability exceeds the threshold; once found it is never
-// revised (a node that moves away at step 1 and back at step 2 keeps its step-1 destination).
+// The first-move rule of a rollout, the one the evaluation scores, the predict service publishes
+// and its online scorer scores (algorithm.md section 5, the published confidence path
+// results[threshold]): a node's predicted move is the first rollout step at which the decision
+// rule predicts a parent other than the node's location at the rollout's start, with a
+// probability above the threshold; once found it is never revised (a node that moves away at
+// step 1 and back at step 2 keeps its step-1 destination).
 #pragma once
 
 #include <cstdint>
@@ -20,6 +21,22 @@ namespace streak::eval {
 
 // kConfig unless 0 <= threshold < 1.
 Status validate_threshold(double threshold);
+
+// Which parent a rollout step predicts for a node, and so whether the node moves.
+//  - move_ratio 1, the paper's rule: the row argmax (the first on ties); a move when it is not
+//    the start location. It moves a node only when another parent beats the current one.
+//  - move_ratio r != 1: the most probable location other than the start (the first on ties) is a
+//    move when its probability is at least r times the start location's. r < 1 predicts more
+//    moves (a mug at 0.6 on the table and 0.4 on the sink moves at r <= 2/3), r > 1 fewer.
+// Either way a move counts only if its probability exceeds threshold.
+struct DecisionRule {
+  double move_ratio = 1.0;
+  double threshold = 0.0;
+  friend bool operator==(const DecisionRule&, const DecisionRule&) = default;
+};
+
+// kConfig unless move_ratio is finite and > 0 and validate_threshold(threshold).
+Status validate_rule(const DecisionRule& rule);
 
 struct FirstMove {
   std::int32_t step = 0;  // 0-based rollout step
@@ -40,8 +57,8 @@ struct PredictedMove {
 
 class FirstMoveScorer {
  public:
-  // rows: the evaluated nodes, ascending; threshold as validate_threshold accepts.
-  FirstMoveScorer(std::vector<scene::NodeIndex> rows, double threshold);
+  // rows: the evaluated nodes, ascending; rule as validate_rule accepts.
+  FirstMoveScorer(std::vector<scene::NodeIndex> rows, DecisionRule rule);
 
   // A new rollout from state (size N): every row open, at its location in state (a root's is 0,
   // as torch.argmax reads an all-zero row).
@@ -58,7 +75,7 @@ class FirstMoveScorer {
 
  private:
   std::vector<scene::NodeIndex> rows_;
-  double threshold_;
+  DecisionRule rule_;
   std::vector<scene::NodeIndex> start_;
   std::vector<std::optional<FirstMove>> moves_;
   std::size_t n_open_ = 0;

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "streak/core/result.hpp"
+#include "streak/eval/first_move.hpp"
 #include "streak/learn/buffer_quota.hpp"
 #include "streak/learn/seed.hpp"
 #include "streak/learn/strategy_options.hpp"
@@ -39,7 +40,10 @@ struct RunOptions {
   std::int32_t n_epochs = 50;
   learn::StrategyOverrides overrides;  // applied to every preset it concerns
   std::int32_t horizon_min = 10;       // tables only: a scene::Horizon
-  double threshold = 0.0;              // evaluation confidence threshold
+  eval::DecisionRule rule;             // the evaluation's (the paper's argmax rule by default)
+  // Also evaluated on every rollout, for choosing the rule on validation days: each ratio's
+  // counts go into results.json (by_move_ratio) and `streak-experiment calibrate` reads them.
+  std::vector<double> sweep_ratios;
   std::uint64_t seed = learn::kDefaultSeed;
   bool baselines = true;
   std::vector<std::int32_t> households;  // dataset household indices in session order; empty = all
@@ -83,8 +87,9 @@ struct EvaluateOptions {
   std::filesystem::path data_dir;
   std::vector<std::int32_t> households;  // dataset indices; empty = all
   std::int32_t horizon_min = 10;
-  double threshold = 0.0;
-  bool json = false;  // JSON instead of Markdown
+  eval::DecisionRule rule;
+  std::vector<double> sweep_ratios;  // also scored (JSON only)
+  bool json = false;                 // JSON instead of Markdown
   // Threads for the rollouts (test days split among them, one model copy each); the results do
   // not depend on it. 0: one per core.
   std::int32_t n_threads = 0;
@@ -92,5 +97,22 @@ struct EvaluateOptions {
 
 // Prints the evaluation tables (or JSON) of the checkpoint on the dataset's test days.
 Status evaluate_checkpoint(const EvaluateOptions& options, std::ostream& out);
+
+struct CalibrateOptions {
+  std::filesystem::path out_dir;  // an experiment's OUT, run with --sweep-ratios
+  std::int32_t horizon_min = 10;
+  double min_unmoved_correct = 99.0;  // percent
+  bool plots = true;
+};
+
+// Chooses the decision rule's move ratio per strategy of OUT by the rule written down before any
+// run (docs/results.md): the highest mean Moved Correct at the horizon after the furthest
+// session (mean over the households seen, then over the seeds) among the swept ratios whose mean
+// Unmoved Correct is at least min_unmoved_correct; on a tie the ratio nearest 1 (the paper's
+// rule). Writes OUT/calibration.md (the choice and every swept ratio, mean ± sd over seeds),
+// OUT/calibration.json and OUT/plots/calibration_<strategy>.png (Moved Correct against Unmoved
+// Correct as the ratio sweeps, the chosen point and the paper's marked), and prints the report.
+// kIo if OUT holds no result with swept ratios.
+Status calibrate(const CalibrateOptions& options, std::ostream& out);
 
 }  // namespace streak::experiment
