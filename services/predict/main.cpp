@@ -13,8 +13,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--dt", config.dt_min, "grid step in minutes")->capture_default_str();
   app.add_option("--state", config.state_path,
-                 "file keeping the last state answered per household: a restart answers what "
-                 "it missed, nothing twice (none: not kept)");
+                 "file keeping the seq of the last graph state answered (one stream for all "
+                 "households): a restart answers what it missed, nothing twice (none: not kept)");
   app.add_option("--scores", config.scores_path,
                  "SQLite file of the online scores per day and model version, with the open "
                  "day's pending predictions: a restart continues the day (none: published only)");

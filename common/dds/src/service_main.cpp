@@ -36,12 +36,14 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
   options.dds.security.dir = env_or("STREAK_SECURITY", "");
   options.dds.security.identity =
       env_or("STREAK_IDENTITY", identity.empty() ? service_name : identity);
-  options.dds.domain_id = std::atoi(env_or("STREAK_DOMAIN_ID", "0").c_str());
   options.transport = env_or("STREAK_TRANSPORT", options.transport);
   options.peers = env_or("STREAK_PEERS", "");
   options.dds.discovery_server = env_or("STREAK_DISCOVERY_SERVER", "");
   auto* group = app.add_option_group("DDS", "Fast DDS settings");
+  // CLI11 reads the environment variable through the same conversion and range check as the
+  // flag: a bad STREAK_DOMAIN_ID is a usage error, never domain 0.
   group->add_option("--domain", options.dds.domain_id, "DDS domain id (env STREAK_DOMAIN_ID)")
+      ->envname("STREAK_DOMAIN_ID")
       ->capture_default_str()
       ->check(CLI::Range(0, 232));
   group
@@ -117,7 +119,8 @@ int run_main(CLI::App& app, int argc, char** argv, const std::function<Status()>
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // prints the help, or the error and a hint
+    return code == 0 ? 0 : 2;      // --help is no error; CLI11's own codes are 105-114
   }
   spdlog::set_pattern(fmt::format("[%H:%M:%S.%e] [{}] [%^%l%$] %v", app.get_name()));
   try {

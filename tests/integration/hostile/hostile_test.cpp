@@ -173,8 +173,15 @@ TEST_F(HostileTest, ARobotReportingAnotherHouseholdAndAFarFutureClockChangesNoth
   std::atomic<bool> struck{false};
   std::atomic<bool> ended{false};
   std::thread strike([&] {
-    // Once the robot reported household0: the same object moved where another report put
-    // another object, a second later; and robot time a year ahead.
+    // Once ingest (and the probe) read the hostile robot and the robot reported household0: the
+    // same object moved where another report put another object, a second later; and robot time
+    // a year ahead. On a loaded machine the handshake with ingest can take seconds: striking
+    // before it, the forgeries could come after the robot's last input, and a leap nothing
+    // follows is neither taken nor refused.
+    if (!(*forged_reports)->wait_for_readers(2, kWait) ||  // ingest and the probe
+        !(*forged_clock)->wait_for_readers(1, kWait)) {    // ingest alone
+      return;
+    }
     if (!wait_until([&] { return reports.size() >= 2 || ended; }, kWait) || ended) return;
     const auto seen = reports.items();
     msg::RobotObservation moved = seen[0];
@@ -185,11 +192,12 @@ TEST_F(HostileTest, ARobotReportingAnotherHouseholdAndAFarFutureClockChangesNoth
     ahead.stamp_s(seen[1].stamp_s() + 365 * 86400.0);
     struck = (*forged_reports)->write(moved).ok() && (*forged_clock)->write(ahead).ok();
   });
-  launch(kDomain, {"--live", "--days-per-session", "2", "--robot-factor", "40000"});
+  launch(kDomain, {"--live", "--days-per-session", "2", "--robot-factor", "20000"});
   ended = true;
   strike.join();
   if (HasFatalFailure()) return;
-  ASSERT_TRUE(struck) << "the hostile robot never struck";
+  ASSERT_TRUE(struck)
+      << "the hostile robot never struck (not read by ingest while the robot played)";
   const std::string ingest_log = testing::read_text(out() / "logs" / "ingest.log");
   EXPECT_NE(ingest_log.find("certificate does not name household 'household0'"), std::string::npos)
       << ingest_log;

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Unit tests of streak_dds without a participant: the checks a message from the wire must pass,
-# the bounded inbox, and the README's topic and QoS tables against the topic table and the code's
-# QoS profiles.
-streak_add_gtest(NAME dds_tests SOURCES inbox_test.cpp readme_tables_test.cpp wire_test.cpp
+# the bounded inbox, the README's topic and QoS tables against the topic table and the code's
+# QoS profiles, and the executables' shared main (exit codes, the domain from the environment).
+streak_add_gtest(NAME dds_tests SOURCES inbox_test.cpp readme_tables_test.cpp service_main_test.cpp
+  wire_test.cpp
   DEPS streak_dds GTest::gmock LABELS unit)
 target_compile_definitions(dds_tests PRIVATE STREAK_README="${PROJECT_SOURCE_DIR}/README.md")

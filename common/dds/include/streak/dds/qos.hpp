@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The six QoS profiles of the pipeline. Every topic names one in topics.hpp; readers and writers
+// The seven QoS profiles of the pipeline. Every topic names one in topics.hpp; readers and writers
 // always get their QoS from here (Fast DDS defaults differ between readers and writers).
 #pragma once
 
