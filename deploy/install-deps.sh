@@ -12,7 +12,7 @@ build_packages=(
   build-essential cmake pkg-config
   libfastrtps-dev libfastcdr-dev fastddsgen
   libeigen3-dev libsqlite3-dev zlib1g-dev
-  nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
+  nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libboost-dev
   openssl libssl-dev
 )
 dev_packages=(

@@ -14,10 +14,11 @@ streak_add_library(NAME experiment
     src/report_data.cpp
     src/seeds.cpp
     src/settings.cpp
+    src/stats.cpp
     src/summary.cpp
     src/validation_split.cpp
   DEPS streak_learn streak_eval streak_model streak_scene nlohmann_json::nlohmann_json
-       spdlog::spdlog fmt::fmt)
+       spdlog::spdlog fmt::fmt Boost::headers)
 streak_add_executable(NAME streak-experiment
   SOURCES main.cpp
   DEPS streak_experiment CLI11::CLI11 spdlog::spdlog)

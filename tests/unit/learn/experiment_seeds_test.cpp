@@ -15,6 +15,7 @@
 
 #include "learn_fixture.hpp"
 #include "streak/experiment/experiment.hpp"
+#include "streak/experiment/stats.hpp"
 #include "streak/experiment/summary.hpp"
 #include "streak/learn/strategy_checkpoint.hpp"
 
@@ -249,6 +250,38 @@ TEST(ExperimentSeeds, SummarizeRefusesADirectoryWithoutResults) {
   ASSERT_FALSE(sut.ok());
   EXPECT_EQ(sut.error().code, ErrorCode::kIo);
   EXPECT_NE(sut.error().message.find("no results"), std::string::npos);
+}
+
+// Differences 1, 2, 3: t = 2 / (1 / sqrt 3) = 3.464 with 2 degrees of freedom, two-sided
+// p = 1 - 3.464 / sqrt(2 + 3.464^2) = 0.0742 (Student's t with 2 df has a closed-form CDF).
+TEST(ExperimentSeeds, ThePairedTestIsStudentsTOnTheDifferences) {
+  const PairedTest sut = paired_t_test({1.0, 2.0, 3.0});
+  EXPECT_EQ(sut.n, 3U);
+  EXPECT_DOUBLE_EQ(sut.mean_difference, 2.0);
+  EXPECT_DOUBLE_EQ(sut.sd_difference, 1.0);
+  EXPECT_NEAR(sut.t, 2.0 * std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(sut.p, 1.0 - sut.t / std::sqrt(2.0 + sut.t * sut.t), 1e-12);
+  EXPECT_TRUE(std::isnan(paired_t_test({1.0}).p));
+  EXPECT_TRUE(std::isnan(paired_t_test({2.0, 2.0}).p)) << "no spread, no test";
+}
+
+// STREAK against finetuned over the seeds both completed: differences after LS1 (mean over the
+// households) of 30 - 17.5 = 12.5 (seed 1) and 35 - 25 = 10 (seed 2), seed 3 unpaired.
+TEST(ExperimentSeeds, ReportPairsTheStrategiesBySeed) {
+  const fs::path out = learn::testing::fresh_temp_dir("paired_by_hand");
+  write_results(out / "seed_1", "finetuned", settings(1, 50), {{10}, {5, 30}});
+  write_results(out / "seed_2", "finetuned", settings(2, 50), {{20}, {0, 50}});
+  write_results(out / "seed_1", "streak", streak_settings(1, 50, 0.0), {{20}, {20, 40}});
+  write_results(out / "seed_2", "streak", streak_settings(2, 50, 0.0), {{30}, {30, 40}});
+  write_results(out / "seed_3", "streak", streak_settings(3, 50, 0.0), {{30}, {30, 40}});
+  ASSERT_TRUE(write_report({.out_dir = out, .horizon_min = 10, .plots = false}).ok());
+  const std::string report = read_text(out / "report.md");
+  const PairedTest expected = paired_t_test({12.5, 10.0});
+  const std::string line = fmt::format(
+      "| **STREAK** − Finetuned (lower bound) | seed_1, seed_2 | 11.25 | 1.77 | {:.2f} | {:.3g} |",
+      expected.t, expected.p);
+  EXPECT_NE(report.find("## Paired comparisons after LS1"), std::string::npos) << report;
+  EXPECT_NE(report.find(line), std::string::npos) << line << "\n" << report;
 }
 
 // A run with --sweep-ratios records each ratio's counts beside the rule's; ratio 1 is the

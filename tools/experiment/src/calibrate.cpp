@@ -10,9 +10,9 @@
 
 #include "io.hpp"
 #include "report_data.hpp"
-#include "stats.hpp"
 #include "streak/core/gnuplot.hpp"
 #include "streak/experiment/experiment.hpp"
+#include "streak/experiment/stats.hpp"
 
 namespace streak::experiment {
 namespace fs = std::filesystem;

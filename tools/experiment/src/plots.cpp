@@ -13,8 +13,8 @@
 #include "io.hpp"
 #include "paper.hpp"
 #include "report_data.hpp"
-#include "stats.hpp"
 #include "streak/core/gnuplot.hpp"
+#include "streak/experiment/stats.hpp"
 #include "streak/learn/buffer_quota.hpp"
 
 namespace streak::experiment {

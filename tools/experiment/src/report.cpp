@@ -4,6 +4,7 @@
 // With several seeds (OUT/seed_<s>/) each cell of ours is the mean ± sd over the seeds that
 // completed it, and every seed also gets its single-seed report in OUT/seed_<s>/.
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
@@ -15,8 +16,8 @@
 #include "io.hpp"
 #include "paper.hpp"
 #include "report_data.hpp"
-#include "stats.hpp"
 #include "streak/experiment/experiment.hpp"
+#include "streak/experiment/stats.hpp"
 #include "streak/experiment/validation_split.hpp"
 #include "streak/learn/buffer_quota.hpp"
 
@@ -284,6 +285,59 @@ std::string table1(const ReportData& data) {
   }
   text += "\nRaw counts behind Table I (summed over the same households; nodes x test steps):\n\n";
   return text + raw + "\n";
+}
+
+// Per seed (by name), the mean Moved Correct over the households after session k.
+std::map<std::string, double> seed_moved_correct(const std::vector<SeedResults>& runs,
+                                                 std::size_t k, std::size_t lookahead) {
+  std::map<std::string, double> values;
+  for (const SeedResults& run : runs) {
+    if (const auto outcome = session_outcome(run.doc, k, lookahead)) {
+      values[run.seed] = mean_percentages(outcome->per_household)[0];
+    }
+  }
+  return values;
+}
+
+// STREAK against each other strategy after the last session, paired by seed.
+std::string comparisons_section(const ReportData& data) {
+  const auto streak = data.strategies.find("streak");
+  if (!data.multi_seed() || streak == data.strategies.end() || n_sessions(data) == 0) return "";
+  const std::size_t k = n_sessions(data) - 1;
+  const auto streak_values = seed_moved_correct(streak->second, k, data.lookahead);
+  std::string text = fmt::format(
+      "## Paired comparisons after {} (Moved Correct, horizon {} min)\n\n"
+      "A seed fixes the model initialisation and every order, so the runs of one seed are paired "
+      "(common random numbers): the test is the paired t-test on the per-seed differences of the "
+      "mean Moved Correct over the households (two-sided p, Student's t with n - 1 degrees of "
+      "freedom), over the seeds both strategies completed.\n\n",
+      session_label(k), data.horizon_min);
+  text += header_row(
+      {"comparison", "seeds", "mean difference", "sd of the differences", "paired t", "p"});
+  bool any = false;
+  for (const std::string& name : ordered_strategies(data, {"finetuned", "joint", "streak-paper"})) {
+    if (name == "streak") continue;
+    const auto theirs = seed_moved_correct(data.strategies.at(name), k, data.lookahead);
+    std::vector<double> differences;
+    std::vector<std::string> seeds;
+    for (const auto& [seed, value] : streak_values) {
+      if (const auto other = theirs.find(seed); other != theirs.end()) {
+        differences.push_back(value - other->second);
+        seeds.push_back(seed);
+      }
+    }
+    if (differences.empty()) continue;
+    const PairedTest test = paired_t_test(differences);
+    const auto number = [](double v, int decimals) {
+      return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals) : std::string("–");
+    };
+    text += row({fmt::format("{} − {}", display_name("streak"), display_name(name)),
+                 fmt::format("{}", fmt::join(seeds, ", ")), number(test.mean_difference, 2),
+                 number(test.sd_difference, 2), number(test.t, 2),
+                 std::isfinite(test.p) ? fmt::format("{:.3g}", test.p) : std::string("–")});
+    any = true;
+  }
+  return any ? text + "\n" : "";
 }
 
 // Moved Correct % (or the raw correct / moved counts) after LS_k on household j, per seed.
@@ -666,6 +720,7 @@ Status write_report_files(const fs::path& dir, const ReportData& data, bool plot
 std::string render_report(const ReportData& data, bool with_figures) {
   std::string text = settings_section(data);
   text += table1(data);
+  text += comparisons_section(data);
   if (data.strategies.count("finetuned")) text += table2(data);
   text += table3(data);
   text += table4(data);

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "report_data.hpp"
-#include "stats.hpp"
+#include "streak/experiment/stats.hpp"
 #include "streak/experiment/validation_split.hpp"
 
 namespace streak::experiment {

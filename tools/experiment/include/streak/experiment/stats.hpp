@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Mean ± sd over seeds. The sd is the sample standard deviation (n - 1 in the denominator): the
-// seeds run are a sample of the seeds one could have run, and the sd estimates their spread.
+// seeds run are a sample of the seeds one could have run, and the sd estimates their spread. And
+// the paired t-test of two strategies run with the same seeds.
 #pragma once
 
 #include <cmath>
@@ -44,5 +45,18 @@ inline std::string format_mean_sd(const std::vector<double>& values, std::size_t
   if (s.n < n_expected) text += fmt::format(" [n={}]", s.n);
   return text;
 }
+
+// The paired t-test of differences a_i - b_i (one per seed both strategies ran: a seed fixes the
+// model initialisation and every order, so the runs of one seed are paired): their count, mean
+// and sd, t = mean / (sd / sqrt(n)), and the two-sided p of Student's t with n - 1 degrees of
+// freedom. t and p are NaN for fewer than 2 differences or differences without spread.
+struct PairedTest {
+  std::size_t n = 0;
+  double mean_difference = std::numeric_limits<double>::quiet_NaN();
+  double sd_difference = std::numeric_limits<double>::quiet_NaN();
+  double t = std::numeric_limits<double>::quiet_NaN();
+  double p = std::numeric_limits<double>::quiet_NaN();
+};
+PairedTest paired_t_test(const std::vector<double>& differences);
 
 }  // namespace streak::experiment
