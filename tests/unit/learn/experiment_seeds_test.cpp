@@ -351,7 +351,7 @@ TEST(ExperimentSeeds, CalibrateChoosesTheBestMoveRatioThatKeepsUnmovedCorrect) {
   const std::string report = read_text(out / "calibration.md");
   EXPECT_EQ(report, printed.str());
   for (const char* expected : {
-           "| **STREAK** | 1 | 0.5 | 29.00 ± 1.41 | 99.10 ± 0.14 | 21.00 ± 1.41 | "
+           "| **STREAK** | 1 | 2 | 0.5 | 29.00 ± 1.41 | 99.10 ± 0.14 | 21.00 ± 1.41 | "
            "99.85 ± 0.07 |",
            "| 0.2 | 42.00 ± 2.83 | 98.05 ± 0.07 |",
            "| 0.5 (chosen) | 29.00 ± 1.41 | 99.10 ± 0.14 |",

@@ -122,13 +122,12 @@ Status calibrate(const CalibrateOptions& options, std::ostream& out) {
   std::string table = fmt::format(
       "# Decision rule calibration: {}\n\n"
       "Per strategy, the move ratio with the highest mean Moved Correct at {} min after the "
-      "furthest session (mean over the households seen, then over {} seed(s)) among those with "
-      "a mean Unmoved Correct of at least {:.1f} % (ties: the ratio nearest 1). Ratio 1 is the "
-      "paper's argmax rule.\n\n"
-      "| strategy | after LS | chosen ratio | Moved Correct | Unmoved Correct | paper rule Moved "
-      "Correct | paper rule Unmoved Correct |\n|---|---|---|---|---|---|---|\n",
-      options.out_dir.string(), options.horizon_min,
-      data->multi_seed() ? data->seeds.size() : std::size_t{1}, options.min_unmoved_correct);
+      "furthest session (mean over the households seen, then over the seeds that completed it) "
+      "among those with a mean Unmoved Correct of at least {:.1f} % (ties: the ratio nearest 1). "
+      "Ratio 1 is the paper's argmax rule.\n\n"
+      "| strategy | after LS | seeds | chosen ratio | Moved Correct | Unmoved Correct | paper "
+      "rule Moved Correct | paper rule Unmoved Correct |\n|---|---|---|---|---|---|---|---|\n",
+      options.out_dir.string(), options.horizon_min, options.min_unmoved_correct);
   std::string sweeps;
   json chosen = json::object();
   std::vector<NamedText> files;
@@ -156,17 +155,18 @@ Status calibrate(const CalibrateOptions& options, std::ostream& out) {
     const std::string paper_uc = paper == points.end() ? "-" : uc(*paper);
     if (best) {
       const RatioPoint& p = points[*best];
-      table += fmt::format("| {} | {} | {:g} | {} | {} | {} | {} |\n", display_name(strategy), *k,
-                           p.move_ratio, mc(p), uc(p), paper_mc, paper_uc);
+      table +=
+          fmt::format("| {} | {} | {} | {:g} | {} | {} | {} | {} |\n", display_name(strategy), *k,
+                      p.moved_correct.size(), p.move_ratio, mc(p), uc(p), paper_mc, paper_uc);
       chosen[strategy] = {{"move_ratio", p.move_ratio},
                           {"after_session", *k},
                           {"moved_correct", p.mean_moved_correct()},
                           {"unmoved_correct", p.mean_unmoved_correct()},
                           {"n_seeds", p.moved_correct.size()}};
     } else {
-      table +=
-          fmt::format("| {} | {} | none reaches {:.1f} % | - | - | {} | {} |\n",
-                      display_name(strategy), *k, options.min_unmoved_correct, paper_mc, paper_uc);
+      table += fmt::format("| {} | {} | {} | none reaches {:.1f} % | - | - | {} | {} |\n",
+                           display_name(strategy), *k, points.front().moved_correct.size(),
+                           options.min_unmoved_correct, paper_mc, paper_uc);
     }
     sweeps += fmt::format(
         "\n## {}: every swept ratio after LS{}\n\n| move ratio | Moved Correct | Unmoved "
