@@ -37,11 +37,11 @@ void add_outcomes(const std::vector<FirstChanges>& changes, bool with_breakdown,
 }
 
 // The outcomes of `changes` with the predicted first changes of `scorer` instead.
-void add_swept_outcomes(const FirstMoveScorer& scorer, std::vector<FirstChanges> changes,
+void add_swept_outcomes(const FirstMoveScorer& scorer, const std::vector<FirstChanges>& changes,
                         std::vector<OutcomeCounts>& by_lookahead) {
   const auto n_lookahead = static_cast<std::int32_t>(by_lookahead.size());
   for (std::size_t e = 0; e < changes.size(); ++e) {
-    FirstChanges& c = changes[e];
+    FirstChanges c = changes[e];
     c.predicted_step = n_lookahead;
     c.predicted_location = -1;
     if (const std::optional<FirstMove>& move = scorer.move(e)) {
