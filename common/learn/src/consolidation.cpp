@@ -39,6 +39,19 @@ Result<FisherData> parse_fisher_data(std::string_view text) {
                     fisher_data_name, "Fisher data");
 }
 
+const char* fisher_scale_name(FisherScale scale) {
+  switch (scale) {
+    case FisherScale::kRaw: return "raw";
+    case FisherScale::kMeanOne: return "mean-one";
+  }
+  return "?";
+}
+
+Result<FisherScale> parse_fisher_scale(std::string_view text) {
+  return parse_enum(text, std::array{FisherScale::kRaw, FisherScale::kMeanOne}, fisher_scale_name,
+                    "Fisher scale");
+}
+
 Status validate_consolidation_config(const ConsolidationConfig& config) {
   if (!std::isfinite(config.lambda) || config.lambda < 0.0) {
     return make_error(ErrorCode::kConfig, "lambda must be finite and >= 0, got {}", config.lambda);
@@ -66,9 +79,16 @@ Eigen::VectorXf compute_fisher(model::Gtm<float>& model, std::span<const Session
 
 Consolidation::Consolidation(ConsolidationConfig config) : config_(config) {}
 
-void Consolidation::consolidate(const Eigen::VectorXf& fisher_new, const Eigen::VectorXf& params) {
-  STREAK_CHECK(fisher_new.size() == params.size() && params.size() > 0,
+void Consolidation::consolidate(const Eigen::VectorXf& fisher_computed,
+                                const Eigen::VectorXf& params) {
+  STREAK_CHECK(fisher_computed.size() == params.size() && params.size() > 0,
                "consolidate: the Fisher and the parameters must both have n_params entries");
+  Eigen::VectorXf fisher_new = fisher_computed;
+  if (config_.fisher_scale == FisherScale::kMeanOne) {
+    const double mean = fisher_computed.cast<double>().mean();
+    // A zero Fisher (no gradient anywhere) stays zero: nothing is important.
+    if (mean > 0.0) fisher_new = (fisher_computed.cast<double>() / mean).cast<float>();
+  }
   if (fisher_.size() != fisher_new.size() || config_.fisher_mode == FisherMode::kReplace) {
     fisher_ = fisher_new;
     anchor_ = params;

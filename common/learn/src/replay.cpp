@@ -27,15 +27,16 @@ const char* replay_weighting_name(ReplayWeighting weighting) {
     case ReplayWeighting::kNone: return "none";
     case ReplayWeighting::kBuffer: return "buffer";
     case ReplayWeighting::kBalanced: return "balanced";
+    case ReplayWeighting::kFrequency: return "frequency";
   }
   return "?";
 }
 
 Result<ReplayWeighting> parse_replay_weighting(std::string_view text) {
-  return parse_enum(
-      text,
-      std::array{ReplayWeighting::kNone, ReplayWeighting::kBuffer, ReplayWeighting::kBalanced},
-      replay_weighting_name, "replay weighting");
+  return parse_enum(text,
+                    std::array{ReplayWeighting::kNone, ReplayWeighting::kBuffer,
+                               ReplayWeighting::kBalanced, ReplayWeighting::kFrequency},
+                    replay_weighting_name, "replay weighting");
 }
 
 }  // namespace streak::learn

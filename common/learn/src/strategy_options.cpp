@@ -35,6 +35,7 @@ void apply_overrides(const StrategyOverrides& o, StrategyConfig& config) {
   set_if(o.fisher_mode, config.consolidation.fisher_mode);
   set_if(o.gamma, config.consolidation.gamma);
   set_if(o.fisher_data, config.consolidation.fisher_data);
+  set_if(o.fisher_scale, config.consolidation.fisher_scale);
   set_if(o.beta, config.buffer.beta);
   set_if(o.buffer_rule, config.buffer.rule);
   set_if(o.selection, config.buffer.selection);
@@ -64,6 +65,9 @@ void add_strategy_options(CLI::App& app, StrategyOverrides& o) {
   app.add_option("--gamma", o.gamma, "online Fisher decay (0.9)");
   add_enum_option(app, "--fisher-data", o.fisher_data, parse_fisher_data,
                   "the Fisher's samples: training-set (D_k + M_{k-1}, paper) or new (D_k)");
+  add_enum_option(app, "--fisher-scale", o.fisher_scale, parse_fisher_scale,
+                  "each session's F: raw (paper) or mean-one (F / mean F, so lambda is "
+                  "comparable across sessions)");
   app.add_option("--beta", o.beta, "buffer divisor (paper: 10)");
   add_enum_option(app, "--buffer-rule", o.buffer_rule, parse_buffer_rule,
                   "buffer quota: paper (eq. 7) or geometric (Table V's fit)");
@@ -73,7 +77,8 @@ void add_strategy_options(CLI::App& app, StrategyOverrides& o) {
   add_enum_option(app, "--replay-placement", o.replay_placement, parse_replay_placement,
                   "replay in the order: interleaved (paper), block (after D_k) or shuffled");
   add_enum_option(app, "--replay-weighting", o.replay_weighting, parse_replay_weighting,
-                  "replay loss factor: none (paper), buffer (1/(beta(k-j+1))) or balanced");
+                  "replay loss factor: none (paper), buffer (1/(beta(k-j+1))), balanced, or "
+                  "frequency (the buffer weights as how often a sample is replayed)");
   app.add_option("--replay-distill", o.replay_distill,
                  "alpha: replay steps also match theta^{k-1}'s distributions (0: off, paper)");
   add_enum_option(app, "--joint-shuffle", o.joint_shuffle, parse_joint_shuffle,
@@ -94,6 +99,7 @@ std::vector<std::string> strategy_option_args(const StrategyOverrides& o) {
   if (o.fisher_mode) add("--fisher", fisher_mode_name(*o.fisher_mode));
   if (o.gamma) add("--gamma", exact_flag_value(*o.gamma));
   if (o.fisher_data) add("--fisher-data", fisher_data_name(*o.fisher_data));
+  if (o.fisher_scale) add("--fisher-scale", fisher_scale_name(*o.fisher_scale));
   if (o.beta) add("--beta", exact_flag_value(*o.beta));
   if (o.buffer_rule) add("--buffer-rule", buffer_rule_name(*o.buffer_rule));
   if (o.selection) add("--selection", selection_rule_name(*o.selection));

@@ -31,8 +31,22 @@ void set_loss_weights(ReplayWeighting weighting, std::vector<SessionSample>& fre
       case ReplayWeighting::kNone: item.weight = 1.0f; break;
       case ReplayWeighting::kBuffer: break;  // as the buffer gave it
       case ReplayWeighting::kBalanced: item.weight = static_cast<float>(n / m); break;
+      case ReplayWeighting::kFrequency: break;  // the draw's (draw_by_weight sets 1)
     }
   }
+}
+
+// D_k and replay in the order placement gives (kShuffled: the union by key, shuffled by rng).
+std::vector<SessionSample> place(std::vector<SessionSample> fresh,
+                                 const std::vector<SessionSample>& replay,
+                                 ReplayPlacement placement, std::mt19937_64& rng) {
+  if (placement == ReplayPlacement::kInterleaved) return interleave_evenly(fresh, replay);
+  fresh.insert(fresh.end(), replay.begin(), replay.end());
+  if (placement == ReplayPlacement::kShuffled) {
+    sort_by_key(fresh);
+    shuffle_in_place(fresh, rng);
+  }
+  return fresh;
 }
 
 }  // namespace
@@ -95,6 +109,33 @@ std::vector<SessionSample> interleave_evenly(std::span<const SessionSample> stre
   return merged;
 }
 
+std::vector<SessionSample> draw_by_weight(std::span<const SessionSample> replay,
+                                          std::mt19937_64& rng) {
+  const std::size_t m = replay.size();
+  double total = 0.0;
+  for (const SessionSample& item : replay) {
+    STREAK_CHECK(item.weight >= 0.0f, "draw_by_weight: negative weight");
+    total += item.weight;
+  }
+  std::vector<SessionSample> drawn;
+  if (m == 0) return drawn;
+  STREAK_CHECK(total > 0.0, "draw_by_weight: the weights sum to 0");
+  drawn.reserve(m);
+  // One offset u in (0, 1) for the epoch; draw i takes the sample whose cumulative-weight
+  // interval holds (i + u) total / m.
+  constexpr std::uint64_t kSteps = std::uint64_t{1} << 53;
+  const double offset = (static_cast<double>(uniform_below(rng, kSteps)) + 0.5) / kSteps;
+  std::size_t s = 0;
+  double cumulative = replay[0].weight;
+  for (std::size_t i = 0; i < m; ++i) {
+    const double target = (static_cast<double>(i) + offset) * total / static_cast<double>(m);
+    while (cumulative <= target && s + 1 < m) cumulative += replay[++s].weight;
+    drawn.push_back(replay[s]);
+    drawn.back().weight = 1.0f;
+  }
+  return drawn;
+}
+
 TrainingOrder TrainingOrder::fixed(std::vector<SessionSample> samples) {
   TrainingOrder order;
   order.canonical_ = std::move(samples);
@@ -105,19 +146,35 @@ TrainingOrder TrainingOrder::shuffled(std::vector<SessionSample> samples, std::u
                                       JointShuffle shuffle) {
   TrainingOrder order;
   order.canonical_ = std::move(samples);
-  order.shuffle_ = true;
+  order.kind_ = Kind::kShuffled;
   order.mode_ = shuffle;
   order.rng_.seed(seed);
   return order;
 }
 
+TrainingOrder TrainingOrder::replay_by_frequency(std::vector<SessionSample> fresh,
+                                                 std::vector<SessionSample> replay,
+                                                 ReplayPlacement placement, std::uint64_t seed) {
+  TrainingOrder order;
+  order.kind_ = Kind::kReplayByFrequency;
+  order.canonical_ = interleave_evenly(fresh, replay);
+  for (SessionSample& item : order.canonical_) item.weight = 1.0f;
+  order.fresh_ = std::move(fresh);
+  order.replay_ = std::move(replay);
+  order.placement_ = placement;
+  order.rng_.seed(seed);
+  return order;
+}
+
 const std::vector<SessionSample>& TrainingOrder::epoch(std::int32_t epoch) {
-  if (!shuffle_) return canonical_;
+  if (kind_ == Kind::kFixed) return canonical_;
   STREAK_CHECK(epoch == current_epoch_ || epoch == current_epoch_ + 1,
-               "TrainingOrder::epoch: shuffled epochs must be asked for in sequence");
+               "TrainingOrder::epoch: random epochs must be asked for in sequence");
   if (epoch == current_epoch_) return current_;
   current_epoch_ = epoch;
-  if (epoch == 0 || mode_ == JointShuffle::kEachEpoch) {
+  if (kind_ == Kind::kReplayByFrequency) {
+    current_ = place(fresh_, draw_by_weight(replay_, rng_), placement_, rng_);
+  } else if (epoch == 0 || mode_ == JointShuffle::kEachEpoch) {
     current_ = canonical_;
     shuffle_in_place(current_, rng_);
   }
@@ -135,6 +192,10 @@ TrainingOrder build_training_order(const TrainingOrderInput& input) {
       std::vector<SessionSample> replay(input.replay.begin(), input.replay.end());
       sort_by_key(replay);
       set_loss_weights(input.replay_config.weighting, fresh, replay);
+      if (input.replay_config.weighting == ReplayWeighting::kFrequency && !replay.empty()) {
+        return TrainingOrder::replay_by_frequency(std::move(fresh), std::move(replay),
+                                                  input.replay_config.placement, input.seed);
+      }
       switch (input.replay_config.placement) {
         case ReplayPlacement::kInterleaved:
           return TrainingOrder::fixed(interleave_evenly(fresh, replay));

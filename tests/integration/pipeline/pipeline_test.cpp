@@ -37,16 +37,18 @@ learn::StrategyConfig small_config(const char* preset = "streak") {
   return config;
 }
 
-// Every option that crosses the wire or depends on what does: the buffer's weights (kBuffer),
-// its seeded selection, the seeded replay shuffle, the teacher, the Fisher rules, Adam reset.
+// Every option that crosses the wire or depends on what does: the buffer's weights (as replay
+// frequencies), its seeded selection, the seeded replay draws and shuffle, the teacher, the
+// Fisher rules and scale, Adam reset.
 learn::StrategyConfig every_option_config() {
   learn::StrategyConfig config = small_config("streak-paper");
   config.buffer.selection = learn::SelectionRule::kRandom;
-  config.replay.weighting = learn::ReplayWeighting::kBuffer;
+  config.replay.weighting = learn::ReplayWeighting::kFrequency;
   config.replay.placement = learn::ReplayPlacement::kShuffled;
   config.replay.distill = 0.5;
   config.consolidation.fisher_mode = learn::FisherMode::kPerSession;
   config.consolidation.fisher_data = learn::FisherData::kNewSamples;
+  config.consolidation.fisher_scale = learn::FisherScale::kMeanOne;
   config.reset_adam = true;
   return config;
 }

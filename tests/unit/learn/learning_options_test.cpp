@@ -4,6 +4,7 @@
 // and factors; the per-session Fisher rule has the gradient of the sum of one penalty per session;
 // the Fisher over D_k only; Adam reset per session; the strategy presets.
 #include <cmath>
+#include <map>
 #include <random>
 #include <set>
 
@@ -132,6 +133,55 @@ TEST(ReplayWeightTest, NoneBufferAndBalancedGiveTheDocumentedFactors) {
   EXPECT_DOUBLE_EQ(total, 50.0);
 }
 
+TEST(ReplayWeightTest, FrequencyReplaysEachSampleByItsWeightAndWeighsEveryStepOne) {
+  const auto fresh = keys(2, 40);
+  std::vector<SessionSample> replay = keys(0, 6, 1.0f / 15);  // 1 / (beta (k - j + 1)), beta 5
+  const auto newer = keys(1, 6, 1.0f / 10);
+  replay.insert(replay.end(), newer.begin(), newer.end());
+  const double total = 6.0 / 15 + 6.0 / 10;
+  TrainingOrder sut = streak_order(fresh, replay, {.weighting = ReplayWeighting::kFrequency}, 3);
+  TrainingOrder again = streak_order(fresh, replay, {.weighting = ReplayWeighting::kFrequency}, 3);
+  // The Fisher's set: every sample once.
+  EXPECT_EQ(sut.size(), 52u);
+  std::map<SampleKey, double> mean_count;
+  std::map<SampleKey, int> previous;
+  bool epochs_differ = false;  // a new draw every epoch
+  constexpr int kEpochs = 200;
+  for (int epoch = 0; epoch < kEpochs; ++epoch) {
+    const std::vector<SessionSample> order = sut.epoch(epoch);
+    const std::vector<SessionSample>& repeat = again.epoch(epoch);
+    ASSERT_EQ(order.size(), 52u) << "m = 12 replay steps every epoch";
+    std::map<SampleKey, int> count;
+    std::int32_t next_new = 0;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      EXPECT_EQ(order[i].weight, 1.0f);
+      EXPECT_EQ(order[i].key, repeat[i].key) << "deterministic given the seed";
+      if (order[i].key.session == 2) {
+        EXPECT_EQ(order[i].key, fresh[static_cast<std::size_t>(next_new++)].key);
+      } else {
+        ++count[order[i].key];
+      }
+    }
+    EXPECT_EQ(next_new, 40);
+    for (const SessionSample& item : replay) {
+      // Systematic resampling: floor or ceil of m w / sum w.
+      const double expected = 12.0 * item.weight / total;
+      const int seen = count[item.key];
+      EXPECT_TRUE(seen == static_cast<int>(std::floor(expected)) ||
+                  seen == static_cast<int>(std::ceil(expected)))
+          << "epoch " << epoch << " session " << item.key.session << ": " << seen;
+      mean_count[item.key] += seen / static_cast<double>(kEpochs);
+    }
+    epochs_differ |= epoch > 0 && count != previous;
+    previous = count;
+  }
+  EXPECT_TRUE(epochs_differ);
+  for (const SessionSample& item : replay) {
+    // 0.8 and 1.2 expected draws per epoch for the older and the newer session.
+    EXPECT_NEAR(mean_count[item.key], 12.0 * item.weight / total, 0.1) << item.key.session;
+  }
+}
+
 TEST(ReplayWeightTest, OtherStrategiesTrainEverySampleAtWeightOne) {
   const auto fresh = keys(1, 4, 0.5f);
   const auto history = keys(0, 4, 0.5f);
@@ -221,6 +271,43 @@ TEST_F(StrategyOptionTest, FisherOverNewSamplesIsTheFisherOfDkAlone) {
   const auto sessions = testing::tiny_sessions();
   const Eigen::VectorXf expected = compute_fisher(runner->model(), sessions[1]);
   EXPECT_TRUE(testing::bitwise_equal(runner->consolidation().fisher(), expected));
+}
+
+TEST_F(StrategyOptionTest, AMeanOneFisherIsTheRawFisherOverItsMean) {
+  StrategyConfig raw_config = streak_config();
+  StrategyConfig scaled_config = raw_config;
+  scaled_config.consolidation.fisher_scale = FisherScale::kMeanOne;
+  // Session 0 alone: the same theta^0, so the Fishers differ only by the scale.
+  const auto sessions = testing::tiny_sessions();
+  InMemoryStore raw_store;
+  InMemoryStore scaled_store;
+  StrategyRunner raw(testing::tiny_mask(), raw_config, raw_store);
+  StrategyRunner scaled(testing::tiny_mask(), scaled_config, scaled_store);
+  ASSERT_TRUE(raw.run_session(sessions).ok());
+  ASSERT_TRUE(scaled.run_session(sessions).ok());
+  const Eigen::VectorXd raw_fisher = raw.consolidation().fisher().cast<double>();
+  const Eigen::VectorXd scaled_fisher = scaled.consolidation().fisher().cast<double>();
+  ASSERT_GT(raw_fisher.mean(), 0.0);
+  EXPECT_NEAR(scaled_fisher.mean(), 1.0, 1e-5);
+  for (Eigen::Index i = 0; i < raw_fisher.size(); ++i) {
+    ASSERT_NEAR(scaled_fisher[i], raw_fisher[i] / raw_fisher.mean(), 1e-5 * (1 + scaled_fisher[i]))
+        << i;
+  }
+}
+
+TEST(FisherScaleTest, OnlineEwcScalesEachNewFisherBeforeTheDecay) {
+  Consolidation sut({.lambda = 1.0,
+                     .fisher_mode = FisherMode::kOnline,
+                     .gamma = 0.5,
+                     .fisher_scale = FisherScale::kMeanOne});
+  const Eigen::VectorXf params = Eigen::VectorXf::Zero(2);
+  sut.consolidate(Eigen::Vector2f(1.0f, 3.0f), params);    // mean 2: (0.5, 1.5)
+  sut.consolidate(Eigen::Vector2f(10.0f, 30.0f), params);  // 0.5 (0.5, 1.5) + (0.5, 1.5)
+  EXPECT_FLOAT_EQ(sut.fisher()[0], 0.75f);
+  EXPECT_FLOAT_EQ(sut.fisher()[1], 2.25f);
+  Consolidation zero({.fisher_scale = FisherScale::kMeanOne});
+  zero.consolidate(Eigen::VectorXf::Zero(2), params);
+  EXPECT_EQ(zero.fisher(), Eigen::VectorXf::Zero(2)) << "nothing is important: F stays 0";
 }
 
 TEST_F(StrategyOptionTest, AdamResetStartsEverySessionWithFreshMoments) {

@@ -112,6 +112,10 @@ nlohmann::json strategy_settings(const std::string& preset, const learn::Strateg
       doc["gamma"] = config.consolidation.gamma;
     }
     doc["fisher_data"] = learn::fisher_data_name(config.consolidation.fisher_data);
+    // Only when set, so the runs made before the option existed still resume.
+    if (config.consolidation.fisher_scale != learn::FisherScale::kRaw) {
+      doc["fisher_scale"] = learn::fisher_scale_name(config.consolidation.fisher_scale);
+    }
     doc["beta"] = config.buffer.beta;
     doc["buffer_rule"] = learn::buffer_rule_name(config.buffer.rule);
     if (config.buffer.rule == learn::BufferRule::kGeometric) {

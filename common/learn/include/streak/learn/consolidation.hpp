@@ -18,6 +18,9 @@
 //     F_j (theta - theta^j)^2): kept as its exact equivalent F = sum_j F_j with the anchor the
 //     F-weighted mean sum_j F_j theta^j / F (theta^k where F = 0). The gradient is the sum's
 //     exactly; the penalty's value differs from the sum's by a constant (dropped).
+// FisherScale::kMeanOne divides each session's F_k by its mean over the parameters before it is
+// folded in, so lambda means the same for every session and model size (the raw F of a session
+// that is already fitted is tiny, and lambda 200 then means little); kRaw (paper) keeps F_k.
 // Every vector here has n_params entries (ParamLayout::n_params()).
 #pragma once
 
@@ -51,11 +54,20 @@ enum class FisherData : std::uint8_t {
 const char* fisher_data_name(FisherData data);  // "training-set", "new"
 Result<FisherData> parse_fisher_data(std::string_view text);
 
+enum class FisherScale : std::uint8_t {
+  kRaw = 0,      // F_k as computed (paper)
+  kMeanOne = 1,  // F_k / mean(F_k)
+};
+
+const char* fisher_scale_name(FisherScale scale);  // "raw", "mean-one"
+Result<FisherScale> parse_fisher_scale(std::string_view text);
+
 struct ConsolidationConfig {
   double lambda = 200.0;  // weight of the penalty (paper's best of 80, 100, 200)
   FisherMode fisher_mode = FisherMode::kReplace;
   double gamma = 0.9;  // online decay of the old Fisher, in [0, 1]
   FisherData fisher_data = FisherData::kTrainingSet;
+  FisherScale fisher_scale = FisherScale::kRaw;
 };
 
 // kConfig unless lambda >= 0 and finite, 0 <= gamma <= 1.
@@ -77,8 +89,9 @@ class Consolidation {
   const Eigen::VectorXf& fisher() const { return fisher_; }  // n_params (empty if inactive)
   const Eigen::VectorXf& anchor() const { return anchor_; }  // n_params (empty if inactive)
 
-  // End of a session: F and the anchor from fisher_new and params (theta^k) by the FisherMode
-  // (file comment); the first session sets F = fisher_new, anchor = params. Both n_params.
+  // End of a session: F and the anchor from fisher_new (scaled by the FisherScale) and params
+  // (theta^k) by the FisherMode (file comment); the first session sets F = fisher_new, anchor =
+  // params. Both n_params.
   void consolidate(const Eigen::VectorXf& fisher_new, const Eigen::VectorXf& params);
   // Sets F and the anchor as saved (a checkpoint); both n_params.
   void restore(Eigen::VectorXf fisher, Eigen::VectorXf anchor);

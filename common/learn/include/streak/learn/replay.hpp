@@ -16,6 +16,12 @@
 //   kBalanced (ER-GNN): L = b L_new + (1 - b) L_replay with b = m / (n + m) and each L the mean
 //     over its n new or m replay samples, scaled by n + m so an epoch's weights still sum to its
 //     n + m steps: a new sample weighs m / n, a replay sample n / m.
+//   kFrequency: the buffer weights as how often a sample is replayed, not how much its loss
+//     counts. Every epoch draws m replay steps from M_{k-1} by systematic resampling with
+//     probability w_s / sum w (one seeded offset per epoch), so a sample is replayed
+//     floor(m w_s / sum w) or that plus one times, m w_s / sum w on average; every step weighs 1.
+//     The epoch keeps its m replay steps: the weights move replay between the sessions (the
+//     newest most), they do not shrink it.
 //
 // Distillation (beyond the paper; DER++/LwF-style, Buzzega et al. 2020, Li & Hoiem 2016): with
 // distill = alpha > 0, a replay step also pulls the model's distributions toward those of
@@ -33,11 +39,12 @@
 namespace streak::learn {
 
 enum class ReplayPlacement : std::uint8_t { kInterleaved = 0, kBlock = 1, kShuffled = 2 };
-enum class ReplayWeighting : std::uint8_t { kNone = 0, kBuffer = 1, kBalanced = 2 };
+enum class ReplayWeighting : std::uint8_t { kNone = 0, kBuffer = 1, kBalanced = 2, kFrequency = 3 };
 
 const char* replay_placement_name(ReplayPlacement placement);  // "interleaved", "block", "shuffled"
 Result<ReplayPlacement> parse_replay_placement(std::string_view text);
-const char* replay_weighting_name(ReplayWeighting weighting);  // "none", "buffer", "balanced"
+// "none", "buffer", "balanced", "frequency"
+const char* replay_weighting_name(ReplayWeighting weighting);
 Result<ReplayWeighting> parse_replay_weighting(std::string_view text);
 
 struct ReplayConfig {

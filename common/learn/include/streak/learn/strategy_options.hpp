@@ -27,6 +27,7 @@ struct StrategyOverrides {
   std::optional<FisherMode> fisher_mode;
   std::optional<double> gamma;
   std::optional<FisherData> fisher_data;
+  std::optional<FisherScale> fisher_scale;
   std::optional<double> beta;
   std::optional<BufferRule> buffer_rule;
   std::optional<SelectionRule> selection;
@@ -43,7 +44,7 @@ void apply_overrides(const StrategyOverrides& overrides, StrategyConfig& config)
 Result<StrategyConfig> configure_strategy(const std::string& preset,
                                           const StrategyOverrides& overrides);
 
-// Registers --lr, --reset-adam, --lambda, --fisher, --gamma, --fisher-data,
+// Registers --lr, --reset-adam, --lambda, --fisher, --gamma, --fisher-data, --fisher-scale,
 // --beta, --buffer-rule, --selection, --replay-placement, --replay-weighting, --replay-distill,
 // --joint-shuffle
 // on app, writing into overrides (which must outlive the parse).

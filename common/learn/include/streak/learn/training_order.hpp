@@ -10,7 +10,10 @@
 //              (0-based) goes right after the first floor((r + 1) n / (m + 1)) new samples
 //              (several replay samples at one position keep their order), the same order every
 //              epoch, no randomness. Each item's weight is its loss factor by
-//              ReplayConfig::weighting (1 for every sample of the other strategies).
+//              ReplayConfig::weighting (1 for every sample of the other strategies). With
+//              ReplayWeighting::kFrequency the replay steps are drawn anew every epoch
+//              (replay.hpp) from a generator seeded with `seed` at the start of the session, then
+//              placed as above (kShuffled: the union shuffled by the same generator).
 //   joint:     D_0 .. D_k sorted by key, then shuffled by a hand-rolled Fisher-Yates over
 //              std::mt19937_64 seeded with `seed` at the start of every session (uniform_below:
 //              rejection sampling, so identical with every standard library). By default a new
@@ -63,6 +66,11 @@ void shuffle_in_place(std::vector<T>& items, std::mt19937_64& rng) {
 // stream with replay interleaved evenly (rule above); sizes n + m.
 std::vector<SessionSample> interleave_evenly(std::span<const SessionSample> stream,
                                              std::span<const SessionSample> replay);
+// replay.size() draws from replay by systematic resampling on the weights (one offset from rng),
+// in replay's order, each with weight 1; a sample of weight w is drawn floor(m w / sum w) or
+// that plus one times. The weights must be >= 0 with a positive sum.
+std::vector<SessionSample> draw_by_weight(std::span<const SessionSample> replay,
+                                          std::mt19937_64& rng);
 
 class TrainingOrder {
  public:
@@ -71,22 +79,33 @@ class TrainingOrder {
   // Permutations of samples from a generator seeded with seed here (see the file comment).
   static TrainingOrder shuffled(std::vector<SessionSample> samples, std::uint64_t seed,
                                 JointShuffle shuffle);
+  // fresh (D_k, stream order) every epoch with m = replay.size() replay steps drawn by the
+  // replay samples' weights (ReplayWeighting::kFrequency), placed by placement. samples() is
+  // fresh and replay interleaved evenly, each once.
+  static TrainingOrder replay_by_frequency(std::vector<SessionSample> fresh,
+                                           std::vector<SessionSample> replay,
+                                           ReplayPlacement placement, std::uint64_t seed);
 
   std::size_t size() const { return canonical_.size(); }
   // The session's training set in its canonical order (before any shuffle). The Fisher is
   // averaged over it.
   const std::vector<SessionSample>& samples() const { return canonical_; }
-  // The order of epoch `epoch`. Shuffled orders are drawn in sequence: call with 0, 1, 2, ...
+  // The order of epoch `epoch`. Random orders are drawn in sequence: call with 0, 1, 2, ...
   // (asking again for the current epoch is allowed; anything else aborts).
   const std::vector<SessionSample>& epoch(std::int32_t epoch);
 
  private:
+  enum class Kind : std::uint8_t { kFixed, kShuffled, kReplayByFrequency };
+
   TrainingOrder() = default;
 
+  Kind kind_ = Kind::kFixed;
   std::vector<SessionSample> canonical_;
   std::vector<SessionSample> current_;
-  bool shuffle_ = false;
-  JointShuffle mode_ = JointShuffle::kEachEpoch;
+  JointShuffle mode_ = JointShuffle::kEachEpoch;               // kShuffled
+  std::vector<SessionSample> fresh_;                           // kReplayByFrequency: D_k
+  std::vector<SessionSample> replay_;                          // kReplayByFrequency: by key
+  ReplayPlacement placement_ = ReplayPlacement::kInterleaved;  // kReplayByFrequency
   std::mt19937_64 rng_;
   std::int32_t current_epoch_ = -1;
 };
