@@ -5,6 +5,6 @@
 streak_add_library(NAME dds
   SOURCES src/qos.cpp src/context.cpp src/service_main.cpp src/wire.cpp src/status_reporter.cpp
     src/roles.cpp src/security.cpp src/peer_roles.cpp src/subject_key.cpp
-    src/peer_watchdog.cpp     src/certificate_check.cpp
-  DEPS streak_core streak_scene streak_idl fastrtps fastcdr CLI11::CLI11 spdlog::spdlog Threads::Threads
+    src/peer_watchdog.cpp src/certificate_check.cpp src/endpoints.cpp
+  DEPS streak_core streak_cli streak_scene streak_idl fastrtps fastcdr CLI11::CLI11 spdlog::spdlog Threads::Threads
     OpenSSL::Crypto)

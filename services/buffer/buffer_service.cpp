@@ -36,41 +36,23 @@ Result<std::unique_ptr<BufferService>> BufferService::create(dds::ServiceContext
   auto store = store::BufferStore::open(config.db_path, self->n_nodes_, config.initialise_empty_db);
   if (!store) return store.error();
   self->store_ = std::move(*store);
-  auto sets = dds::Writer<msg::TrainingSetPubSubType>::create(ctx, dds::topics::kTrainingSets);
-  if (!sets) return sets.error();
-  self->training_sets_ = std::move(*sets);
-  auto position =
-      dds::Writer<msg::StreamPositionPubSubType>::create(ctx, dds::topics::kBufferPosition);
-  if (!position) return position.error();
-  self->position_ = std::move(*position);
   auto next_seq = self->store_->stream_next_seq();
   if (!next_seq) return next_seq.error();
   self->stream_next_seq_ = *next_seq;
-  auto status = dds::StatusReporter::create(ctx, "buffer");
-  if (!status) return status.error();
-  self->status_ = std::move(*status);
 
-  BufferService* owner = self.get();
-  auto samples = dds::Reader<msg::TrainingSamplePubSubType>::create(
-      ctx, dds::topics::kSamples,
-      [owner](msg::TrainingSample&& m) { owner->inbox_.push(std::move(m)); });
-  if (!samples) return samples.error();
-  self->samples_ = std::move(*samples);
-  auto events = dds::Reader<msg::SessionEventPubSubType>::create(
-      ctx, dds::topics::kSampleEvents,
-      [owner](msg::SessionEvent&& m) { owner->inbox_.push(std::move(m)); });
-  if (!events) return events.error();
-  self->events_ = std::move(*events);
-  auto features = dds::Reader<msg::SampleFeaturesPubSubType>::create(
-      ctx, dds::topics::kSampleFeatures,
-      [owner](msg::SampleFeatures&& m) { owner->inbox_.push(std::move(m)); });
-  if (!features) return features.error();
-  self->features_ = std::move(*features);
+  dds::Endpoints& io = self->endpoints_;
+  io.writer(dds::topics::kTrainingSets, self->training_sets_);
+  io.position_publisher(dds::topics::kBufferPosition, 0, self->position_);
+  io.status_reporter(self->status_);
+  io.reader(dds::topics::kSamples, self->samples_, self->inbox_);
+  io.reader(dds::topics::kSampleEvents, self->events_, self->inbox_);
+  io.reader(dds::topics::kSampleFeatures, self->features_, self->inbox_);
+  if (!io.status()) return io.status().error();
   return self;
 }
 
 BufferService::BufferService(dds::ServiceContext& ctx, const BufferServiceConfig& config)
-    : ctx_(ctx), config_(config) {}
+    : endpoints_(ctx, "buffer"), config_(config) {}
 
 Status BufferService::run(const std::atomic<bool>& stop) {
   status_->heartbeat(msg::STATE_RUNNING, "starting", true);
@@ -80,7 +62,7 @@ Status BufferService::run(const std::atomic<bool>& stop) {
   // A restart continues from the database. A training set published before the restart may not
   // have reached the trainer (the writer's history died with the old process): send it again;
   // the trainer ignores a set it already trained on.
-  if (auto published = publish_position(); !published) return published;
+  if (auto published = position_->publish(stream_next_seq_); !published) return published;
   auto sessions = store_->sessions();
   if (!sessions) return sessions.error();
   for (const store::SessionRecord& session : *sessions) {
@@ -107,7 +89,7 @@ Status BufferService::run(const std::atomic<bool>& stop) {
     if (auto advanced = advance(); !advanced) return advanced;
     status_->heartbeat(msg::STATE_BUSY, fmt::format("{} samples stored", n_stored_));
   }
-  training_sets_->wait_for_acknowledgments(std::chrono::seconds(30));
+  endpoints_.drain();
   spdlog::info("buffer: {} samples stored, {} redeliveries ignored, {} rejected", n_stored_,
                n_duplicates_, status_->n_rejected());
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
@@ -127,7 +109,7 @@ Status BufferService::store_batch(std::vector<Item>& batch) {
     if (auto set = store_->set_stream_next_seq(stream_next_seq_); !set) return set;
   }
   if (auto committed = transaction->commit(); !committed) return committed;
-  return advanced ? publish_position() : ok_status();
+  return advanced ? position_->publish(stream_next_seq_) : ok_status();
 }
 
 std::uint64_t BufferService::stream_seq(const Item& item) {
@@ -147,15 +129,6 @@ bool BufferService::take_seq(std::uint64_t seq) {
     ++stream_next_seq_;
   }
   return stream_next_seq_ != before;
-}
-
-Status BufferService::publish_position() {
-  msg::StreamPosition position;
-  position.consumer("buffer");
-  position.run_id(0);
-  position.next_seq(stream_next_seq_);
-  position.session(-1);
-  return position_->write(position);
 }
 
 Status BufferService::store_item(const Item& item) {

@@ -16,10 +16,7 @@
 #include <string>
 #include <variant>
 
-#include "streak/dds/inbox.hpp"
-#include "streak/dds/reader.hpp"
-#include "streak/dds/status_reporter.hpp"
-#include "streak/dds/writer.hpp"
+#include "streak/dds/endpoints.hpp"
 #include "streak/learn/buffer_quota.hpp"
 #include "streak/learn/seed.hpp"
 #include "streak/learn/strategy.hpp"
@@ -59,7 +56,6 @@ class BufferService {
   static std::uint64_t stream_seq(const Item& item);
   // Takes a stored item's seq into the committed prefix; true if the prefix grew.
   bool take_seq(std::uint64_t seq);
-  Status publish_position();
   // kValidation if the store holds `session` under another household (a forged or stray message).
   Status check_household(std::int32_t session, const std::string& household);
   // Moves sessions forward: complete -> training set published -> memory curated.
@@ -67,12 +63,12 @@ class BufferService {
   Status publish_training_set(const store::SessionRecord& session);
   Status curate(std::int32_t session);
 
-  dds::ServiceContext& ctx_;
+  dds::Endpoints endpoints_;
   BufferServiceConfig config_;
   std::int32_t n_nodes_ = 0;
   std::unique_ptr<store::BufferStore> store_;
   std::unique_ptr<dds::Writer<msg::TrainingSetPubSubType>> training_sets_;
-  std::unique_ptr<dds::Writer<msg::StreamPositionPubSubType>> position_;
+  std::unique_ptr<dds::PositionPublisher> position_;
   std::unique_ptr<dds::StatusReporter> status_;
   dds::Inbox<Item> inbox_;
   std::uint64_t stream_next_seq_ = 1;        // every sample-stream seq below it is committed

@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "streak/core/atomic_max.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/scene/delta.hpp"
 #include "streak/scene/event_log.hpp"
@@ -15,17 +16,10 @@
 namespace streak::services {
 namespace {
 
-// A reader that keeps the highest next_seq a consumer published in `newest`.
-Result<std::unique_ptr<dds::Reader<msg::StreamPositionPubSubType>>> track_position(
-    dds::ServiceContext& ctx, const dds::TopicDef<msg::StreamPositionPubSubType>& topic,
-    std::atomic<std::uint64_t>& newest) {
-  return dds::Reader<msg::StreamPositionPubSubType>::create(
-      ctx, topic, [&newest](msg::StreamPosition&& position) {
-        std::uint64_t seen = newest;
-        while (position.next_seq() > seen &&
-               !newest.compare_exchange_weak(seen, position.next_seq())) {
-        }
-      });
+// New at every start, so ingest tells this run's positions from an earlier run's.
+std::uint64_t new_run_id() {
+  return std::random_device{}() ^
+         static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
 }
 
 }  // namespace
@@ -41,56 +35,32 @@ Result<std::unique_ptr<GraphService>> GraphService::create(dds::ServiceContext& 
   self->source_ = std::make_unique<scene::DatasetSource>(std::move(*source));
   self->restore(self->checkpoints_.restart_point());
 
-  auto states = dds::Writer<msg::GraphStatePubSubType>::create(ctx, dds::topics::kGraphStates);
-  if (!states) return states.error();
-  self->states_ = std::move(*states);
-  auto deltas = dds::Writer<msg::GraphDeltaPubSubType>::create(ctx, dds::topics::kGraphDeltas);
-  if (!deltas) return deltas.error();
-  self->deltas_ = std::move(*deltas);
-  auto samples = dds::Writer<msg::TrainingSamplePubSubType>::create(ctx, dds::topics::kSamples);
-  if (!samples) return samples.error();
-  self->samples_ = std::move(*samples);
-  auto events = dds::Writer<msg::SessionEventPubSubType>::create(ctx, dds::topics::kSampleEvents);
-  if (!events) return events.error();
-  self->sample_events_ = std::move(*events);
-  auto position =
-      dds::Writer<msg::StreamPositionPubSubType>::create(ctx, dds::topics::kGraphPosition);
-  if (!position) return position.error();
-  self->position_ = std::move(*position);
-  auto status = dds::StatusReporter::create(ctx, "graph");
-  if (!status) return status.error();
-  self->status_ = std::move(*status);
-
-  GraphService* owner = self.get();
-  auto observations = dds::Reader<msg::ObservationPubSubType>::create(
-      ctx, dds::topics::kObservations,
-      [owner](msg::Observation&& item) { owner->inbox_.push(std::move(item)); });
-  if (!observations) return observations.error();
-  self->observations_ = std::move(*observations);
-  auto session_events = dds::Reader<msg::SessionEventPubSubType>::create(
-      ctx, dds::topics::kSessionEvents,
-      [owner](msg::SessionEvent&& item) { owner->inbox_.push(std::move(item)); });
-  if (!session_events) return session_events.error();
-  self->events_ = std::move(*session_events);
-  auto buffer_position = track_position(ctx, dds::topics::kBufferPosition, self->buffer_next_seq_);
-  if (!buffer_position) return buffer_position.error();
-  self->buffer_position_ = std::move(*buffer_position);
-  auto predict_position =
-      track_position(ctx, dds::topics::kPredictPosition, self->predict_next_seq_);
-  if (!predict_position) return predict_position.error();
-  self->predict_position_ = std::move(*predict_position);
+  dds::Endpoints& io = self->endpoints_;
+  io.writer(dds::topics::kGraphStates, self->states_);
+  io.writer(dds::topics::kGraphDeltas, self->deltas_);
+  io.writer(dds::topics::kSamples, self->samples_);
+  io.writer(dds::topics::kSampleEvents, self->sample_events_);
+  // Last, so the shutdown drains it last: ingest ends once it reads that everything is
+  // persisted, so the final position must reach it before this participant goes.
+  io.position_publisher(dds::topics::kGraphPosition, new_run_id(), self->position_);
+  io.status_reporter(self->status_);
+  io.reader(dds::topics::kObservations, self->observations_, self->inbox_);
+  io.reader(dds::topics::kSessionEvents, self->events_, self->inbox_);
+  io.reader(dds::topics::kBufferPosition, self->buffer_position_,
+            [owner = self.get()](msg::StreamPosition&& position) {
+              raise_to(owner->buffer_next_seq_, position.next_seq());
+            });
+  io.reader(dds::topics::kPredictPosition, self->predict_position_,
+            [owner = self.get()](msg::StreamPosition&& position) {
+              raise_to(owner->predict_next_seq_, position.next_seq());
+            });
+  if (!io.status()) return io.status().error();
   return self;
 }
 
 GraphService::GraphService(dds::ServiceContext& ctx, const GraphConfig& config,
                            CheckpointLog checkpoints)
-    : ctx_(ctx),
-      config_(config),
-      checkpoints_(std::move(checkpoints)),
-      run_id_(
-          std::random_device{}() ^
-          static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count())) {
-}
+    : endpoints_(ctx, "graph"), config_(config), checkpoints_(std::move(checkpoints)) {}
 
 void GraphService::restore(const GraphCheckpoint& c) {
   sequencer_ = Sequencer(c.next_seq);
@@ -151,13 +121,8 @@ Status GraphService::prune_checkpoints() {
 }
 
 Status GraphService::publish_position() {
-  msg::StreamPosition position;
-  position.consumer("graph");
-  position.run_id(run_id_);
-  position.next_seq(checkpoints_.restart_point().next_seq);
-  position.session(checkpoints_.restart_point().session);
-  position.household(checkpoints_.restart_point().household);
-  return position_->write(position);
+  const GraphCheckpoint& restart = checkpoints_.restart_point();
+  return position_->publish(restart.next_seq, restart.session, restart.household);
 }
 
 void GraphService::await_consumer(std::uint64_t seq, std::uint64_t window,
@@ -249,13 +214,7 @@ Status GraphService::run(const std::atomic<bool>& stop) {
     status_->heartbeat(msg::STATE_BUSY, household_);
   }
   await_consumers(stop);
-  samples_->wait_for_acknowledgments(std::chrono::seconds(30));
-  sample_events_->wait_for_acknowledgments(std::chrono::seconds(30));
-  states_->wait_for_acknowledgments(std::chrono::seconds(30));
-  deltas_->wait_for_acknowledgments(std::chrono::seconds(30));
-  // Ingest ends once it reads that everything is persisted: the last position must reach it
-  // before this participant goes (it waited out its 30 s limit when it did not).
-  position_->wait_for_acknowledgments(std::chrono::seconds(30));
+  endpoints_.drain();
   std::uint64_t n_samples = 0;
   for (const auto& [name, counts] : counts_)
     n_samples += counts.n_train_samples + counts.n_test_samples;

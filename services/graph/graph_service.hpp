@@ -20,10 +20,7 @@
 #include "graph_checkpoint.hpp"
 #include "sequencer.hpp"
 #include "streak/dds/await_readers.hpp"
-#include "streak/dds/inbox.hpp"
-#include "streak/dds/reader.hpp"
-#include "streak/dds/status_reporter.hpp"
-#include "streak/dds/writer.hpp"
+#include "streak/dds/endpoints.hpp"
 #include "streak/scene/dataset.hpp"
 #include "streak/scene/day_assembler.hpp"
 
@@ -88,19 +85,18 @@ class GraphService {
   void report_gap();
   ConsumerMarks consumer_marks() const;
 
-  dds::ServiceContext& ctx_;
+  dds::Endpoints endpoints_;
   GraphConfig config_;
   std::unique_ptr<scene::DatasetSource> source_;
   std::unique_ptr<dds::Writer<msg::GraphStatePubSubType>> states_;
   std::unique_ptr<dds::Writer<msg::GraphDeltaPubSubType>> deltas_;
   std::unique_ptr<dds::Writer<msg::TrainingSamplePubSubType>> samples_;
   std::unique_ptr<dds::Writer<msg::SessionEventPubSubType>> sample_events_;
-  std::unique_ptr<dds::Writer<msg::StreamPositionPubSubType>> position_;
+  std::unique_ptr<dds::PositionPublisher> position_;
   std::unique_ptr<dds::StatusReporter> status_;
   dds::Inbox<StreamItem> inbox_;
   Sequencer sequencer_;
   CheckpointLog checkpoints_;
-  std::uint64_t run_id_ = 0;
   std::atomic<std::uint64_t> buffer_next_seq_{1};   // from streak/buffer/position
   std::atomic<std::uint64_t> predict_next_seq_{1};  // from streak/predict/position
   std::uint64_t state_seq_ = 0;                     // last seq on the state stream

@@ -20,17 +20,13 @@ Status IngestService::open_live() {
   auto log = RobotInputLog::open(config_.state_path.empty() ? ":memory:" : config_.state_path);
   if (!log) return log.error();
   input_log_ = std::move(*log);
-  auto raw = dds::Reader<msg::RobotObservationPubSubType>::create(
-      ctx_, dds::topics::kRawObservations,
-      [this](msg::RobotObservation&& report) { raw_inbox_.push(RobotInput{std::move(report)}); });
-  if (!raw) return raw.error();
-  raw_ = std::move(*raw);
-  auto clock = dds::Reader<msg::RobotClockPubSubType>::create(
-      ctx_, dds::topics::kClock,
-      [this](msg::RobotClock&& tick) { raw_inbox_.push(RobotInput{std::move(tick)}); });
-  if (!clock) return clock.error();
-  clock_ = std::move(*clock);
-  return ok_status();
+  endpoints_.reader(dds::topics::kRawObservations, raw_, [this](msg::RobotObservation&& report) {
+    raw_inbox_.push(RobotInput{std::move(report)});
+  });
+  endpoints_.reader(dds::topics::kClock, clock_, [this](msg::RobotClock&& tick) {
+    raw_inbox_.push(RobotInput{std::move(tick)});
+  });
+  return endpoints_.status();
 }
 
 Status IngestService::run_live(const std::atomic<bool>& stop) {

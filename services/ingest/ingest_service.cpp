@@ -10,6 +10,8 @@
 #include <spdlog/spdlog.h>
 
 #include "live_publisher.hpp"
+#include "streak/core/atomic_max.hpp"
+#include "streak/dds/model_version.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/scene/event_log.hpp"
 #include "streak/scene/limits.hpp"
@@ -32,18 +34,12 @@ Result<std::unique_ptr<IngestService>> IngestService::create(dds::ServiceContext
   auto source = scene::DatasetSource::open(config.data_dir, config.form);
   if (!source) return source.error();
   self->source_ = std::make_unique<scene::DatasetSource>(std::move(*source));
-  auto observations =
-      dds::Writer<msg::ObservationPubSubType>::create(ctx, dds::topics::kObservations);
-  if (!observations) return observations.error();
-  self->observations_ = std::move(*observations);
-  auto events = dds::Writer<msg::SessionEventPubSubType>::create(ctx, dds::topics::kSessionEvents);
-  if (!events) return events.error();
-  self->events_ = std::move(*events);
-  auto status = dds::StatusReporter::create(ctx, "ingest");
-  if (!status) return status.error();
-  self->status_ = std::move(*status);
+  dds::Endpoints& io = self->endpoints_;
+  io.writer(dds::topics::kObservations, self->observations_);
+  io.writer(dds::topics::kSessionEvents, self->events_);
+  io.status_reporter(self->status_);
+  IngestService* owner = self.get();
   if (config.await_model) {
-    IngestService* owner = self.get();
     // A dataset's stream has one session per household; the robot's sessions are not known
     // ahead, only bounded.
     const std::int64_t n_sessions =
@@ -51,39 +47,16 @@ Result<std::unique_ptr<IngestService>> IngestService::create(dds::ServiceContext
                     : static_cast<std::int64_t>(config.households.empty()
                                                     ? self->source_->household_names().size()
                                                     : config.households.size());
-    auto snapshots = dds::Reader<msg::ModelSnapshotPubSubType>::create(
-        ctx, dds::topics::kModelSnapshots, [owner, n_sessions](msg::ModelSnapshot&& snapshot) {
-          // A huge version would count every later session's model as out.
-          std::string reason;
-          if (std::int64_t{snapshot.version()} != std::int64_t{snapshot.session()} + 1) {
-            reason = "a model's version is its session + 1";
-          } else if (snapshot.session() < 0 || snapshot.session() >= n_sessions) {
-            reason = fmt::format("the stream has {} sessions", n_sessions);
-          }
-          if (!reason.empty()) {
-            owner->status_->reject(
-                dds::topics::kModelSnapshots.name,
-                fmt::format("model v{} (session {})", snapshot.version(), snapshot.session()),
-                reason + "; not taken as out");
-            return;
-          }
-          std::uint32_t seen = owner->newest_model_;
-          while (snapshot.version() > seen &&
-                 !owner->newest_model_.compare_exchange_weak(seen, snapshot.version())) {
-          }
-        });
-    if (!snapshots) return snapshots.error();
-    self->snapshots_ = std::move(*snapshots);
+    io.reader(dds::topics::kModelSnapshots, self->snapshots_,
+              [owner, n_sessions](msg::ModelSnapshot&& snapshot) {
+                owner->on_snapshot(snapshot, n_sessions);
+              });
   }
-  IngestService* position_owner = self.get();
-  auto positions = dds::Reader<msg::StreamPositionPubSubType>::create(
-      ctx, dds::topics::kGraphPosition, [position_owner](msg::StreamPosition&& p) {
-        std::lock_guard lock(position_owner->position_mutex_);
-        position_owner->graph_position_ =
-            GraphPosition{p.run_id(), p.next_seq(), p.session(), p.household()};
-      });
-  if (!positions) return positions.error();
-  self->graph_positions_ = std::move(*positions);
+  io.reader(dds::topics::kGraphPosition, self->graph_positions_, [owner](msg::StreamPosition&& p) {
+    std::lock_guard lock(owner->position_mutex_);
+    owner->graph_position_ = GraphPosition{p.run_id(), p.next_seq(), p.session(), p.household()};
+  });
+  if (!io.status()) return io.status().error();
   if (config.live) {
     if (Status opened = self->open_live(); !opened) return opened.error();
   }
@@ -91,14 +64,30 @@ Result<std::unique_ptr<IngestService>> IngestService::create(dds::ServiceContext
 }
 
 IngestService::IngestService(dds::ServiceContext& ctx, const IngestConfig& config)
-    : ctx_(ctx), config_(config) {}
+    : endpoints_(ctx, "ingest"), config_(config) {}
+
+void IngestService::on_snapshot(const msg::ModelSnapshot& snapshot, std::int64_t n_sessions) {
+  // A huge version would count every later session's model as out.
+  std::string reason;
+  if (!dds::is_version_of(snapshot.version(), snapshot.session())) {
+    reason = dds::kModelVersionRule;
+  } else if (snapshot.session() < 0 || snapshot.session() >= n_sessions) {
+    reason = fmt::format("the stream has {} sessions", n_sessions);
+  }
+  if (!reason.empty()) {
+    status_->reject(dds::topics::kModelSnapshots.name,
+                    fmt::format("model v{} (session {})", snapshot.version(), snapshot.session()),
+                    reason + "; not taken as out");
+    return;
+  }
+  raise_to(newest_model_, snapshot.version());
+}
 
 Status IngestService::run(const std::atomic<bool>& stop) {
   status_->heartbeat(msg::STATE_RUNNING, "starting", true);
   Status result = config_.live ? run_live(stop) : run_dataset(stop);
   // Everything written must reach the readers before the process may exit.
-  observations_->wait_for_acknowledgments(std::chrono::seconds(30));
-  events_->wait_for_acknowledgments(std::chrono::seconds(30));
+  endpoints_.drain();
   spdlog::info(
       "ingest: {} observations and events published, {} rejected, {} left out (the graph had "
       "them){}",
@@ -231,7 +220,8 @@ Status IngestService::stream_dataset(const std::atomic<bool>& stop) {
         if (!train_ended_) {
           if (auto ended = end_training(); !ended) return ended;
           if (config_.await_model && sends_next()) {
-            if (auto ready = wait_for_model(static_cast<std::uint32_t>(session_ + 1), stop);
+            if (auto ready = wait_for_model(
+                    static_cast<std::uint32_t>(dds::model_version_for(session_)), stop);
                 !ready) {
               return ready;
             }

@@ -28,10 +28,7 @@
 
 #include "robot_input_log.hpp"
 #include "streak/dds/await_readers.hpp"
-#include "streak/dds/inbox.hpp"
-#include "streak/dds/reader.hpp"
-#include "streak/dds/status_reporter.hpp"
-#include "streak/dds/writer.hpp"
+#include "streak/dds/endpoints.hpp"
 #include "streak/scene/dataset.hpp"
 #include "streak/scene/day_assembler.hpp"
 #include "streak/scene/live_days.hpp"
@@ -136,8 +133,11 @@ class IngestService {
   Status end_day(double last_time_min);
   void pace(double time_min, const std::atomic<bool>& stop);
   Status publish_event(msg::SessionEvent& event);
+  // A model snapshot (listener thread): taken as out if it is a session of the stream's
+  // n_sessions by the version rule, else rejected.
+  void on_snapshot(const msg::ModelSnapshot& snapshot, std::int64_t n_sessions);
 
-  dds::ServiceContext& ctx_;
+  dds::Endpoints endpoints_;
   IngestConfig config_;
   std::unique_ptr<scene::DatasetSource> source_;
   std::unique_ptr<dds::Writer<msg::ObservationPubSubType>> observations_;

@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "ingest_service.hpp"
+#include "streak/dds/model_version.hpp"
 
 namespace streak::services {
 
@@ -46,7 +47,7 @@ class IngestService::LivePublisher : public scene::LiveSink {
       ingest_.n_train_days_ = static_cast<std::uint32_t>(n_days);
       if (Status ended = ingest_.end_session(); !ended) return ended;
       if (ingest_.config_.await_model) {
-        awaited_model_ = static_cast<std::uint32_t>(ingest_.session_ + 1);
+        awaited_model_ = static_cast<std::uint32_t>(dds::model_version_for(ingest_.session_));
         held_since_ = std::chrono::steady_clock::now();
       }
       return ok_status();

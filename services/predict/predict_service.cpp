@@ -7,25 +7,14 @@
 #include <spdlog/spdlog.h>
 
 #include "streak/core/state_file.hpp"
+#include "streak/dds/model_version.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/learn/model_mask.hpp"
 #include "streak/model/kernel_isa.hpp"
 #include "streak/scene/dataset.hpp"
+#include "streak/scene/live_clock.hpp"
 
 namespace streak::services {
-namespace {
-
-// Trained GTM parameters stay within a few units; a snapshot with any beyond this is not a model
-// the trainer made (the forgeries seen were +-1e30), and would overflow float activations.
-constexpr float kMaxAbsParameter = 1e3f;
-
-// "07:30" for minutes since midnight (hours past 24 stay as they are: the day's own clock).
-std::string clock_of(double time_min) {
-  const auto minutes = static_cast<long>(std::floor(time_min));
-  return fmt::format("{:02d}:{:02d}", minutes / 60, minutes % 60);
-}
-
-}  // namespace
 
 Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceContext& ctx,
                                                                const PredictConfig& config) {
@@ -35,39 +24,23 @@ Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceConte
   if (!source) return source.error();
   std::unique_ptr<PredictService> self(new PredictService(ctx, config, source->vocabulary()));
   if (auto loaded = self->load_state(); !loaded) return loaded.error();
-  if (auto loaded = self->load_scores(); !loaded) return loaded.error();
+  if (auto opened = self->scoring_.open(config.scores_path, self->vocabulary_.size()); !opened) {
+    return opened.error();
+  }
 
-  auto predictions =
-      dds::Writer<msg::RelocationPredictionPubSubType>::create(ctx, dds::topics::kPredictions);
-  if (!predictions) return predictions.error();
-  self->predictions_ = std::move(*predictions);
-  auto position =
-      dds::Writer<msg::StreamPositionPubSubType>::create(ctx, dds::topics::kPredictPosition);
-  if (!position) return position.error();
-  self->position_ = std::move(*position);
-  auto day_scores = dds::Writer<msg::DayScorePubSubType>::create(ctx, dds::topics::kDayScores);
-  if (!day_scores) return day_scores.error();
-  self->day_scores_ = std::move(*day_scores);
-  auto status = dds::StatusReporter::create(ctx, "predict");
-  if (!status) return status.error();
-  self->status_ = std::move(*status);
-
-  PredictService* owner = self.get();
-  auto snapshots = dds::Reader<msg::ModelSnapshotPubSubType>::create(
-      ctx, dds::topics::kModelSnapshots,
-      [owner](msg::ModelSnapshot&& snapshot) { owner->on_snapshot(std::move(snapshot)); });
-  if (!snapshots) return snapshots.error();
-  self->snapshots_ = std::move(*snapshots);
-  auto states = dds::Reader<msg::GraphStatePubSubType>::create(
-      ctx, dds::topics::kGraphStates,
-      [owner](msg::GraphState&& state) { owner->inbox_.push(std::move(state)); });
-  if (!states) return states.error();
-  self->states_ = std::move(*states);
-  auto requests = dds::Reader<msg::PredictionRequestPubSubType>::create(
-      ctx, dds::topics::kPredictionRequests,
-      [owner](msg::PredictionRequest&& request) { owner->inbox_.push(std::move(request)); });
-  if (!requests) return requests.error();
-  self->requests_ = std::move(*requests);
+  dds::Endpoints& io = self->endpoints_;
+  io.writer(dds::topics::kPredictions, self->predictions_);
+  io.position_publisher(dds::topics::kPredictPosition, 0, self->position_);
+  io.writer(dds::topics::kDayScores, self->day_scores_);
+  io.status_reporter(self->status_);
+  io.reader(dds::topics::kModelSnapshots, self->snapshots_,
+            [owner = self.get()](msg::ModelSnapshot&& snapshot) {
+              owner->on_snapshot(std::move(snapshot));
+            });
+  io.reader(dds::topics::kGraphStates, self->states_, self->inbox_);
+  io.reader(dds::topics::kPredictionRequests, self->requests_, self->inbox_);
+  if (!io.status()) return io.status().error();
+  self->scoring_.connect(*self->day_scores_, *self->status_);
   spdlog::info(
       "predict: {} nodes ({} evaluated), {} steps of {} min, move ratio {}, threshold {}; GTM "
       "kernels {}",
@@ -78,12 +51,13 @@ Result<std::unique_ptr<PredictService>> PredictService::create(dds::ServiceConte
 
 PredictService::PredictService(dds::ServiceContext& ctx, const PredictConfig& config,
                                scene::Vocabulary vocabulary)
-    : ctx_(ctx),
+    : endpoints_(ctx, "predict"),
       config_(config),
       vocabulary_(std::move(vocabulary)),
       mask_(learn::model_mask(vocabulary_)),
-      n_params_(model::ParamLayout(vocabulary_.size()).n_params()),
-      scorer_(mask_.evaluated_rows(), vocabulary_.size(), config.n_steps) {}
+      gate_(static_cast<std::uint32_t>(vocabulary_.size()), model::kHidden,
+            static_cast<std::size_t>(model::ParamLayout(vocabulary_.size()).n_params())),
+      scoring_(mask_.evaluated_rows(), vocabulary_.size(), config.n_steps, config.dt_min) {}
 
 namespace {
 constexpr const char* kStateFormat = "streak-predict-state";
@@ -103,28 +77,6 @@ Status PredictService::load_state() {
   }
   admitted_seq_ = answered_seq_;
   spdlog::info("predict: states answered up to seq {}; continuing after it", answered_seq_);
-  return ok_status();
-}
-
-Status PredictService::load_scores() {
-  if (config_.scores_path.empty()) return ok_status();
-  auto store = store::ScoreStore::open(config_.scores_path, vocabulary_.size());
-  if (!store) return store.error();
-  score_store_ = std::move(*store);
-  auto next_seq = score_store_->next_seq();
-  if (!next_seq) return next_seq.error();
-  scored_next_seq_ = *next_seq;
-  auto open = score_store_->open_day();
-  if (!open) return open.error();
-  const std::size_t n_pending = open->pending.size();
-  if (auto restored = scorer_.restore(std::move(*open)); !restored) {
-    return make_error(ErrorCode::kStorage, "{}: the open day: {}", config_.scores_path,
-                      restored.error().message);
-  }
-  if (n_pending > 0) {
-    spdlog::info("predict: scores in {}: states scored up to seq {}, {} predictions pending",
-                 config_.scores_path, scored_next_seq_ - 1, n_pending);
-  }
   return ok_status();
 }
 
@@ -151,16 +103,6 @@ bool PredictService::admit(const msg::GraphState& state) {
   return true;
 }
 
-std::uint32_t PredictService::newest_model_in_reach() const {
-  if (newest_state_session_ < 0) return kNewestModel;
-  // The model of session k comes after k's training-day states: v(k + 1) at most; and the
-  // version after the one in use, as the trainer publishes them.
-  const std::int64_t by_states = newest_state_session_ + 1;
-  const std::int64_t next = std::int64_t{model_version_.load()} + 1;
-  return static_cast<std::uint32_t>(
-      std::min<std::int64_t>(std::max(by_states, next), std::numeric_limits<std::uint32_t>::max()));
-}
-
 Status PredictService::mark_answered(const msg::GraphState& state) {
   answered_seq_ = state.seq();
   if (!config_.state_path.empty()) {
@@ -171,40 +113,19 @@ Status PredictService::mark_answered(const msg::GraphState& state) {
       return saved;
     }
   }
-  return publish_position();
-}
-
-Status PredictService::publish_position() {
-  msg::StreamPosition position;
-  position.consumer("predict");
-  position.run_id(0);
-  position.next_seq(answered_seq_ + 1);
-  position.session(-1);
-  return position_->write(position);
+  return position_->publish(answered_seq_ + 1);
 }
 
 PredictCounts PredictService::counts() const {
   std::lock_guard lock(counts_mutex_);
-  return counts_;
+  PredictCounts counts = counts_;
+  counts.n_day_scores = scoring_.n_day_scores();
+  return counts;
 }
 
-// Listener thread: queue the snapshot and wake the service thread. Without await_model only the
-// newest waits; with it every version does, for the states of its session still to come.
+// Listener thread: the snapshot waits in the gate; the wake-up makes run() look at it.
 void PredictService::on_snapshot(msg::ModelSnapshot&& snapshot) {
-  {
-    std::lock_guard lock(pending_mutex_);
-    const std::uint32_t version = snapshot.version();
-    pending_models_.insert_or_assign(version, std::move(snapshot));
-    // Adoption takes the newest a state allows and drops the older ones; far-future versions
-    // (a forged one waits here for good) are what a flood would add.
-    while (pending_models_.size() > kMaxPendingModels) {
-      const auto newest = std::prev(pending_models_.end());
-      status_->reject(
-          dds::topics::kModelSnapshots.name, fmt::format("model v{}", newest->first),
-          fmt::format("more than {} models wait for their session's states", kMaxPendingModels));
-      pending_models_.erase(newest);
-    }
-  }
+  gate_.offer(std::move(snapshot), *status_);
   inbox_.push(ModelArrived{});
 }
 
@@ -214,13 +135,14 @@ Status PredictService::run(const std::atomic<bool>& stop) {
       !ready) {
     return ready;
   }
-  if (auto published = publish_position(); !published) return published;
+  if (auto published = position_->publish(answered_seq_ + 1); !published) return published;
   status_->heartbeat(msg::STATE_RUNNING, "waiting for graph states", true);
   while (!stop) {
     auto item = inbox_.pop(std::chrono::milliseconds(100));
     // Without await_model the newest model serves every prediction from here on; with it the
     // states choose (release_held_states).
-    if (!config_.await_model) adopt_pending_model(newest_model_in_reach());
+    if (!config_.await_model)
+      adopt_pending_model(newest_model_in_reach(newest_state_session_, model_version_));
     if (auto released = release_held_states(); !released) return released;
     if (!item) {
       status_->heartbeat(msg::STATE_IDLE, fmt::format("model v{}", model_version_.load()));
@@ -245,10 +167,9 @@ Status PredictService::run(const std::atomic<bool>& stop) {
   }
   if (!held_.empty()) {
     spdlog::warn("predict: stopped with {} states unanswered, waiting for model v{}", held_.size(),
-                 held_.front().session() + 1);
+                 dds::model_version_for(held_.front().session()));
   }
-  predictions_->wait_for_acknowledgments(std::chrono::seconds(10));
-  day_scores_->wait_for_acknowledgments(std::chrono::seconds(10));
+  endpoints_.drain();
   const PredictCounts counts = this->counts();
   spdlog::info(
       "predict: {} states and {} requests answered, {} relocations predicted, {} models "
@@ -266,8 +187,7 @@ bool PredictService::is_test_day(const msg::GraphState& state) {
 }
 
 std::uint32_t PredictService::newest_model_for(const msg::GraphState& state) {
-  const std::int64_t version = std::int64_t{state.session()} + (is_test_day(state) ? 1 : 0);
-  return static_cast<std::uint32_t>(std::max<std::int64_t>(version, 0));
+  return services::newest_model_for(state.session(), is_test_day(state));
 }
 
 bool PredictService::needs_newer_model(const msg::GraphState& state) const {
@@ -319,50 +239,18 @@ Status PredictService::release_held_states() {
 }
 
 void PredictService::adopt_pending_model(std::uint32_t max_version) {
-  std::optional<msg::ModelSnapshot> snapshot;
-  {
-    std::lock_guard lock(pending_mutex_);
-    const auto end = pending_models_.upper_bound(max_version);
-    if (end == pending_models_.begin()) return;
-    snapshot = std::move(std::prev(end)->second);
-    pending_models_.erase(pending_models_.begin(), end);  // the older ones are superseded
-  }
+  std::optional<msg::ModelSnapshot> snapshot = gate_.take(max_version);
+  if (!snapshot) return;
   status_->count_received();
   const std::string source = fmt::format("model v{} (session {}, {})", snapshot->version(),
                                          snapshot->session(), snapshot->strategy());
-  const auto& parameters = snapshot->parameters();
-  std::string reason;
-  if (snapshot->version() == 0) {
-    reason = "version 0 is reserved for 'no model yet'";
-  } else if (std::int64_t{snapshot->version()} != std::int64_t{snapshot->session()} + 1) {
-    reason = "a model's version is its session + 1";
-  } else if (snapshot->version() <= model_version_) {
-    // The trainer's versions only grow (sessions completed); an equal or older one is a replay
-    // or a forgery, never a model to go back to.
-    reason = fmt::format("version is not newer than v{} in use", model_version_.load());
-  } else if (snapshot->n_nodes() != static_cast<std::uint32_t>(vocabulary_.size())) {
-    reason = fmt::format("n_nodes {} but the vocabulary has {}", snapshot->n_nodes(),
-                         vocabulary_.size());
-  } else if (snapshot->hidden() != static_cast<std::uint32_t>(model::kHidden)) {
-    reason = fmt::format("hidden width {}, expected {}", snapshot->hidden(), model::kHidden);
-  } else if (static_cast<Eigen::Index>(parameters.size()) != n_params_) {
-    reason = fmt::format("{} parameters, expected {} for N = {}", parameters.size(), n_params_,
-                         vocabulary_.size());
-  } else {
-    for (std::size_t i = 0; i < parameters.size() && reason.empty(); ++i) {
-      if (!std::isfinite(parameters[i])) {
-        reason = fmt::format("parameter {} is not finite", i);
-      } else if (std::abs(parameters[i]) > kMaxAbsParameter) {
-        reason = fmt::format("parameter {} = {:g} is outside +-{:g}", i, parameters[i],
-                             kMaxAbsParameter);
-      }
-    }
-  }
-  if (!reason.empty()) {
-    status_->reject(dds::topics::kModelSnapshots.name, source, reason);
+  if (auto problem = gate_.problem(*snapshot, model_version_)) {
+    status_->reject(dds::topics::kModelSnapshots.name, source, *problem);
     return;
   }
-  const Eigen::Map<const Eigen::VectorXf> params(parameters.data(), n_params_);
+  const auto& parameters = snapshot->parameters();
+  const Eigen::Map<const Eigen::VectorXf> params(parameters.data(),
+                                                 static_cast<Eigen::Index>(parameters.size()));
   model_ = std::make_unique<model::Gtm<float>>(mask_, params);
   model_version_ = snapshot->version();
   {
@@ -412,7 +300,6 @@ Status PredictService::on_state(const msg::GraphState& state) {
 
 Status PredictService::score(const msg::GraphState& state, scene::ParentVector parent,
                              std::vector<PredictedMove> moves, std::uint32_t model_version) {
-  if (state.seq() < scored_next_seq_) return ok_status();  // scored before a restart
   eval::ScoredTick tick;
   tick.day = {state.household(), state.session(),
               is_test_day(state) ? scene::Split::kTest : scene::Split::kTrain, state.day()};
@@ -422,53 +309,7 @@ Status PredictService::score(const msg::GraphState& state, scene::ParentVector p
   tick.state = std::move(parent);
   tick.moves = std::move(moves);
   tick.model_version = model_version;
-  const std::uint64_t n_dropped = scorer_.n_dropped();
-  const std::vector<eval::DayScore> closed = scorer_.add(std::move(tick));
-  if (scorer_.n_dropped() > n_dropped) {
-    spdlog::warn(
-        "predict: {} day {} tick {}: {} predictions before it not scored (a tick "
-        "between was rejected or lost)",
-        state.household(), state.day(), state.tick(), scorer_.n_dropped() - n_dropped);
-  }
-  for (const eval::DayScore& day : closed) {
-    if (auto published = publish_day_score(day); !published) return published;
-  }
-  scored_next_seq_ = state.seq() + 1;
-  if (!score_store_) return ok_status();
-  return score_store_->commit(closed, scorer_.open_day(), scored_next_seq_);
-}
-
-Status PredictService::publish_day_score(const eval::DayScore& score) {
-  msg::DayScore message;
-  message.household(score.day.household);
-  message.session(score.day.session);
-  message.split(dds::split_octet(score.day.split));
-  message.day(score.day.day);
-  message.model_version(score.model_version);
-  message.n_ticks(static_cast<std::uint32_t>(score.n_ticks));
-  for (const eval::OutcomeCounts& c : score.by_lookahead) {
-    msg::OutcomeCounts counts;
-    counts.n_moved_correct(static_cast<std::uint64_t>(c.n_moved_correct));
-    counts.n_moved_wrong(static_cast<std::uint64_t>(c.n_moved_wrong));
-    counts.n_moved_missed(static_cast<std::uint64_t>(c.n_moved_missed));
-    counts.n_unmoved_wrong(static_cast<std::uint64_t>(c.n_unmoved_wrong));
-    counts.n_unmoved_correct(static_cast<std::uint64_t>(c.n_unmoved_correct));
-    message.by_lookahead().push_back(counts);
-  }
-  if (auto written = day_scores_->write(message); !written) return written;
-  status_->count_published();
-  {
-    std::lock_guard lock(counts_mutex_);
-    ++counts_.n_day_scores;
-  }
-  const eval::OutcomeCounts& first = score.by_lookahead.front();
-  spdlog::info(
-      "predict: score {} {} day {} model v{}: {} ticks, Moved Correct {:.1f} % at {:g} min ({} of "
-      "{} moves), Unmoved Correct {:.1f} %",
-      score.day.household, score.day.split == scene::Split::kTest ? "test" : "train", score.day.day,
-      score.model_version, score.n_ticks, first.moved_correct_percent(), config_.dt_min,
-      first.n_moved_correct, first.n_moved(), first.unmoved_correct_percent());
-  return ok_status();
+  return scoring_.score(state.seq(), std::move(tick));
 }
 
 Status PredictService::on_request(const msg::PredictionRequest& request) {
@@ -532,7 +373,7 @@ Result<std::vector<PredictedMove>> PredictService::predict(const scene::ParentVe
 
 // One line per relocation: "household0 07:30 mug: table -> sink in 20 min (p=0.61)".
 void PredictService::log_prediction(const msg::RelocationPrediction& prediction) const {
-  const std::string when = clock_of(prediction.time_min());
+  const std::string when = scene::clock_time_text(prediction.time_min());
   if (prediction.relocations().empty()) {
     spdlog::debug("{} {}: no relocation predicted (model v{})", prediction.household(), when,
                   prediction.model_version());

@@ -42,12 +42,11 @@
 #include <string>
 #include <variant>
 
+#include "model_gate.hpp"
+#include "online_scoring.hpp"
 #include "rollout.hpp"
 #include "streak/dds/await_readers.hpp"
-#include "streak/dds/inbox.hpp"
-#include "streak/dds/reader.hpp"
-#include "streak/dds/status_reporter.hpp"
-#include "streak/dds/writer.hpp"
+#include "streak/dds/endpoints.hpp"
 #include "streak/eval/prequential_scorer.hpp"
 #include "streak/model/gtm.hpp"
 #include "streak/scene/vocabulary.hpp"
@@ -120,10 +119,6 @@ class PredictService {
   PredictService(dds::ServiceContext& ctx, const PredictConfig& config,
                  scene::Vocabulary vocabulary);
   void on_snapshot(msg::ModelSnapshot&& snapshot);
-  static constexpr std::uint32_t kNewestModel = std::numeric_limits<std::uint32_t>::max();
-  // Models waiting for their session's states: a session each, far more than the few a pipeline
-  // has in flight.
-  static constexpr std::size_t kMaxPendingModels = 64;
   // Adopts the newest waiting snapshot of a version up to max_version, if valid (else rejected
   // and reported); the older waiting ones are dropped.
   void adopt_pending_model(std::uint32_t max_version);
@@ -131,11 +126,6 @@ class PredictService {
   // With await_model, the newest model that may answer a state of session k: v(k+1), trained
   // on it, for its test days; v(k), trained before it, for its training days.
   static std::uint32_t newest_model_for(const msg::GraphState& state);
-  // Without await_model, the newest version a snapshot may have to be adopted now: any before
-  // the first state; after it, the model of the newest session the states reached or the version
-  // after the one in use, so a snapshot of a session the stream has not begun (a forged huge
-  // version) waits among the pending ones and never blocks the genuine models behind it.
-  std::uint32_t newest_model_in_reach() const;
   // A state before the model newest_model_for(state) is in use.
   bool needs_newer_model(const msg::GraphState& state) const;
   void hold(msg::GraphState&& state);
@@ -144,7 +134,6 @@ class PredictService {
   // After a state was answered (or rejected): the mark, persisted and published.
   Status mark_answered(const msg::GraphState& state);
   Status load_state();
-  Status publish_position();
   // With await_model every state passes here: answers the held states, in order, each after
   // adopting the newest model it may use, up to the first that still needs a newer model; an
   // error once that one waited longer than await_timeout_s.
@@ -155,42 +144,34 @@ class PredictService {
   // moves.
   Result<std::vector<PredictedMove>> predict(const scene::ParentVector& state, std::int32_t n_steps,
                                              msg::RelocationPrediction& prediction);
-  Status load_scores();
   // Scores the prediction made on `state` (unless scored before a restart); publishes, logs and
   // stores the scores of a day it closes, and stores the open day.
   Status score(const msg::GraphState& state, scene::ParentVector parent,
                std::vector<PredictedMove> moves, std::uint32_t model_version);
-  Status publish_day_score(const eval::DayScore& score);
   // Empty if the parent vector is usable; else the reason.
   std::optional<std::string> check_state(const std::vector<std::int16_t>& parent,
                                          scene::ParentVector& out) const;
   void log_prediction(const msg::RelocationPrediction& prediction) const;
 
-  dds::ServiceContext& ctx_;
+  dds::Endpoints endpoints_;
   PredictConfig config_;
   scene::Vocabulary vocabulary_;
   model::DynamicMask mask_;
-  Eigen::Index n_params_ = 0;  // n_params for the vocabulary's N
+  ModelGate gate_;
   std::unique_ptr<dds::Writer<msg::RelocationPredictionPubSubType>> predictions_;
-  std::unique_ptr<dds::Writer<msg::StreamPositionPubSubType>> position_;
+  std::unique_ptr<dds::PositionPublisher> position_;
   std::unique_ptr<dds::Writer<msg::DayScorePubSubType>> day_scores_;
   std::unique_ptr<dds::StatusReporter> status_;
   dds::Inbox<Item> inbox_;
-
-  std::mutex pending_mutex_;
-  // Snapshots not yet adopted, by version (at most kMaxPendingModels).
-  std::map<std::uint32_t, msg::ModelSnapshot> pending_models_;
 
   std::unique_ptr<model::Gtm<float>> model_;  // service thread only
   std::deque<msg::GraphState> held_;          // service thread only (await_model)
   // Since when held_.front() waits for its model.
   std::optional<std::chrono::steady_clock::time_point> front_blocked_since_;
-  std::uint64_t answered_seq_ = 0;                  // last state seq answered
-  std::uint64_t admitted_seq_ = 0;                  // last state seq taken in (answered or held)
-  std::int64_t newest_state_session_ = -1;          // of the states taken in (-1: none yet)
-  eval::PrequentialScorer scorer_;                  // service thread only
-  std::unique_ptr<store::ScoreStore> score_store_;  // null without scores_path
-  std::uint64_t scored_next_seq_ = 1;               // every state seq below it is scored
+  std::uint64_t answered_seq_ = 0;          // last state seq answered
+  std::uint64_t admitted_seq_ = 0;          // last state seq taken in (answered or held)
+  std::int64_t newest_state_session_ = -1;  // of the states taken in (-1: none yet)
+  OnlineScoring scoring_;                   // service thread only
   std::atomic<std::uint32_t> model_version_{0};
   std::atomic<std::uint64_t> n_predictions_{0};
   mutable std::mutex counts_mutex_;

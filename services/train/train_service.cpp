@@ -7,6 +7,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "streak/dds/model_version.hpp"
 #include "streak/dds/wire.hpp"
 #include "streak/learn/curation.hpp"
 #include "streak/learn/model_mask.hpp"
@@ -33,33 +34,20 @@ Result<std::unique_ptr<TrainService>> TrainService::create(dds::ServiceContext& 
     return make_error(ErrorCode::kIo, "{}: cannot create: {}", config.checkpoint_dir.string(),
                       error.message());
   }
-  auto snapshots =
-      dds::Writer<msg::ModelSnapshotPubSubType>::create(ctx, dds::topics::kModelSnapshots);
-  if (!snapshots) return snapshots.error();
-  self->snapshots_ = std::move(*snapshots);
-  auto features =
-      dds::Writer<msg::SampleFeaturesPubSubType>::create(ctx, dds::topics::kSampleFeatures);
-  if (!features) return features.error();
-  self->features_ = std::move(*features);
-  auto progress =
-      dds::Writer<msg::TrainingProgressPubSubType>::create(ctx, dds::topics::kTrainingProgress);
-  if (!progress) return progress.error();
-  self->progress_ = std::move(*progress);
-  auto status = dds::StatusReporter::create(ctx, "train");
-  if (!status) return status.error();
-  self->status_ = std::move(*status);
+  dds::Endpoints& io = self->endpoints_;
+  io.writer(dds::topics::kModelSnapshots, self->snapshots_);
+  io.writer(dds::topics::kSampleFeatures, self->features_);
+  io.writer(dds::topics::kTrainingProgress, self->progress_);
+  io.status_reporter(self->status_);
+  if (!io.status()) return io.status().error();
   if (auto resumed = self->resume_from_checkpoint(); !resumed) return resumed.error();
-  TrainService* owner = self.get();
-  auto sets = dds::Reader<msg::TrainingSetPubSubType>::create(
-      ctx, dds::topics::kTrainingSets,
-      [owner](msg::TrainingSet&& m) { owner->inbox_.push(std::move(m)); });
-  if (!sets) return sets.error();
-  self->sets_ = std::move(*sets);
+  io.reader(dds::topics::kTrainingSets, self->sets_, self->inbox_);
+  if (!io.status()) return io.status().error();
   return self;
 }
 
 TrainService::TrainService(dds::ServiceContext& ctx, const TrainServiceConfig& config)
-    : ctx_(ctx), config_(config) {}
+    : endpoints_(ctx, "train"), config_(config) {}
 
 Status TrainService::resume_from_checkpoint() {
   // The newest session_K.json (K = last completed session) holds everything to continue.
@@ -110,8 +98,7 @@ Status TrainService::run(const std::atomic<bool>& stop) {
       if (auto trained = train(next, *set); !trained) return trained;
     }
   }
-  snapshots_->wait_for_acknowledgments(std::chrono::seconds(30));
-  features_->wait_for_acknowledgments(std::chrono::seconds(30));
+  endpoints_.drain();
   spdlog::info("train: {} sessions trained", learner_->n_completed_sessions());
   status_->heartbeat(msg::STATE_STOPPING, "done", true);
   return ok_status();
@@ -283,8 +270,9 @@ Status TrainService::publish_features(std::int32_t session, const SessionSet& se
 
 Status TrainService::publish_snapshot(double train_seconds) {
   msg::ModelSnapshot snapshot;
-  snapshot.version(static_cast<std::uint32_t>(learner_->n_completed_sessions()));
-  snapshot.session(learner_->n_completed_sessions() - 1);
+  const std::int32_t session = learner_->n_completed_sessions() - 1;
+  snapshot.version(static_cast<std::uint32_t>(dds::model_version_for(session)));
+  snapshot.session(session);
   snapshot.strategy(learn::strategy_name(config_.training.strategy));
   snapshot.n_nodes(static_cast<std::uint32_t>(n_nodes_));
   snapshot.hidden(static_cast<std::uint32_t>(model::kHidden));

@@ -14,10 +14,7 @@
 #include <map>
 #include <memory>
 
-#include "streak/dds/inbox.hpp"
-#include "streak/dds/reader.hpp"
-#include "streak/dds/status_reporter.hpp"
-#include "streak/dds/writer.hpp"
+#include "streak/dds/endpoints.hpp"
 #include "streak/learn/learner.hpp"
 #include "streak/learn/training_set.hpp"
 
@@ -73,7 +70,7 @@ class TrainService {
   Status resend_features();
   Status publish_snapshot(double train_seconds);
 
-  dds::ServiceContext& ctx_;
+  dds::Endpoints endpoints_;
   TrainServiceConfig config_;
   std::unique_ptr<learn::Learner> learner_;
   std::unique_ptr<dds::Writer<msg::ModelSnapshotPubSubType>> snapshots_;

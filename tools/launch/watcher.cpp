@@ -6,6 +6,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include "streak/dds/model_version.hpp"
+#include "streak/dds/wire.hpp"
+
 namespace streak::launch {
 namespace {
 
@@ -147,11 +150,11 @@ void Watcher::on_prediction(const msg::RelocationPrediction& prediction) {
              .second) {
       return;  // answered twice (a crash between answering and persisting)
     }
-    if (prediction.split() == 1) {  // a test day
+    if (prediction.split() == dds::split_octet(scene::Split::kTest)) {
       ++n_test_predictions_;
       const auto session = session_of_.find(prediction.household());
       if (session == session_of_.end() ||
-          prediction.model_version() != static_cast<std::uint32_t>(session->second + 1)) {
+          prediction.model_version() != dds::model_version_for(session->second)) {
         ++n_test_by_another_model_;
       }
     }

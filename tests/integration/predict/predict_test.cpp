@@ -514,9 +514,15 @@ TEST_F(PredictServiceTest, AwaitModelFailsWhenTheSessionsModelNeverComes) {
 // Without await_model (live use) a state is answered at once by the model in use.
 TEST_F(PredictServiceTest, WithoutAwaitModelTestDayStatesAreAnsweredByTheModelInUse) {
   start(161);
-  publish_state_of(0, 1, scene::Split::kTest);
+  publish_state_of(0, 0, scene::Split::kTrain);  // before any model: v0
   ASSERT_TRUE(wait_predictions(1));
-  EXPECT_EQ(predictions_->items().front().model_version(), 0u);
+  publish_model(1, sticky_model(21).params());
+  ASSERT_TRUE(wait_until([&] { return sut_->model_version() == 1; }, kWait));
+  // Session 1's test day would await v2; live, the model in use (v1) answers it at once.
+  publish_state_of(1, 1, scene::Split::kTest);
+  ASSERT_TRUE(wait_predictions(2));
+  EXPECT_EQ(predictions_->items()[0].model_version(), 0u);
+  EXPECT_EQ(predictions_->items()[1].model_version(), 1u);
 }
 
 TEST_F(PredictServiceTest, RequestsAreAnsweredWithTheirIdAndSteps) {

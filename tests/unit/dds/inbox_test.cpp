@@ -31,9 +31,13 @@ TEST(InboxTest, APushIntoAFullInboxWaitsForAPop) {
     inbox.push(3);
     pushed = true;
   });
+  // The third push is inside push(), waiting for room, and has not returned.
+  ASSERT_TRUE(eventually([&] { return inbox.n_waiting_pushes() == 1; }));
+  EXPECT_FALSE(pushed.load());
   EXPECT_EQ(inbox.size(), 2u);
   EXPECT_EQ(inbox.pop(std::chrono::milliseconds(0)), 1);
   ASSERT_TRUE(eventually([&] { return pushed.load(); }));
+  EXPECT_EQ(inbox.n_waiting_pushes(), 0u);
   listener.join();
   EXPECT_EQ(inbox.size(), 2u);
   EXPECT_EQ(inbox.pop(std::chrono::milliseconds(0)), 2);
@@ -49,6 +53,8 @@ TEST(InboxTest, CloseReleasesAWaitingPushAndDropsItsItem) {
     inbox.push(2);
     pushed = true;
   });
+  ASSERT_TRUE(eventually([&] { return inbox.n_waiting_pushes() == 1; }));
+  EXPECT_FALSE(pushed.load());
   inbox.close();
   ASSERT_TRUE(eventually([&] { return pushed.load(); }));
   listener.join();

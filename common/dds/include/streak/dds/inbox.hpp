@@ -25,7 +25,9 @@ class Inbox {
   void push(T item) {
     {
       std::unique_lock lock(mutex_);
+      ++n_waiting_;
       room_.wait(lock, [this] { return items_.size() < capacity_ || closed_; });
+      --n_waiting_;
       if (closed_) return;
       items_.push_back(std::move(item));
     }
@@ -57,6 +59,11 @@ class Inbox {
     return items_.size();
   }
   std::size_t capacity() const { return capacity_; }
+  // Pushes waiting for room now (listener threads the inbox holds back).
+  std::size_t n_waiting_pushes() const {
+    std::lock_guard lock(mutex_);
+    return n_waiting_;
+  }
 
  private:
   const std::size_t capacity_;
@@ -64,6 +71,7 @@ class Inbox {
   std::condition_variable ready_;
   std::condition_variable room_;
   std::deque<T> items_;
+  std::size_t n_waiting_ = 0;
   bool closed_ = false;
 };
 
