@@ -7,7 +7,7 @@
 # made into OUT/security on the first run) unless --insecure. --live runs the robot's loop
 # instead: streak-robot-sim plays the households as a robot would, days are cut on its clock,
 # every day is predicted and scored online, then learned from (options after --live go to
-# streak-launch, e.g. --days-per-session 2 --robot-factor 5000 --epochs 10).
+# streak-launch, e.g. --days-per-session 2 --robot-realtime 5000 --epochs 10).
 #   bash deploy/run.sh [--data DIR] [--households household0,...] [--domain N] [--out DIR]
 #                      [--insecure] [--live [streak-launch options...]]
 set -euo pipefail

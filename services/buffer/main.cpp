@@ -3,9 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "buffer_service.hpp"
-#include "streak/dds/service_main.hpp"
-#include "streak/learn/strategy_options.hpp"
+#include "buffer_command_line.hpp"
 
 namespace {
 
@@ -40,36 +38,12 @@ streak::Status inspect(const streak::services::BufferServiceConfig& config) {
 int main(int argc, char** argv) {
   CLI::App app{"Stores samples in SQLite, publishes training sets, curates the memory buffer.",
                "streak-buffer"};
-  streak::dds::CommonOptions common;
-  streak::services::BufferServiceConfig config;
-  std::string strategy = "streak";
-  streak::learn::StrategyOverrides overrides;
-  bool inspect_only = false;
-  streak::dds::add_common_options(app, common, "buffer");
-  app.add_option("--data", config.data_dir, "dataset directory (vocabulary)");
-  app.add_option("--db", config.db_path, "SQLite database file (created if missing)")
-      ->capture_default_str();
-  app.add_flag("--create", config.initialise_empty_db,
-               "start a new database in an existing empty (0-byte) file; without it such a file "
-               "is refused, as a truncated database would be");
-  app.add_option("--strategy", strategy,
-                 "the trainer's preset: streak, streak-paper, finetuned or joint")
-      ->capture_default_str();
-  app.add_option("--seed", config.seed, "the trainer's seed (random selection)")
-      ->capture_default_str();
-  streak::learn::add_strategy_options(app, overrides);  // the trainer's flags; buffer ones used
-  app.add_option("--chunk-size", config.chunk_size, "samples per training-set message")
-      ->capture_default_str();
-  app.add_flag("--inspect", inspect_only, "print the sessions and the memory per session, exit");
+  streak::services::BufferCommandLine line;
+  streak::services::add_buffer_options(app, line);
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
-    if (inspect_only) return inspect(config);
-    if (config.data_dir.empty()) {
-      return streak::make_error(streak::ErrorCode::kConfig, "--data is required");
-    }
-    auto configured = streak::learn::configure_strategy(strategy, overrides);
-    if (!configured) return configured.error();
-    config.strategy = configured->strategy;
-    config.buffer = configured->buffer;
-    return streak::dds::run_service<streak::services::BufferService>(common, config);
+    if (line.inspect_only) return inspect(line.config);
+    auto config = streak::services::buffer_config(line);
+    if (!config) return config.error();
+    return streak::dds::run_service<streak::services::BufferService>(line.common, *config);
   });
 }

@@ -2,4 +2,4 @@
 # streak-dataset: statistics, validation and synthetic generation of STREAK datasets.
 streak_add_executable(NAME streak-dataset
   SOURCES main.cpp commands.cpp
-  DEPS streak_scene CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+  DEPS streak_scene streak_cli CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

@@ -38,16 +38,11 @@ HouseholdStats stats_of(const scene::Household& household) {
   return stats;
 }
 
-void print_error(const Error& error) { fmt::print(stderr, "error: {}\n", error.message); }
-
 }  // namespace
 
-int run_stats(const std::string& dir, scene::DatasetForm form, bool json) {
+Status run_stats(const std::string& dir, scene::DatasetForm form, bool json) {
   auto dataset = scene::load_dataset(dir, scene::LoadOptions{form, scene::kDefaultDtMin});
-  if (!dataset) {
-    print_error(dataset.error());
-    return 1;
-  }
+  if (!dataset) return dataset.error();
   nlohmann::json out;
   out["form"] = scene::form_name(dataset->form);
   out["vocabulary_nodes"] = dataset->vocabulary.size();
@@ -76,27 +71,21 @@ int run_stats(const std::string& dir, scene::DatasetForm form, bool json) {
     }
   }
   if (json) fmt::print("{}\n", out.dump(2));
-  return 0;
+  return ok_status();
 }
 
-int run_validate(const std::string& dir, scene::DatasetForm form) {
+Status run_validate(const std::string& dir, scene::DatasetForm form) {
   auto dataset = scene::load_dataset(dir, scene::LoadOptions{form, scene::kDefaultDtMin});
-  if (!dataset) {
-    print_error(dataset.error());
-    return 1;
-  }
+  if (!dataset) return dataset.error();
   fmt::print("OK: {} form, {} households, vocabulary {} nodes\n", scene::form_name(dataset->form),
              dataset->households.size(), dataset->vocabulary.size());
-  return 0;
+  return ok_status();
 }
 
-int run_synth(const std::string& dir, const scene::SyntheticConfig& config) {
-  if (auto written = scene::write_synthetic_dataset(dir, config); !written) {
-    print_error(written.error());
-    return 1;
-  }
+Status run_synth(const std::string& dir, const scene::SyntheticConfig& config) {
+  if (auto written = scene::write_synthetic_dataset(dir, config); !written) return written;
   fmt::print("wrote {} synthetic households to {}\n", config.n_households, dir);
-  return 0;
+  return ok_status();
 }
 
 }  // namespace streak::tools

@@ -12,10 +12,10 @@
 namespace streak::tools {
 
 // Per household: nodes, movable nodes, train/test days and samples, moves (change rows).
-int run_stats(const std::string& dir, scene::DatasetForm form, bool json);
+Status run_stats(const std::string& dir, scene::DatasetForm form, bool json);
 // Loads everything; prints OK or the first error.
-int run_validate(const std::string& dir, scene::DatasetForm form);
+Status run_validate(const std::string& dir, scene::DatasetForm form);
 // Writes a synthetic compact dataset to dir.
-int run_synth(const std::string& dir, const scene::SyntheticConfig& config);
+Status run_synth(const std::string& dir, const scene::SyntheticConfig& config);
 
 }  // namespace streak::tools

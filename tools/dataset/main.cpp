@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "streak/cli/run_main.hpp"
 
 int main(int argc, char** argv) {
   using streak::scene::DatasetForm;
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
   const std::map<std::string, DatasetForm> forms{
       {"auto", DatasetForm::kAuto}, {"compact", DatasetForm::kCompact}, {"raw", DatasetForm::kRaw}};
 
+  std::string log_level = "info";
+  streak::cli::add_log_level_option(app, log_level);
   std::string dir;
   DatasetForm form = DatasetForm::kAuto;
   bool json = false;
@@ -39,8 +42,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   synth->add_option("--seed", config.seed, "random seed")->capture_default_str();
 
-  CLI11_PARSE(app, argc, argv);
-  if (stats->parsed()) return streak::tools::run_stats(dir, form, json);
-  if (validate->parsed()) return streak::tools::run_validate(dir, form);
-  return streak::tools::run_synth(dir, config);
+  return streak::cli::run_main(app, argc, argv, [&]() -> streak::Status {
+    if (auto applied = streak::cli::apply_log_level(log_level); !applied) return applied;
+    if (stats->parsed()) return streak::tools::run_stats(dir, form, json);
+    if (validate->parsed()) return streak::tools::run_validate(dir, form);
+    return streak::tools::run_synth(dir, config);
+  });
 }

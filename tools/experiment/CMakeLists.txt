@@ -21,4 +21,4 @@ streak_add_library(NAME experiment
        spdlog::spdlog fmt::fmt Boost::headers)
 streak_add_executable(NAME streak-experiment
   SOURCES main.cpp
-  DEPS streak_experiment CLI11::CLI11 spdlog::spdlog)
+  DEPS streak_experiment streak_cli CLI11::CLI11 spdlog::spdlog)

@@ -11,6 +11,8 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "streak/cli/run_main.hpp"
+#include "streak/eval/decision_rule_options.hpp"
 #include "streak/experiment/experiment.hpp"
 #include "streak/experiment/summary.hpp"
 
@@ -18,20 +20,9 @@ namespace {
 
 using namespace streak;
 
-int finish(const Status& status) {
-  if (status.ok()) return 0;
-  spdlog::error("{}", status.error().message);
-  return 1;
-}
-
 // The decision rule's options (eval::DecisionRule) of `run` and `evaluate`.
 void add_rule_options(CLI::App& cmd, eval::DecisionRule& rule, std::vector<double>& sweep) {
-  cmd.add_option("--threshold", rule.threshold, "confidence threshold of a predicted move")
-      ->capture_default_str();
-  cmd.add_option("--move-ratio", rule.move_ratio,
-                 "a node moves when its most probable other parent has at least this times the "
-                 "probability of its current one (1: the paper's argmax rule; < 1: more moves)")
-      ->capture_default_str();
+  eval::add_decision_rule_options(cmd, rule);
   cmd.add_option("--sweep-ratios", sweep,
                  "also score these move ratios on the same rollouts (results.json by_move_ratio; "
                  "for choosing --move-ratio on validation days)")
@@ -40,9 +31,11 @@ void add_rule_options(CLI::App& cmd, eval::DecisionRule& rule, std::vector<doubl
 
 }  // namespace
 
-int main(int argc, char** argv) try {
+int main(int argc, char** argv) {
   CLI::App app{"streak-experiment: STREAK's continual-learning protocol, report and evaluation"};
   app.require_subcommand(1);
+  std::string log_level = "info";
+  cli::add_log_level_option(app, log_level);
 
   experiment::RunOptions run;
   auto* run_cmd = app.add_subcommand("run",
@@ -52,10 +45,7 @@ int main(int argc, char** argv) try {
                       "dataset directory (default: the embedded synthetic households, "
                       "generated into OUT/data)");
   run_cmd->add_option("--out", run.out_dir, "output directory")->capture_default_str();
-  run_cmd
-      ->add_option("--strategies", run.strategies,
-                   "presets: finetuned, joint (complete), streak (the default STREAK), "
-                   "streak-paper (the paper's recipe)")
+  run_cmd->add_option("--strategies", run.strategies, "presets: " + learn::strategy_presets_help())
       ->delimiter(',')
       ->capture_default_str();
   run_cmd->add_option("--epochs", run.n_epochs, "epochs per session")->capture_default_str();
@@ -160,15 +150,12 @@ int main(int argc, char** argv) try {
   calibrate_cmd->add_flag("--plots,!--no-plots", calibrate.plots, "write the trade-off plots")
       ->capture_default_str();
 
-  CLI11_PARSE(app, argc, argv);
-  if (run_cmd->parsed()) {
-    return finish(experiment::run_experiment(run));
-  }
-  if (report_cmd->parsed()) return finish(experiment::write_report(report));
-  if (summarize_cmd->parsed()) return finish(experiment::summarize_runs(summarize, std::cout));
-  if (calibrate_cmd->parsed()) return finish(experiment::calibrate(calibrate, std::cout));
-  return finish(experiment::evaluate_checkpoint(evaluate, std::cout));
-} catch (const std::exception& e) {
-  spdlog::error("{}", e.what());
-  return 1;
+  return cli::run_main(app, argc, argv, [&]() -> Status {
+    if (auto applied = cli::apply_log_level(log_level); !applied) return applied;
+    if (run_cmd->parsed()) return experiment::run_experiment(run);
+    if (report_cmd->parsed()) return experiment::write_report(report);
+    if (summarize_cmd->parsed()) return experiment::summarize_runs(summarize, std::cout);
+    if (calibrate_cmd->parsed()) return experiment::calibrate(calibrate, std::cout);
+    return experiment::evaluate_checkpoint(evaluate, std::cout);
+  });
 }

@@ -19,6 +19,7 @@
 #include <spdlog/spdlog.h>
 
 #include "service_args.hpp"
+#include "streak/dds/model_version.hpp"
 #include "streak/dds/service_main.hpp"
 #include "streak/learn/strategy_options.hpp"
 #include "streak/scene/dataset.hpp"
@@ -144,6 +145,9 @@ Status launch_pipeline(LaunchOptions& options) {
   if (!source) return source.error();
   if (settings.households.empty()) settings.households = source->household_names();
   const auto n_sessions = static_cast<std::uint32_t>(settings.households.size());
+  // The last session's model ends a dataset run.
+  const auto final_model =
+      static_cast<std::uint32_t>(sdds::model_version_for(std::int64_t{n_sessions} - 1));
 
   auto ctx = sdds::ServiceContext::create(options.common.dds);
   if (!ctx) return ctx.error();
@@ -190,9 +194,9 @@ Status launch_pipeline(LaunchOptions& options) {
     if (!supervisor.done(settings.live.on ? "robot-sim" : "ingest")) {
       what.push_back(settings.live.on ? "the robot's run" : "ingest's stream");
     }
-    if (watcher.newest_model() < n_sessions) {
+    if (watcher.newest_model() < final_model) {
       what.push_back(
-          fmt::format("model version {} (newest {})", n_sessions, watcher.newest_model()));
+          fmt::format("model version {} (newest {})", final_model, watcher.newest_model()));
     }
     if (watcher.n_predictions() < watcher.n_states()) {
       what.push_back(fmt::format("predictions for {} of {} state ticks",
@@ -240,7 +244,7 @@ Status launch_pipeline(LaunchOptions& options) {
   std::optional<std::chrono::steady_clock::time_point> robot_done;
   while (!stop) {
     if (auto supervised = supervise(); !supervised) return supervised;
-    if (!settings.live.on && supervisor.done("ingest") && watcher.newest_model() >= n_sessions) {
+    if (!settings.live.on && supervisor.done("ingest") && watcher.newest_model() >= final_model) {
       break;
     }
     if (settings.live.on && supervisor.done("robot-sim")) {
@@ -327,7 +331,8 @@ int main(int argc, char** argv) {
                  "dataset directory (default: generate the embedded synthetic households)");
   app.add_option("--households", pipeline.households, "households in session order")
       ->delimiter(',');
-  app.add_option("--strategy", pipeline.strategy, "streak, streak-paper, finetuned or joint")
+  app.add_option("--strategy", pipeline.strategy,
+                 "preset: " + streak::learn::strategy_presets_help())
       ->capture_default_str();
   app.add_option("--epochs", pipeline.epochs, "epochs per session")->capture_default_str();
   app.add_option("--seed", pipeline.seed, "the trainer's seed")->capture_default_str();
@@ -348,7 +353,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-days", live.max_days, "live: days per household (0: all)")
       ->capture_default_str();
-  app.add_option("--robot-factor", live.factor,
+  app.add_option("--robot-realtime", live.factor,
                  "live: the robot's pace, F x real time (0: as fast as ingest takes it)")
       ->capture_default_str();
   app.add_flag("--await-model", live.await_model,

@@ -63,11 +63,11 @@ std::vector<ServiceCommand> service_commands(const PipelineSettings& s) {
     commands[2].args.push_back("--await-model");  // predict: no model on the days it learned
   }
   commands.push_back({"ingest", std::move(ingest)});
-  std::vector<std::string> robot{"--data",     s.data_dir,
-                                 "--days",     s.live.days,
-                                 "--max-days", std::to_string(s.live.max_days),
-                                 "--factor",   learn::exact_flag_value(s.live.factor),
-                                 "--readers",  "1"};
+  std::vector<std::string> robot{"--data",         s.data_dir,
+                                 "--days",         s.live.days,
+                                 "--max-days",     std::to_string(s.live.max_days),
+                                 "--realtime",     learn::exact_flag_value(s.live.factor),
+                                 "--wait-readers", "1"};
   robot.insert(robot.end(), households.begin(), households.end());
   commands.push_back({"robot-sim", std::move(robot)});
   return commands;

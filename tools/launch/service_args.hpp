@@ -9,8 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "streak/learn/learner.hpp"
 #include "streak/learn/seed.hpp"
 #include "streak/learn/strategy_options.hpp"
+#include "streak/scene/live_clock.hpp"
+#include "streak/scene/live_days.hpp"
 
 namespace streak::launch {
 
@@ -24,7 +27,7 @@ struct PipelineSettings {
   std::string predict_scores;           // the predictor's online scores (SQLite)
   std::vector<std::string> households;  // session order
   std::string strategy = "streak";
-  int epochs = 50;
+  int epochs = learn::kDefaultEpochs;
   std::uint64_t seed = learn::kDefaultSeed;
   learn::StrategyOverrides learning;  // handed on to buffer and train as given
   double realtime = 0.0;              // ingest pace: 0 full speed, F x real time
@@ -32,7 +35,7 @@ struct PipelineSettings {
   struct Live {
     bool on = false;
     std::string ingest_state;  // the robot's input log (SQLite)
-    std::string day_start = "05:00";
+    std::string day_start = scene::clock_time_text(scene::LiveOptions{}.day_start_min);
     int days_per_session = 1;
     std::string days = "all";  // the robot plays train, test or all days of each household
     int max_days = 0;          // per household (0: all)

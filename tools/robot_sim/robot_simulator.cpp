@@ -19,7 +19,7 @@ double wall_seconds() {
 
 Status check_config(const RobotSimConfig& config, const scene::DatasetSource& source) {
   if (!(config.factor >= 0.0) || !std::isfinite(config.factor)) {
-    return make_error(ErrorCode::kConfig, "--factor {} must be >= 0", config.factor);
+    return make_error(ErrorCode::kConfig, "--realtime {} must be >= 0", config.factor);
   }
   if (!(config.clock_period_s > 0.0) || !std::isfinite(config.clock_period_s)) {
     return make_error(ErrorCode::kConfig, "--clock-period {} s must be positive",

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   CLI::App app{"Prints the DDS Security governance or an identity's permissions (XML to sign).",
                "streak-security"};
   app.require_subcommand(1);
+  std::string log_level = "info";
+  streak::cli::add_log_level_option(app, log_level);
   auto* governance = app.add_subcommand("governance", "the domain rules of the pipeline");
   std::string rtps_protection = "NONE";
   governance
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
   permissions->add_option("--not-before", grant.not_before, "UTC YYYY-MM-DDTHH:MM:SS")->required();
   permissions->add_option("--not-after", grant.not_after, "UTC YYYY-MM-DDTHH:MM:SS")->required();
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
+    if (auto applied = streak::cli::apply_log_level(log_level); !applied) return applied;
     if (governance->parsed()) {
       auto protection = streak::security::parse_rtps_protection(rtps_protection);
       if (!protection) return protection.error();

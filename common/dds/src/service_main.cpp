@@ -81,11 +81,7 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
       ->capture_default_str()
       ->envname("STREAK_PEER_TIMEOUT")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--log-level", options.log_level,
-                 "trace, debug (with Fast DDS's warnings), info, warn, error (env "
-                 "STREAK_LOG_LEVEL)")
-      ->capture_default_str()
-      ->envname("STREAK_LOG_LEVEL");
+  cli::add_log_level_option(app, options.log_level, " (with Fast DDS's warnings)");
 }
 
 Status apply_common_options(CommonOptions& options) {
@@ -93,11 +89,8 @@ Status apply_common_options(CommonOptions& options) {
   if (!transport) return transport.error();
   options.dds.transport = *transport;
   options.dds.peers = split_list(options.peers);
-  const auto level = spdlog::level::from_str(options.log_level);
-  if (level == spdlog::level::off && options.log_level != "off") {
-    return make_error(ErrorCode::kConfig, "unknown log level '{}'", options.log_level);
-  }
-  spdlog::set_level(level);
+  if (Status applied = cli::apply_log_level(options.log_level); !applied) return applied;
+  const spdlog::level::level_enum level = spdlog::get_level();
   // Fast DDS's own warnings (discovery, security handshakes) at debug and trace; errors always.
   eprosima::fastdds::dds::Log::SetVerbosity(level <= spdlog::level::debug
                                                 ? eprosima::fastdds::dds::Log::Warning
@@ -113,27 +106,6 @@ const std::atomic<bool>& stop_requested() {
   }();
   (void)installed;
   return g_stop;
-}
-
-int run_main(CLI::App& app, int argc, char** argv, const std::function<Status()>& body) {
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);  // prints the help, or the error and a hint
-    return code == 0 ? 0 : 2;      // --help is no error; CLI11's own codes are 105-114
-  }
-  spdlog::set_pattern(fmt::format("[%H:%M:%S.%e] [{}] [%^%l%$] %v", app.get_name()));
-  try {
-    const Status status = body();
-    if (!status) {
-      spdlog::error("{}", status.error().message);
-      return status.error().code == ErrorCode::kConfig ? 2 : 1;
-    }
-    return 0;
-  } catch (const std::exception& e) {
-    spdlog::critical("unexpected exception: {}", e.what());
-    return 1;
-  }
 }
 
 }  // namespace streak::dds

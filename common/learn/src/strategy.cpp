@@ -2,7 +2,10 @@
 // The offline strategy driver: a Learner plus the memory buffer (see strategy.hpp).
 #include "streak/learn/strategy.hpp"
 
+#include <array>
 #include <utility>
+
+#include <fmt/format.h>
 
 #include "streak/core/check.hpp"
 #include "streak/learn/curation.hpp"
@@ -43,8 +46,33 @@ Result<StrategyConfig> strategy_preset(std::string_view name) {
   return config;
 }
 
+namespace {
+
+struct Preset {
+  const char* name;
+  const char* summary;
+};
+constexpr std::array kPresets{
+    Preset{"finetuned", "the lower bound: D_k alone"},
+    Preset{"joint", "or complete, the upper bound: D_0..D_k from scratch"},
+    Preset{"streak", "the default STREAK"},
+    Preset{"streak-paper", "the paper's recipe"},
+};
+
+}  // namespace
+
 std::vector<std::string> strategy_preset_names() {
-  return {"finetuned", "joint", "streak", "streak-paper"};
+  std::vector<std::string> names;
+  for (const Preset& preset : kPresets) names.emplace_back(preset.name);
+  return names;
+}
+
+std::string strategy_presets_help() {
+  std::string help;
+  for (const Preset& preset : kPresets) {
+    help += fmt::format("{}{} ({})", help.empty() ? "" : ", ", preset.name, preset.summary);
+  }
+  return help;
 }
 
 StrategyRunner::StrategyRunner(model::DynamicMask mask, StrategyConfig config, MemoryStore& store)

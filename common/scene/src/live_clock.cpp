@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <limits>
 
+#include <fmt/format.h>
+
 namespace streak::scene {
 
 Result<double> parse_clock_time(const std::string& text) {
@@ -18,6 +20,11 @@ Result<double> parse_clock_time(const std::string& text) {
     return make_error(ErrorCode::kConfig, "time of day '{}' is not HH:MM (00:00 .. 23:59)", text);
   }
   return hours * 60.0 + minutes;
+}
+
+std::string clock_time_text(double minutes) {
+  const auto whole = static_cast<long>(std::floor(minutes));
+  return fmt::format("{:02d}:{:02d}", whole / 60, whole % 60);
 }
 
 Result<LiveCalendar> LiveCalendar::create(double day_start_min, double utc_offset_min) {

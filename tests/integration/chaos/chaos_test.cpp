@@ -178,7 +178,7 @@ TEST(ChaosTest, LiveModeEveryServiceKilledOnceLearnsTheRobotsDaysAsTheOfflineCor
   // killed too: played again from its start, what ingest logged before is left out.
   run_chaos_launch(
       kLiveDomain, dir,
-      {"--live", "--days-per-session", "2", "--robot-factor", "40000", "--chaos-window", "15"},
+      {"--live", "--days-per-session", "2", "--robot-realtime", "40000", "--chaos-window", "15"},
       {"ingest", "graph", "buffer", "train", "predict", "robot-sim"}, output);
   if (::testing::Test::HasFatalFailure()) return;
 

@@ -192,7 +192,7 @@ TEST_F(HostileTest, ARobotReportingAnotherHouseholdAndAFarFutureClockChangesNoth
     ahead.stamp_s(seen[1].stamp_s() + 365 * 86400.0);
     struck = (*forged_reports)->write(moved).ok() && (*forged_clock)->write(ahead).ok();
   });
-  launch(kDomain, {"--live", "--days-per-session", "2", "--robot-factor", "20000"});
+  launch(kDomain, {"--live", "--days-per-session", "2", "--robot-realtime", "20000"});
   ended = true;
   strike.join();
   if (HasFatalFailure()) return;

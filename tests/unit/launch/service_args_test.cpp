@@ -6,9 +6,18 @@
 #include "service_args.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "buffer_command_line.hpp"
+#include "graph_command_line.hpp"
+#include "ingest_command_line.hpp"
+#include "predict_command_line.hpp"
+#include "robot_command_line.hpp"
+#include "train_command_line.hpp"
 
 namespace streak::launch {
 namespace {
@@ -110,6 +119,115 @@ TEST(ServiceArgsTest, AnUnsetLearningFlagLeavesThePresetsValue) {
   for (const ServiceCommand& command : service_commands(s)) {
     EXPECT_EQ(value_of(command, "--lambda"), "") << command.name;
   }
+}
+
+// argv parsed by the executable's own options, as its main does (the DDS flags the launcher adds
+// to every service included); the error text, or "" when the parse and the config succeed.
+template <class Line, class Config>
+std::string parse_with(const ServiceCommand& command, void (*add_options)(CLI::App&, Line&),
+                       Result<Config> (*config_of)(const Line&), Line& line,
+                       std::optional<Config>& config) {
+  CLI::App app{"test", "streak-" + command.name};
+  add_options(app, line);
+  std::vector<std::string> argv = command.args;
+  for (const char* flag : {"--domain", "9", "--transport", "loopback", "--log-level", "warn"}) {
+    argv.emplace_back(flag);
+  }
+  std::reverse(argv.begin(), argv.end());  // CLI11 takes a vector last argument first
+  try {
+    app.parse(argv);
+  } catch (const CLI::ParseError& e) {
+    return e.what();
+  }
+  auto made = config_of(line);
+  if (!made) return made.error().message;
+  config = *made;
+  return "";
+}
+
+TEST(ServiceArgsTest, EveryExecutableParsesTheArgvTheLauncherGivesIt) {
+  PipelineSettings s = settings();
+  s.epochs = 7;
+  s.live.on = true;
+  s.live.ingest_state = "out/ingest-live.sqlite";
+  s.live.factor = 20000;
+  s.live.day_start = "06:30";
+  for (const ServiceCommand& command : service_commands(s)) {
+    SCOPED_TRACE(command.name);
+    if (command.name == "buffer") {
+      services::BufferCommandLine line;
+      std::optional<services::BufferServiceConfig> config;
+      ASSERT_EQ(
+          parse_with(command, services::add_buffer_options, services::buffer_config, line, config),
+          "");
+      EXPECT_EQ(config->db_path, "buffer.db");
+      EXPECT_EQ(config->buffer.beta, 5.0);  // the streak preset's
+      EXPECT_EQ(line.overrides.lambda, 1e-7);
+    } else if (command.name == "train") {
+      services::TrainCommandLine line;
+      std::optional<services::TrainServiceConfig> config;
+      ASSERT_EQ(
+          parse_with(command, services::add_train_options, services::train_config, line, config),
+          "");
+      EXPECT_EQ(config->training.n_epochs, 7);
+      EXPECT_EQ(config->training.consolidation.lambda, 1e-7);
+      EXPECT_EQ(config->checkpoint_dir, "checkpoints");
+      EXPECT_EQ(line.common.dds.domain_id, 9);
+    } else if (command.name == "predict") {
+      services::PredictCommandLine line;
+      std::optional<services::PredictConfig> config;
+      ASSERT_EQ(parse_with(command, services::add_predict_options, services::predict_config, line,
+                           config),
+                "");
+      EXPECT_EQ(config->state_path, "out/predict-state.json");
+      EXPECT_EQ(config->scores_path, "out/predict-scores.db");
+    } else if (command.name == "graph") {
+      services::GraphCommandLine line;
+      std::optional<services::GraphConfig> config;
+      ASSERT_EQ(
+          parse_with(command, services::add_graph_options, services::graph_config, line, config),
+          "");
+      EXPECT_EQ(config->exit_after_sessions, 0) << "live: the sessions are not known ahead";
+    } else if (command.name == "ingest") {
+      services::IngestCommandLine line;
+      std::optional<services::IngestConfig> config;
+      ASSERT_EQ(
+          parse_with(command, services::add_ingest_options, services::ingest_config, line, config),
+          "");
+      EXPECT_TRUE(config->live);
+      EXPECT_EQ(config->state_path, "out/ingest-live.sqlite");
+      EXPECT_EQ(config->live_options.day_start_min, 6 * 60 + 30);
+    } else if (command.name == "robot-sim") {
+      robot_sim::RobotCommandLine line;
+      std::optional<robot_sim::RobotSimConfig> config;
+      ASSERT_EQ(
+          parse_with(command, robot_sim::add_robot_options, robot_sim::robot_config, line, config),
+          "");
+      EXPECT_EQ(config->factor, 20000);
+      EXPECT_EQ(config->households, (std::vector<std::string>{"h2", "h0"}));
+      EXPECT_EQ(config->readers.n_readers, 1);
+    } else {
+      ADD_FAILURE() << "no parser for " << command.name;
+    }
+  }
+}
+
+TEST(ServiceArgsTest, TheDatasetRunsIngestAndGraphParseToo) {
+  const auto commands = service_commands(settings());
+  services::IngestCommandLine ingest;
+  std::optional<services::IngestConfig> ingest_config;
+  ASSERT_EQ(parse_with(command_of(commands, "ingest"), services::add_ingest_options,
+                       services::ingest_config, ingest, ingest_config),
+            "");
+  EXPECT_EQ(ingest_config->households, (std::vector<std::string>{"h2", "h0"}));
+  EXPECT_EQ(ingest_config->realtime_factor, 1e-7);
+  EXPECT_TRUE(ingest_config->await_model);
+  services::GraphCommandLine graph;
+  std::optional<services::GraphConfig> graph_config;
+  ASSERT_EQ(parse_with(command_of(commands, "graph"), services::add_graph_options,
+                       services::graph_config, graph, graph_config),
+            "");
+  EXPECT_EQ(graph_config->exit_after_sessions, 2);
 }
 
 }  // namespace

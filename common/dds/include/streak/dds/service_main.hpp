@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "streak/cli/run_main.hpp"
 #include "streak/core/result.hpp"
 #include "streak/dds/await_readers.hpp"
 #include "streak/dds/context.hpp"
@@ -46,9 +47,8 @@ Status apply_common_options(CommonOptions& options);
 // Installs SIGINT/SIGTERM handlers (once) and returns the flag they set.
 const std::atomic<bool>& stop_requested();
 
-// Parses argv into `app`, runs `body`, logs a failure and returns the process exit code
-// (0 ok, 1 runtime error, 2 usage error). Exceptions are caught here and only here.
-int run_main(CLI::App& app, int argc, char** argv, const std::function<Status()>& body);
+// The main wrapper of every executable (exit codes 0 ok, 1 failure, 2 usage).
+using cli::run_main;
 
 // The body every service's main shares (the "component main" of ROS 2): apply the common options,
 // create the participant, construct the service with its config, run it until SIGINT/SIGTERM, or

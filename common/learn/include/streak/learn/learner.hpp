@@ -39,9 +39,11 @@
 namespace streak::learn {
 
 // What training a session takes: the trainer service's whole learning configuration.
+inline constexpr std::int32_t kDefaultEpochs = 50;  // per session (paper)
+
 struct TrainingConfig {
   Strategy strategy = Strategy::kStreak;
-  std::int32_t n_epochs = 50;                             // per session (paper)
+  std::int32_t n_epochs = kDefaultEpochs;
   std::uint64_t seed = kDefaultSeed;                      // model initialisation, joint shuffle
   model::AdamConfig adam;                                 // lr 1e-3
   bool reset_adam = false;                                // finetuned, streak

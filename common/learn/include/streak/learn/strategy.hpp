@@ -40,6 +40,8 @@ Status validate_strategy_config(const StrategyConfig& config);
 Result<StrategyConfig> strategy_preset(std::string_view name);
 // The preset names, in report order.
 std::vector<std::string> strategy_preset_names();
+// The presets for a --help: "finetuned (...), joint (...), ...".
+std::string strategy_presets_help();
 
 // Looks a sample up by key (checkpoint restore rebuilds the memory from the dataset).
 using SampleLookup = std::function<const scene::Sample*(const SampleKey&)>;

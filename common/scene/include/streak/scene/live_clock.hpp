@@ -20,6 +20,9 @@ inline constexpr double kMinutesPerDay = 1440.0;
 
 // "HH:MM" (00:00 .. 23:59) as minutes since midnight; kConfig naming the text otherwise.
 Result<double> parse_clock_time(const std::string& text);
+// Minutes since midnight as "HH:MM" (the minute it falls in; hours past 24 stay as they are, a
+// day's own clock).
+std::string clock_time_text(double minutes);
 
 // A moment of robot time on the live calendar.
 struct LiveTime {

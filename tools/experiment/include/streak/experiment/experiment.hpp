@@ -37,7 +37,7 @@ struct RunOptions {
   std::filesystem::path out_dir = "experiment-out";
   // Strategy presets (learn::strategy_preset); each runs into OUT/<name>.
   std::vector<std::string> strategies = {"finetuned", "joint", "streak", "streak-paper"};
-  std::int32_t n_epochs = 50;
+  std::int32_t n_epochs = learn::kDefaultEpochs;
   learn::StrategyOverrides overrides;  // applied to every preset it concerns
   std::int32_t horizon_min = 10;       // tables only: a scene::Horizon
   eval::DecisionRule rule;             // the evaluation's (the paper's argmax rule by default)
