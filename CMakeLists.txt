@@ -68,6 +68,7 @@ add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(services)
 add_subdirectory(tools)
+add_subdirectory(deploy/systemd)  # the units of a robot deployment
 if(STREAK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -39,7 +39,10 @@ function(streak_add_executable)
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS})
   streak_target_options(${ARG_NAME})
   if(ARG_NAME MATCHES "^streak-")  # the programs, not the benchmarks
-    install(TARGETS ${ARG_NAME} RUNTIME DESTINATION bin)
+    # A component per program: `cmake --install BUILD --component streak-predict` installs one
+    # (tests/integration/systemd installs the five services and their units); no --component
+    # installs them all.
+    install(TARGETS ${ARG_NAME} RUNTIME DESTINATION bin COMPONENT ${ARG_NAME})
   endif()
 endfunction()
 
