@@ -19,7 +19,7 @@ dev_packages=(
   git sqlite3 fastdds-tools
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox docker-compose clang-format
-  iproute2 nftables python3
+  iproute2 nftables python3 systemd
   clang-14 libfuzzer-14-dev
 )
 container_packages=(podman runc podman-compose mmdebstrap netavark aardvark-dns iptables uidmap python3)

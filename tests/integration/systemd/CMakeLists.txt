@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: Apache-2.0
+# The systemd units of deploy/systemd as `cmake --install` ships them, through `systemd-analyze
+# verify` and `systemd-analyze security --offline` (no running systemd needed). Installs the
+# units and the five services (their install components) into a staging folder; skipped (exit
+# 77) without systemd-analyze.
+add_test(NAME systemd_units
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_units.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(systemd_units PROPERTIES
+  LABELS "integration;deploy" SKIP_RETURN_CODE 77 TIMEOUT 300)
