@@ -4,8 +4,9 @@
 # another prefix than the one configured, so the units are rendered at install time, from the
 # prefix the files are installed under: what `cmake --install` writes is what the tests verify
 # (tests/integration/systemd). Units and the sysusers.d file go where systemd looks for them:
-# PREFIX/lib/systemd/system and PREFIX/lib/sysusers.d for the prefixes /usr and /usr/local, else
-# /etc/systemd/system and /etc/sysusers.d (STREAK_SYSTEMD_UNITDIR, STREAK_SYSUSERSDIR override).
+# PREFIX/lib/systemd/system, PREFIX/lib/sysusers.d and PREFIX/lib/tmpfiles.d for the prefixes /usr
+# and /usr/local, else /etc/systemd/system, /etc/sysusers.d and /etc/tmpfiles.d
+# (STREAK_SYSTEMD_UNITDIR and STREAK_SYSUSERSDIR override; tmpfiles.d goes beside sysusers.d).
 # The environment file's template goes to PREFIX/share/streak/streak.env: install.sh copies it to
 # /etc/streak/streak.env only when that does not exist yet, never over an edited one.
 include(GNUInstallDirs)
@@ -59,6 +60,9 @@ install(CODE "
   file(INSTALL \${units} DESTINATION \"\${unitdir}\" FILE_PERMISSIONS OWNER_READ OWNER_WRITE
        GROUP_READ WORLD_READ)
   file(INSTALL \"${CMAKE_CURRENT_SOURCE_DIR}/streak.sysusers\" DESTINATION \"\${sysusersdir}\"
+       RENAME streak.conf FILE_PERMISSIONS OWNER_READ OWNER_WRITE GROUP_READ WORLD_READ)
+  string(REPLACE sysusers.d tmpfiles.d tmpfilesdir \"\${sysusersdir}\")
+  file(INSTALL \"${CMAKE_CURRENT_SOURCE_DIR}/streak.tmpfiles\" DESTINATION \"\${tmpfilesdir}\"
        RENAME streak.conf FILE_PERMISSIONS OWNER_READ OWNER_WRITE GROUP_READ WORLD_READ)
 " COMPONENT systemd)
 install(FILES streak.env DESTINATION ${CMAKE_INSTALL_DATADIR}/streak COMPONENT systemd)

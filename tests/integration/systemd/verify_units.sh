@@ -108,6 +108,19 @@ if command -v systemd-sysusers >/dev/null; then
   systemd-sysusers --root="$stage/root" >/dev/null 2>&1 || fail "systemd-sysusers --root failed"
   grep -q '^streak:' "$stage/root/etc/passwd" || fail "sysusers.d/streak.conf made no streak user"
   echo "verify_units: systemd-sysusers makes '$(grep '^streak:' "$stage/root/etc/passwd")'"
+  # The shipped tmpfiles.d file makes every state directory the units hide from each other.
+  systemd-tmpfiles --root="$stage/root" --create >/dev/null 2>&1 ||
+    fail "systemd-tmpfiles --root --create failed"
+  uid=$(awk -F: '$1 == "streak" { print $3 }' "$stage/root/etc/passwd")
+  for role in "${roles[@]}"; do
+    dir=$stage/root/var/lib/streak/$role
+    [ "$(stat -c '%a %u' "$dir" 2>/dev/null)" = "700 $uid" ] ||
+      fail "tmpfiles.d/streak.conf did not make /var/lib/streak/$role 0700 streak"
+    grep -q "^InaccessiblePaths=.*%S/streak/$role\b" "$unitdir"/streak-*.service ||
+      fail "no unit hides /var/lib/streak/$role"
+  done
+  echo "verify_units: systemd-tmpfiles makes /var/lib/streak/ROLE (0700 streak) for ${roles[*]}," \
+    "each hidden from the other units"
 fi
 
 # Exposure of each service unit (0 = fully confined, 10 = unconfined), offline.
