@@ -14,7 +14,9 @@
 # - the services exchange data over shared memory (each maps the others' Fast DDS segments);
 # - a SIGKILLed predictor is restarted by systemd and continues where it was;
 # - a configuration error (exit 2) is not restarted;
-# - stopping streak.target stops all five with success and leaves /dev/shm empty.
+# - stopping streak.target stops all five with success and leaves /dev/shm empty;
+# - live mode with the shipped streak.env: streak-robot-sim plays the households as the robot,
+#   ingest closes a learning session each night, models are trained and days scored.
 #   boot_units.sh BUILD_DIR DOMAIN
 # Needs root with CAP_SYS_ADMIN (mounts, namespaces) and systemd installed (not running); skipped
 # (exit 77) where a container forbids that.
@@ -28,7 +30,8 @@ fail() { echo "boot_units: FAIL: $*" >&2; exit 1; }
 [ "$(id -u)" -eq 0 ] || skip "needs root"
 [ -x /lib/systemd/systemd ] || skip "no /lib/systemd/systemd (apt-get install systemd)"
 unshare --mount --pid --fork --net --cgroup true 2>/dev/null || skip "no namespaces here"
-for exe in tools/dataset/streak-dataset tools/security/streak-security; do
+for exe in tools/dataset/streak-dataset tools/security/streak-security \
+  tools/robot_sim/streak-robot-sim; do
   [ -x "$build/$exe" ] || fail "$build/$exe not built"
 done
 
@@ -67,6 +70,13 @@ bash "$repo/deploy/systemd/install.sh" --build "$build" --root "$r" --certs "$wo
   >"$work/install.log" 2>&1 || { cat "$work/install.log"; exit 1; }
 mkdir -p "$r/srv/streak/data"
 cp -a "$work/data/." "$r/srv/streak/data/"
+# The robot of the live phase: the simulator and the robot identity (not a service's, so not
+# installed by install.sh).
+install -m 0755 "$build/tools/robot_sim/streak-robot-sim" "$r/usr/local/bin/"
+group=$(awk -F: '$1 == "streak" { print $3 }' "$r/etc/group")
+install -d -m 0750 -o 0 -g "$group" "$r/etc/streak/security/robot"
+install -m 0640 -o 0 -g "$group" "$work/certs/robot/cert.pem" "$work/certs/robot/key.pem" \
+  "$work/certs/robot/permissions.p7s" "$r/etc/streak/security/robot/"
 sed -i -e "s/^STREAK_DOMAIN_ID=.*/STREAK_DOMAIN_ID=$domain/" \
   -e 's/^STREAK_INGEST_ARGS=.*/STREAK_INGEST_ARGS="--await-model"/' \
   -e 's/^STREAK_TRAIN_ARGS=.*/STREAK_TRAIN_ARGS="--epochs 2"/' "$r/etc/streak/streak.env"
@@ -89,6 +99,13 @@ done
 [ -n "$sd_pid" ] || { cat "$work/boot.log"; fail "no systemd in the namespace after 60 s"; }
 in_ns() { nsenter -t "$sd_pid" -m -p -n -u -i -C -r -w "$@"; }
 show() { in_ns systemctl show "$1" -p "$2" --value; }
+# logged UNIT PATTERN: the unit's journal has a line matching PATTERN. The journal is read whole
+# first: `journalctl | grep -q` fails under pipefail when grep stops reading early (SIGPIPE).
+logged() {
+  local journal
+  journal=$(in_ns journalctl -u "$1" -o cat --no-pager 2>/dev/null || true)
+  grep -q -- "$2" <<<"$journal"
+}
 for _ in $(seq 1 120); do
   in_ns systemctl is-system-running >/dev/null 2>&1 && break
   # "starting" or "degraded" exit non-zero too: what matters is that the manager answers.
@@ -103,15 +120,14 @@ roles=(ingest graph buffer train predict)
 for _ in $(seq 1 240); do
   [ "$(show streak-ingest.service Result)" = success ] &&
     [ "$(show streak-ingest.service ActiveState)" = inactive ] &&
-    in_ns journalctl -u streak-predict -o cat 2>/dev/null |
-      grep -q 'score household1 test day 0 model v2' && break
+    logged streak-predict 'score household1 test day 0 model v2' && break
   sleep 1
 done
-in_ns journalctl -u streak-predict -o cat | grep -q 'score household1 test day 0 model v2' || {
+logged streak-predict 'score household1 test day 0 model v2' || {
   in_ns journalctl -u 'streak-*' --no-pager -o short-monotonic | tail -60
   fail "the pipeline did not get through under systemd in 240 s"
 }
-in_ns journalctl -u streak-predict -o cat | grep -q 'score household0 test day 0 model v1' ||
+logged streak-predict 'score household0 test day 0 model v1' ||
   fail "household0's test day was not scored with model v1"
 echo "boot_units: ingest streamed the dataset and exited 0; predict scored household0's test day" \
   "with model v1 and household1's with v2"
@@ -158,17 +174,21 @@ for _ in $(seq 1 30); do
 done
 [ "$(show streak-predict.service NRestarts)" = 1 ] || fail "the killed predictor was not restarted"
 for _ in $(seq 1 30); do
-  in_ns journalctl -u streak-predict -o cat | grep -q 'continuing after it' && break
+  logged streak-predict 'continuing after it' && break
   sleep 1
 done
-in_ns journalctl -u streak-predict -o cat | grep -q 'continuing after it' ||
+logged streak-predict 'continuing after it' ||
   fail "the restarted predictor did not continue from its state file"
 echo "boot_units: SIGKILLed streak-predict restarted by systemd, continuing after its last state"
 
 # RestartPreventExitStatus=2: a configuration error stays failed.
 in_ns sed -i 's/^STREAK_GRAPH_ARGS=.*/STREAK_GRAPH_ARGS="--dt -1"/' /etc/streak/streak.env
 in_ns systemctl restart streak-graph.service || true
-sleep 8
+for _ in $(seq 1 30); do
+  [ "$(show streak-graph.service ActiveState)" = failed ] && break
+  sleep 1
+done
+sleep 6  # past RestartSec=5s: a restart, were there one, would have been scheduled by now
 [ "$(show streak-graph.service ExecMainStatus)" = 2 ] || fail "graph with --dt -1 did not exit 2"
 [ "$(show streak-graph.service ActiveState)" = failed ] &&
   [ "$(show streak-graph.service NRestarts)" = 0 ] || fail "a configuration error was restarted"
@@ -194,4 +214,36 @@ done
 left=$(in_ns find /dev/shm -mindepth 1 | wc -l)
 [ "$left" -eq 0 ] || fail "$left files left in /dev/shm after stop"
 echo "boot_units: systemctl stop streak.target: every service inactive with success, /dev/shm empty"
+
+# Live mode as shipped: streak.env from its template (only the domain and the epochs changed),
+# streak-robot-sim as the robot (as streak, the robot identity), a learning session each night.
+in_ns bash -c 'rm -rf /var/lib/streak/*/* &&
+  sed -e "s/^STREAK_DOMAIN_ID=.*/STREAK_DOMAIN_ID=$1/" \
+      -e "s/^STREAK_TRAIN_ARGS=.*/STREAK_TRAIN_ARGS=\"--epochs 2\"/" \
+      /usr/local/share/streak/streak.env >/etc/streak/streak.env' _ "$domain"
+in_ns grep -q '^STREAK_INGEST_ARGS="--live --days-per-session 1"$' /etc/streak/streak.env ||
+  fail "the shipped streak.env is not in live mode"
+in_ns systemctl start streak.target
+in_ns bash -c 'set -a; . /etc/streak/streak.env; set +a; cd /tmp &&
+  timeout 300 runuser -u streak -- streak-robot-sim --data /srv/streak/data --days all \
+    --factor 0 --identity robot' >"$work/robot.log" 2>&1 ||
+  { tail -20 "$work/robot.log"; fail "streak-robot-sim against the live pipeline failed"; }
+for _ in $(seq 1 120); do
+  logged streak-train 'model version 7 published' && break
+  sleep 1
+done
+logged streak-train 'model version 7 published' || {
+  in_ns journalctl -u 'streak-*' --no-pager -o cat | tail -40
+  fail "live mode: no model version 7 (a session per day of 8 days)"
+}
+predict_log=$(in_ns journalctl -u streak-predict -o cat --no-pager)
+n_scored=$(grep -c 'predict: score household' <<<"$predict_log" || true)
+[ "$n_scored" -ge 7 ] || fail "live mode: the predictor scored $n_scored days"
+[ "$(show streak-ingest.service ActiveState)" = active ] || fail "live ingest is not running"
+for role in "${roles[@]}"; do
+  [ "$(show "streak-$role.service" NRestarts)" = 0 ] || fail "streak-$role restarted in live mode"
+done
+echo "boot_units: live mode with the shipped streak.env: $(grep -o '[0-9]* whole days' \
+  "$work/robot.log") played by streak-robot-sim, models up to v7 or later, $n_scored days scored"
+in_ns systemctl stop streak.target
 echo "boot_units: ok"
