@@ -226,7 +226,7 @@ in_ns grep -q '^STREAK_INGEST_ARGS="--live --days-per-session 1"$' /etc/streak/s
 in_ns systemctl start streak.target
 in_ns bash -c 'set -a; . /etc/streak/streak.env; set +a; cd /tmp &&
   timeout 300 runuser -u streak -- streak-robot-sim --data /srv/streak/data --days all \
-    --factor 0 --identity robot' >"$work/robot.log" 2>&1 ||
+    --realtime 0 --identity robot' >"$work/robot.log" 2>&1 ||
   { tail -20 "$work/robot.log"; fail "streak-robot-sim against the live pipeline failed"; }
 for _ in $(seq 1 120); do
   logged streak-train 'model version 7 published' && break
