@@ -273,6 +273,20 @@ TEST_F(StrategyOptionTest, FisherOverNewSamplesIsTheFisherOfDkAlone) {
   EXPECT_TRUE(testing::bitwise_equal(runner->consolidation().fisher(), expected));
 }
 
+// A penalty too small to matter must leave the training as it is: the Fisher pass and an active
+// consolidation have no side effect on the model, its trainer or the order.
+TEST_F(StrategyOptionTest, ANegligiblePenaltyTrainsAsNoPenalty) {
+  StrategyConfig none = streak_config();
+  none.consolidation.lambda = 0.0;
+  StrategyConfig negligible = none;
+  negligible.consolidation.lambda = 1e-30;
+  negligible.consolidation.fisher_scale = FisherScale::kMeanOne;
+  const Eigen::VectorXf without = run_two(none);
+  const Eigen::VectorXf with = run_two(negligible);
+  ASSERT_EQ(without.size(), with.size());
+  EXPECT_LT((without - with).cwiseAbs().maxCoeff(), 1e-6f);
+}
+
 TEST_F(StrategyOptionTest, AMeanOneFisherIsTheRawFisherOverItsMean) {
   StrategyConfig raw_config = streak_config();
   StrategyConfig scaled_config = raw_config;
