@@ -6,8 +6,8 @@
 // H as the backward does:
 //   both on the caller (what the step does), the first on a pinned worker beside the caller's
 //   second (the split), and the first on the worker, then the second on the caller (the cost of
-//   moving the data alone). On the 2-vCPU VM of the README the split took about twice as long as
-//   both on one core: the cores do not share the step's ~3 MB working set cheaply.
+//   moving the data alone). On the 2-vCPU VM of docs/measurements.md the split took about twice
+//   as long as both on one core: the cores do not share the step's ~3 MB working set cheaply.
 #include <pthread.h>
 
 #include <atomic>
