@@ -2,6 +2,10 @@
 // QoS profile definitions (see qos.hpp for the why of each).
 #include "streak/dds/qos.hpp"
 
+#include <cstdint>
+
+#include <fmt/format.h>
+
 namespace streak::dds {
 namespace fdds = eprosima::fastdds::dds;
 namespace {
@@ -10,6 +14,8 @@ namespace {
 // a predictor behind a lossy link still gets every session's model; with KEEP_LAST 1 the next
 // version replaced one not yet delivered, and the predictor never got it.
 constexpr int kModelDepth = 8;
+// How often a RELIABLE writer announces what it has (repairs after a loss start from it).
+constexpr std::uint32_t kHeartbeatPeriodMs = 100;
 
 struct Policies {
   fdds::ReliabilityQosPolicyKind reliability;
@@ -66,7 +72,8 @@ fdds::DataWriterQos writer_qos(QosProfile profile) {
   const Policies p = policies_of(profile);
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
   apply_common(qos, p);
-  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  qos.reliable_writer_qos().times.heartbeatPeriod =
+      eprosima::fastrtps::Duration_t(0, kHeartbeatPeriodMs * 1'000'000);
   // A full KEEP_ALL history blocks write(); Writer::write retries, so this bounds one attempt.
   qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(1, 0);
   return qos;
@@ -79,20 +86,16 @@ fdds::DataReaderQos reader_qos(QosProfile profile) {
   return qos;
 }
 
-const char* describe(QosProfile profile) {
-  switch (profile) {
-    case QosProfile::kStream:
-      return "RELIABLE, VOLATILE, KEEP_ALL (max 1000 samples), heartbeat 100 ms";
-    case QosProfile::kDurableStream:
-      return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 65536, heartbeat 100 ms";
-    case QosProfile::kRecentStream:
-      return "RELIABLE, TRANSIENT_LOCAL, KEEP_ALL (max 10000 samples), heartbeat 100 ms";
-    case QosProfile::kControl: return "RELIABLE, TRANSIENT_LOCAL, KEEP_ALL (max 10000 samples)";
-    case QosProfile::kLatest: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 8";
-    case QosProfile::kReplayable: return "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 512";
-    case QosProfile::kStatus: return "BEST_EFFORT, VOLATILE, KEEP_LAST 16";
-  }
-  return "?";
+std::string describe(QosProfile profile) {
+  // From the policies themselves, so the text cannot drift from what readers and writers get.
+  const Policies p = policies_of(profile);
+  const bool reliable = p.reliability == fdds::RELIABLE_RELIABILITY_QOS;
+  return fmt::format(
+      "{}, {}, {}{}", reliable ? "RELIABLE" : "BEST_EFFORT",
+      p.durability == fdds::TRANSIENT_LOCAL_DURABILITY_QOS ? "TRANSIENT_LOCAL" : "VOLATILE",
+      p.history == fdds::KEEP_ALL_HISTORY_QOS ? fmt::format("KEEP_ALL (max {} samples)", p.depth)
+                                              : fmt::format("KEEP_LAST {}", p.depth),
+      reliable ? fmt::format(", heartbeat {} ms", kHeartbeatPeriodMs) : "");
 }
 
 const char* profile_name(QosProfile profile) {

@@ -3,6 +3,8 @@
 // always get their QoS from here (Fast DDS defaults differ between readers and writers).
 #pragma once
 
+#include <string>
+
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
@@ -45,8 +47,8 @@ inline constexpr int kStatusDepth = 16;
 eprosima::fastdds::dds::DataWriterQos writer_qos(QosProfile profile);
 eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile);
 
-// One line per profile, for --help, the README and streak-echo --list.
-const char* describe(QosProfile profile);
+// One line per profile, made from its policies, for streak-echo --list.
+std::string describe(QosProfile profile);
 // The profile's name in the README and streak-echo --list: "stream", "durable-stream",
 // "control", "latest", "replayable", "status".
 const char* profile_name(QosProfile profile);
