@@ -9,7 +9,8 @@
 # to the table), and says which. Everything is written under umask 077 (every key and the CA folder
 # are the owner's only). Layout: see common/dds/include/streak/dds/security.hpp.
 #   make-certs.sh [--tool streak-security] [--days N] [--start YYYYMMDDHHMMSSZ --end YYYYMMDDHHMMSSZ]
-#                 [--crl-days N] [--rtps-protection SIGN|NONE] [--export ROOT] DIR
+#                 [--crl-days N] [--rtps-protection SIGN|NONE] [--naming plain|ros2]
+#                 [--export ROOT] DIR
 #                 [NAME[:ROLE[:HOUSEHOLD,...]] ...]
 #   make-certs.sh [--crl-days N] --revoke NAME DIR
 # NAME defaults to the seven roles (ingest graph buffer train predict echo robot); ROLE defaults
@@ -29,6 +30,9 @@
 # participants; Debian's Fast DDS 2.9.1 then aborts (an assertion in add_statistics_submessage)
 # when participants join and leave beside a secured pair (README). Give SIGN on every run: a run
 # without it regenerates the NONE governance.
+# --naming: the topic names the permissions grant, plain (default, or STREAK_NAMING when set) or
+# ros2 (rt/streak/..., the services' --naming ros2). Give the services' naming on every run: a run
+# with the other one re-signs every identity's permissions for it.
 # --export ROOT also writes ROOT/NAME for each identity: a security folder of the same layout
 # holding only the CA certificate, its revocation list, the governance and that one identity,
 # without the CA's key or any other identity's, for a container that must hold its own key and
@@ -44,6 +48,7 @@ end=""
 days=90
 crl_days=365
 rtps_protection=NONE
+naming=${STREAK_NAMING:-plain}
 export_root=""
 revoke=()
 die() { echo "make-certs.sh: $*" >&2; exit 1; }
@@ -51,7 +56,7 @@ usage() { echo "make-certs.sh: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     -h|--help) sed -n '3,/^set -euo/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;;
-    --tool|--start|--end|--days|--crl-days|--rtps-protection|--export|--revoke)
+    --tool|--start|--end|--days|--crl-days|--rtps-protection|--naming|--export|--revoke)
       [ $# -ge 2 ] || usage "$1 needs a value (see --help)" ;;&
     --tool) tool=$2; shift 2 ;;
     --start) start=$2; shift 2 ;;
@@ -59,6 +64,7 @@ while [ $# -gt 0 ]; do
     --days) days=$2; shift 2 ;;
     --crl-days) crl_days=$2; shift 2 ;;
     --rtps-protection) rtps_protection=$2; shift 2 ;;
+    --naming) naming=$2; shift 2 ;;
     --export) export_root=$2; shift 2 ;;
     --revoke) revoke+=("$2"); shift 2 ;;
     -*) usage "unknown option $1" ;;
@@ -75,6 +81,10 @@ done
 case "$rtps_protection" in
   SIGN|NONE) ;;
   *) usage "--rtps-protection is SIGN or NONE, not '$rtps_protection'" ;;
+esac
+case "$naming" in
+  plain|ros2) ;;
+  *) usage "--naming is plain or ros2, not '$naming'" ;;
 esac
 command -v openssl >/dev/null || die "openssl not found (apt-get install openssl)"
 if [ ${#revoke[@]} -eq 0 ]; then
@@ -205,7 +215,7 @@ permissions_new() {
   local id=$dir/$1 subject
   subject=$(openssl x509 -in "$id/cert.pem" -noout -subject -nameopt RFC2253)
   if ! "$tool" permissions --identity "$1" --role "$2" --subject "${subject#subject=}" \
-    --not-before "$(xml_date "$id/cert.pem" -startdate)" \
+    --naming "$naming" --not-before "$(xml_date "$id/cert.pem" -startdate)" \
     --not-after "$(xml_date "$id/cert.pem" -enddate)" > "$id/permissions.xml.new"; then
     rm -f "$id/permissions.xml.new"
     return 1

@@ -48,7 +48,11 @@ const std::vector<EchoTopic>& echo_topics() {
 
 const EchoTopic* find_echo_topic(std::string_view name) {
   for (const EchoTopic& topic : echo_topics()) {
-    if (name == topic.name) return &topic;
+    // Also as a ROS 2 user writes it: /streak/graph/state, or the DDS name rt/streak/graph/state.
+    if (name == topic.name || name == dds::ros2_topic_name(topic.name) ||
+        name == dds::dds_topic_name(topic.name, dds::Naming::kRos2)) {
+      return &topic;
+    }
   }
   return nullptr;
 }

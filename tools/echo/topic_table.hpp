@@ -38,7 +38,8 @@ struct EchoTopic {
 
 // Every topic of the pipeline, in the order of topics.hpp.
 const std::vector<EchoTopic>& echo_topics();
-// The entry named `name`, or nullptr.
+// The entry named `name` ("streak/graph/state", or its ROS 2 forms "/streak/graph/state" and
+// "rt/streak/graph/state"), or nullptr.
 const EchoTopic* find_echo_topic(std::string_view name);
 
 }  // namespace streak::echo

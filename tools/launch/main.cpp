@@ -88,8 +88,11 @@ Status prepare_security(LaunchOptions& options) {
   }
   if (security.dir.empty()) security.dir = (options.out_dir / "security").string();
   const fs::path tools = options.bin_dir / "tools" / "security";
+  // The permissions name the topics as the services will (--naming); make-certs.sh re-signs them
+  // when a run switches the naming.
   if (auto made = run_foreground({"bash", (tools / "make-certs.sh").string(), "--tool",
-                                  (tools / "streak-security").string(), security.dir});
+                                  (tools / "streak-security").string(), "--naming",
+                                  options.common.naming, security.dir});
       !made) {
     return made;
   }
@@ -106,7 +109,8 @@ std::vector<std::string> service_argv(const LaunchOptions& options, const std::s
   argv.insert(argv.end(), args.begin(), args.end());
   for (const std::string& arg :
        {std::string("--domain"), std::to_string(options.common.dds.domain_id),
-        std::string("--transport"), options.common.transport}) {
+        std::string("--transport"), options.common.transport, std::string("--naming"),
+        options.common.naming}) {
     argv.push_back(arg);
   }
   // Each service takes the identity of its own name (not an inherited STREAK_IDENTITY).

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   permissions->add_option("--subject", grant.subject, "certificate subject, RFC 2253")->required();
   permissions->add_option("--not-before", grant.not_before, "UTC YYYY-MM-DDTHH:MM:SS")->required();
   permissions->add_option("--not-after", grant.not_after, "UTC YYYY-MM-DDTHH:MM:SS")->required();
+  std::string naming = "plain";
+  streak::dds::add_naming_option(*permissions, naming);
   return streak::dds::run_main(app, argc, argv, [&]() -> streak::Status {
     if (governance->parsed()) {
       auto protection = streak::security::parse_rtps_protection(rtps_protection);
@@ -42,6 +44,9 @@ int main(int argc, char** argv) {
     auto parsed = streak::dds::parse_role(role);
     if (!parsed) return parsed.error();
     grant.role = *parsed;
+    auto names = streak::dds::parse_naming(naming);
+    if (!names) return names.error();
+    grant.naming = *names;
     auto xml = streak::security::permissions_xml(grant);
     if (!xml) return xml.error();
     std::cout << *xml;

@@ -52,10 +52,13 @@ std::string domains_xml(const char* indent) {
 
 // <publish> or <subscribe> with the topics `in_set` selects, or "" when there are none.
 template <class InSet>
-std::string topics_xml(const char* element, InSet in_set) {
+std::string topics_xml(const char* element, dds::Naming naming, InSet in_set) {
   std::string topics;
   for (const dds::TopicAccess& topic : dds::kTopicAccess) {
-    if (in_set(topic)) topics += fmt::format("            <topic>{}</topic>\n", topic.name);
+    if (in_set(topic)) {
+      topics +=
+          fmt::format("            <topic>{}</topic>\n", dds::dds_topic_name(topic.name, naming));
+    }
   }
   if (topics.empty()) return "";
   return fmt::format("        <{0}>\n          <topics>\n{1}          </topics>\n        </{0}>\n",
@@ -107,10 +110,10 @@ Result<std::string> permissions_xml(const Grant& grant) {
     }
   }
   const dds::Role role = grant.role;
-  const std::string publish =
-      topics_xml("publish", [role](const dds::TopicAccess& t) { return t.writers.contains(role); });
+  const std::string publish = topics_xml(
+      "publish", grant.naming, [role](const auto& t) { return t.writers.contains(role); });
   const std::string subscribe = topics_xml(
-      "subscribe", [role](const dds::TopicAccess& t) { return t.readers.contains(role); });
+      "subscribe", grant.naming, [role](const auto& t) { return t.readers.contains(role); });
   return fmt::format(R"({}
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
   <permissions>

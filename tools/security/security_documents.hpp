@@ -11,6 +11,7 @@
 #include <string>
 
 #include "streak/core/result.hpp"
+#include "streak/dds/naming.hpp"
 #include "streak/dds/roles.hpp"
 
 namespace streak::security {
@@ -21,6 +22,9 @@ struct Grant {
   std::string subject;     // the certificate's subject, RFC 2253 (openssl -nameopt RFC2253)
   std::string not_before;  // validity, UTC "YYYY-MM-DDTHH:MM:SS"
   std::string not_after;
+  // The topic names granted: those the services use with the same --naming (a ROS 2 node of the
+  // robot's role needs kRos2, rt/streak/...).
+  dds::Naming naming = dds::Naming::kPlain;
 };
 
 // rtps_protection_kind: with kSign every RTPS message to an authenticated participant carries a

@@ -324,13 +324,17 @@ Result<fdds::Topic*> ServiceContext::topic_of(const char* name, fdds::TypeSuppor
   std::lock_guard lock(topics_mutex_);
   if (auto it = topics_.find(name); it != topics_.end()) return it->second;
   fdds::TypeSupport type = make_type();
+  // In ROS 2 mode the type goes by rmw's name: DDS matches writers and readers by topic and type
+  // name, and the bytes are the same (the generated serializer does not depend on the name).
+  const std::string type_name = dds_type_name(type.get_type_name(), config_.naming);
+  type->setName(type_name.c_str());
+  const std::string topic_name = dds_topic_name(name, config_.naming);
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
-    return make_error(ErrorCode::kDds, "cannot register type {} for topic {}", type.get_type_name(),
-                      name);
+    return make_error(ErrorCode::kDds, "cannot register type {} for topic {}", type_name,
+                      topic_name);
   }
-  fdds::Topic* topic =
-      participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-  if (topic == nullptr) return make_error(ErrorCode::kDds, "cannot create topic {}", name);
+  fdds::Topic* topic = participant_->create_topic(topic_name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) return make_error(ErrorCode::kDds, "cannot create topic {}", topic_name);
   topics_.emplace(name, topic);
   return topic;
 }

@@ -21,7 +21,19 @@ std::string env_or(const char* name, const std::string& fallback) {
   return value != nullptr && *value != '\0' ? value : fallback;
 }
 
+constexpr const char* kNamingHelp =
+    "topic and type names on the wire: plain (streak/graph/state, streak::msg::GraphState) or "
+    "ros2 (rt/streak/graph/state, streak_msgs::msg::dds_::GraphState_, what a ROS 2 node with "
+    "ros2/streak_msgs uses); every participant of a pipeline needs the same (env STREAK_NAMING)";
+
 }  // namespace
+
+void add_naming_option(CLI::App& app, std::string& naming) {
+  naming = env_or("STREAK_NAMING", naming);
+  app.add_option("--naming", naming, kNamingHelp)
+      ->capture_default_str()
+      ->check(CLI::IsMember({"plain", "ros2"}));
+}
 
 void add_reader_wait_options(CLI::App& app, ReaderWait& wait, const std::string& flag_name,
                              const std::string& what) {
@@ -52,6 +64,7 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
                    "(shared memory + loopback), udp (UDPv4 on every interface, no shared "
                    "memory: other hosts) (env STREAK_TRANSPORT)")
       ->capture_default_str();
+  add_naming_option(*group, options.naming);
   group->add_option("--peers", options.peers,
                     "comma-separated host[:port] to discover by unicast, added to the initial "
                     "peers; no port: the first participants' ports on that host (env "
@@ -92,6 +105,9 @@ Status apply_common_options(CommonOptions& options) {
   auto transport = parse_transport(options.transport);
   if (!transport) return transport.error();
   options.dds.transport = *transport;
+  auto naming = parse_naming(options.naming);
+  if (!naming) return naming.error();
+  options.dds.naming = *naming;
   options.dds.peers = split_list(options.peers);
   const auto level = spdlog::level::from_str(options.log_level);
   if (level == spdlog::level::off && options.log_level != "off") {

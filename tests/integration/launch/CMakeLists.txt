@@ -7,3 +7,10 @@ add_test(NAME launcher_tiny_dataset
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launcher_tiny_dataset.sh ${CMAKE_BINARY_DIR}
           $<TARGET_FILE:streak-launch> $<TARGET_FILE:streak-dataset>)
 set_tests_properties(launcher_tiny_dataset PROPERTIES LABELS integration TIMEOUT 300)
+# The same run with the ROS 2 names (STREAK_NAMING=ros2), secured: the permissions streak-launch
+# has generated grant rt/streak/... to each service.
+add_test(NAME launcher_tiny_dataset_ros2
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launcher_tiny_dataset.sh ${CMAKE_BINARY_DIR}
+          $<TARGET_FILE:streak-launch> $<TARGET_FILE:streak-dataset> 210)
+set_tests_properties(launcher_tiny_dataset_ros2 PROPERTIES LABELS integration TIMEOUT 300
+  ENVIRONMENT STREAK_NAMING=ros2)

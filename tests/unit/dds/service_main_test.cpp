@@ -31,7 +31,10 @@ int run(std::vector<std::string> args, bool* ran = nullptr, int* domain = nullpt
 
 class ServiceMainTest : public ::testing::Test {
  protected:
-  void TearDown() override { unsetenv("STREAK_DOMAIN_ID"); }
+  void TearDown() override {
+    unsetenv("STREAK_DOMAIN_ID");
+    unsetenv("STREAK_NAMING");
+  }
 };
 
 TEST_F(ServiceMainTest, UsageErrorsExitTwoAndHelpZero) {
@@ -61,6 +64,35 @@ TEST_F(ServiceMainTest, TheDomainComesFromTheEnvironmentWithTheFlagsChecks) {
     EXPECT_EQ(run({}, &ran), 2) << bad;
   }
   EXPECT_FALSE(ran);
+}
+
+// The naming the body sees after apply_common_options, or the exit code's failure.
+Result<Naming> naming_after(std::vector<std::string> args) {
+  CLI::App app{"test", "streak-test"};
+  CommonOptions options;
+  add_common_options(app, options, "test", "echo");
+  args.insert(args.begin(), "streak-test");
+  std::vector<char*> argv;
+  for (std::string& arg : args) argv.push_back(arg.data());
+  Naming naming = Naming::kPlain;
+  const int code = run_main(app, static_cast<int>(argv.size()), argv.data(), [&] {
+    if (auto applied = apply_common_options(options); !applied) return applied;
+    naming = options.dds.naming;
+    return ok_status();
+  });
+  if (code != 0) return make_error(ErrorCode::kConfig, "exit code {}", code);
+  return naming;
+}
+
+TEST_F(ServiceMainTest, NamingIsPlainByDefaultAndRos2FromTheFlagOrTheEnvironment) {
+  EXPECT_EQ(*naming_after({}), Naming::kPlain);
+  EXPECT_EQ(*naming_after({"--naming", "ros2"}), Naming::kRos2);
+  EXPECT_FALSE(naming_after({"--naming", "ros"}).ok());
+  setenv("STREAK_NAMING", "ros2", 1);
+  EXPECT_EQ(*naming_after({}), Naming::kRos2);
+  EXPECT_EQ(*naming_after({"--naming", "plain"}), Naming::kPlain) << "the flag wins";
+  setenv("STREAK_NAMING", "dds", 1);
+  EXPECT_FALSE(naming_after({}).ok()) << "a bad STREAK_NAMING is a configuration error";
 }
 
 }  // namespace

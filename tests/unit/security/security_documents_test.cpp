@@ -55,6 +55,21 @@ TEST(SecurityDocumentsTest,
             (std::set<std::string>{dds::topics::kPredictions.name, dds::topics::kDayScores.name}));
 }
 
+TEST(SecurityDocumentsTest, Ros2NamingGrantsTheRtTopicsAndNoPlainOnes) {
+  Grant grant{"robot", dds::Role::kRobot, "CN=robot,O=STREAK", "2026-01-01T00:00:00",
+              "2036-01-01T00:00:00"};
+  grant.naming = dds::Naming::kRos2;
+  auto sut = permissions_xml(grant);
+  ASSERT_TRUE(sut.ok());
+  EXPECT_EQ(topics_in(*sut, "publish"),
+            (std::set<std::string>{"rt/streak/observations/raw", "rt/streak/clock",
+                                   "rt/streak/predict/request"}));
+  EXPECT_EQ(topics_in(*sut, "subscribe"),
+            (std::set<std::string>{"rt/streak/predict/relocations", "rt/streak/predict/scores"}));
+  // The governance's one topic rule (topic_expression *) covers both namings.
+  EXPECT_NE(governance_xml().find("<topic_expression>*</topic_expression>"), std::string::npos);
+}
+
 TEST(SecurityDocumentsTest, OnlyTrainPublishesSnapshotsAndEveryServiceItsStatus) {
   for (const dds::Role role : dds::kRoles) {
     SCOPED_TRACE(dds::role_name(role));

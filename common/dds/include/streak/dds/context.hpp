@@ -19,6 +19,7 @@
 #include <fastdds/rtps/common/Locator.h>
 
 #include "streak/core/result.hpp"
+#include "streak/dds/naming.hpp"
 #include "streak/dds/security.hpp"
 #include "streak/dds/topics.hpp"
 
@@ -41,7 +42,8 @@ struct DdsConfig {
   std::string profile_file;         // Fast DDS XML profiles; empty: FASTRTPS_DEFAULT_PROFILES_FILE
   std::string participant_profile;  // profile name inside profile_file; empty: defaults
   std::string participant_name = "streak";
-  SecurityConfig security;  // DDS Security identity; off by default
+  Naming naming = Naming::kPlain;  // the topic and type names on the wire (naming.hpp)
+  SecurityConfig security;         // DDS Security identity; off by default
   // Unicast discovery to these "host[:port]" (an IPv4 address or a name resolved now; no port:
   // the well-known ports of the first participants on that host), added to the initial peers.
   // A name that does not resolve yet is left out with a warning (a peer that starts later
@@ -71,7 +73,8 @@ class ServiceContext {
   ServiceContext(const ServiceContext&) = delete;
   ServiceContext& operator=(const ServiceContext&) = delete;
 
-  // The topic of a definition, registering its type and creating it on first use.
+  // The topic of a definition, registering its type and creating it on first use, under the
+  // names of the participant's naming mode (dds_topic_name, dds_type_name).
   template <class T>
   Result<eprosima::fastdds::dds::Topic*> topic(const TopicDef<T>& def) {
     return topic_of(def.name, [] { return eprosima::fastdds::dds::TypeSupport(new T()); });
@@ -82,6 +85,7 @@ class ServiceContext {
   eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
   int domain_id() const { return config_.domain_id; }
   const SecurityConfig& security() const { return config_.security; }
+  Naming naming() const { return config_.naming; }
 
   // Whether the writer of a received sample (SampleInfo::publication_handle) may write it, on a
   // topic written by `writers`, for `household` (null: the sample names none): always when

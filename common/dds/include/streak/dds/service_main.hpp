@@ -19,6 +19,7 @@ namespace streak::dds {
 struct CommonOptions {
   DdsConfig dds;
   std::string transport = "default";  // default | loopback | shm | udp
+  std::string naming = "plain";       // plain | ros2, into dds.naming
   std::string peers;                  // comma-separated host[:port], into dds.peers
   std::string log_level = "info";     // trace, debug, info, warn, error
   // With DDS Security: a peer that announces an identity and stays unauthenticated this long
@@ -27,10 +28,10 @@ struct CommonOptions {
   double peer_timeout_s = 30.0;
 };
 
-// Adds --domain, --transport, --peers, --discovery-server, --profile, --participant-profile,
-// --security, --identity, --peer-timeout, --log-level. Defaults come from STREAK_DOMAIN_ID,
-// STREAK_TRANSPORT, STREAK_PEERS, STREAK_DISCOVERY_SERVER, STREAK_SECURITY, STREAK_IDENTITY,
-// STREAK_PEER_TIMEOUT and STREAK_LOG_LEVEL when set
+// Adds --domain, --transport, --naming, --peers, --discovery-server, --profile,
+// --participant-profile, --security, --identity, --peer-timeout, --log-level. Defaults come from
+// STREAK_DOMAIN_ID, STREAK_TRANSPORT, STREAK_NAMING, STREAK_PEERS, STREAK_DISCOVERY_SERVER,
+// STREAK_SECURITY, STREAK_IDENTITY, STREAK_PEER_TIMEOUT and STREAK_LOG_LEVEL when set
 // (docker-compose passes them). The identity defaults to `identity`, or
 // to the service name when that is empty.
 void add_common_options(CLI::App& app, CommonOptions& options, const std::string& service_name,
@@ -42,6 +43,10 @@ void add_reader_wait_options(CLI::App& app, ReaderWait& wait, const std::string&
 
 // Validates the options after parsing and applies the log level.
 Status apply_common_options(CommonOptions& options);
+
+// Adds --naming (plain or ros2, default STREAK_NAMING or plain) to a tool without a participant
+// that writes names (streak-security's permissions), with the same help as the services'.
+void add_naming_option(CLI::App& app, std::string& naming);
 
 // Installs SIGINT/SIGTERM handlers (once) and returns the flag they set.
 const std::atomic<bool>& stop_requested();
