@@ -52,6 +52,13 @@ find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math's Student t for the
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)  # DDS Security: certificates checked before Fast DDS uses them
+# Another vendor's DDS: the Cyclone DDS client and its interoperability test (Debian's
+# cyclonedds-dev and cyclonedds-tools for idlc, installed by deploy/install-deps.sh; the service
+# image, built with --build-only, turns it off).
+option(STREAK_CYCLONE "Build the Cyclone DDS client (tools/cyclone_client) and its test" ON)
+if(STREAK_CYCLONE)
+  find_package(CycloneDDS 0.10 REQUIRED)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(StreakTargets)

@@ -11,7 +11,7 @@ COPY . /src
 # picks the best copy: common/model/CMakeLists.txt). --build-arg STREAK_ARCH=... for one -march.
 ARG STREAK_ARCH=""
 RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release -DSTREAK_BUILD_TESTS=OFF \
-          -DSTREAK_BUILD_BENCH=OFF -DSTREAK_ARCH="${STREAK_ARCH}" \
+          -DSTREAK_BUILD_BENCH=OFF -DSTREAK_CYCLONE=OFF -DSTREAK_ARCH="${STREAK_ARCH}" \
  && cmake --build /build -j"$(nproc)" \
  && cmake --install /build --prefix /out
 

@@ -17,6 +17,7 @@ build_packages=(
 )
 dev_packages=(
   git sqlite3 fastdds-tools
+  cyclonedds-dev cyclonedds-tools  # another vendor's DDS: tools/cyclone_client, built with idlc
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox docker-compose clang-format
   iproute2 nftables python3
