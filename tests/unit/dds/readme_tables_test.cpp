@@ -2,6 +2,7 @@
 // The README's "Topics and QoS" tables say what the code does: one row per topic of
 // dds::kAllTopics with its type and QoS profile, and per profile the reliability, durability and
 // history that writer_qos gives.
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "streak/dds/naming.hpp"
 #include "streak/dds/qos.hpp"
 #include "streak/dds/topics.hpp"
 
@@ -80,6 +82,34 @@ TEST(ReadmeTablesTest, EveryTopicHasItsRowWithItsTypeAndProfile) {
     return 0;
   });
   EXPECT_EQ(rows.size(), n_topics) << "the README lists a topic the code does not have";
+}
+
+// The ROS 2 mapping table: per topic its ROS 2 name, the DDS topic and type of --naming ros2,
+// the IDL type and a .msg of ros2/streak_msgs that exists.
+TEST(ReadmeTablesTest, EveryTopicHasItsRos2RowWithTheWireNamesAndAMessage) {
+  const std::map<std::string, Row> rows = readme_table("ROS 2 topic");
+  std::size_t n_topics = 0;
+  from_all_topics([&](const auto&... def) {
+    const auto check = [&](const auto& topic) {
+      ++n_topics;
+      using TypeSupport = typename std::decay_t<decltype(topic)>::TypeSupport;
+      const std::string type = TypeSupport().getName();
+      const std::string message = type.substr(type.rfind(':') + 1);
+      const auto row = rows.find(fmt::format("`{}`", ros2_topic_name(topic.name)));
+      ASSERT_NE(row, rows.end()) << topic.name << " has no row in the README's ROS 2 table";
+      ASSERT_GE(row->second.size(), 5U) << topic.name;
+      EXPECT_EQ(row->second[1], fmt::format("`{}`", dds_topic_name(topic.name, Naming::kRos2)));
+      EXPECT_EQ(row->second[2], fmt::format("`{}`", dds_type_name(type, Naming::kRos2)));
+      EXPECT_EQ(row->second[3], fmt::format("`{}`", type));
+      EXPECT_EQ(row->second[4], fmt::format("`{}`", ros2_message_name(type)));
+      EXPECT_TRUE(
+          std::filesystem::exists(std::filesystem::path(STREAK_ROS2_MSGS) / (message + ".msg")))
+          << message << ".msg is missing from ros2/streak_msgs/msg";
+    };
+    (check(def), ...);
+    return 0;
+  });
+  EXPECT_EQ(rows.size(), n_topics) << "the README's ROS 2 table lists a topic the code lacks";
 }
 
 std::string history_of(const fdds::DataWriterQos& qos) {
