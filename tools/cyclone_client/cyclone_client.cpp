@@ -2,7 +2,9 @@
 // The Cyclone DDS client (see cyclone_client.hpp), on Cyclone's C API and idlc's C types.
 #include "cyclone_client.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -90,9 +92,11 @@ class Client {
   void take_predictions();
   Status send_request();
   std::string missing() const;
+  std::optional<std::string> invalid_relocation(const streak_msg_ObjectRelocation& move) const;
   bool done() const {
     return report_.n_answers > 0 && report_.n_states >= options_.n_states &&
-           report_.n_predictions >= options_.n_predictions;
+           report_.n_predictions >= options_.n_predictions &&
+           report_.n_relocations >= options_.n_relocations;
   }
 
   ClientOptions options_;
@@ -112,7 +116,10 @@ class Client {
   std::uint64_t state_seq_ = 0;
   double state_time_min_ = 0.0;
   std::vector<std::int16_t> state_parent_;
+  std::uint32_t n_nodes_ = 0;       // N, the length of every state's parent vector
+  std::uint32_t newest_model_ = 0;  // of the tick predictions so far
   bool requested_ = false;
+  std::optional<std::string> invalid_;  // the first relocation that cannot be
 };
 
 Result<dds_entity_t> Client::endpoint(const NamedType& type, const char* table_name, bool writer) {
@@ -186,6 +193,7 @@ void Client::take_states() {
     if (!infos[i].valid_data) continue;
     const auto* state = static_cast<const streak_msg_GraphState*>(samples[i]);
     ++report_.n_states;
+    n_nodes_ = state->parent._length;
     households_.insert(state->household);
     if (household_.empty()) {
       household_ = options_.household.empty() ? state->household : options_.household;
@@ -206,8 +214,13 @@ void Client::take_predictions() {
   for (dds_return_t i = 0; i < n; ++i) {
     if (!infos[i].valid_data) continue;
     const auto* prediction = static_cast<const streak_msg_RelocationPrediction*>(samples[i]);
+    for (std::uint32_t r = 0; r < prediction->relocations._length && !invalid_; ++r) {
+      invalid_ = invalid_relocation(prediction->relocations._buffer[r]);
+    }
     if (prediction->request_id == 0) {
       ++report_.n_predictions;
+      newest_model_ = std::max(newest_model_, prediction->model_version);
+      report_.n_relocations += prediction->relocations._length;
       continue;
     }
     if (prediction->request_id != options_.request_id) {
@@ -230,6 +243,26 @@ void Client::take_predictions() {
   if (n > 0) dds_return_loan(predictions_, samples, n);
 }
 
+// Why a relocation cannot be what streak-predict wrote (so its bytes were read at the wrong
+// places), or nothing.
+std::optional<std::string> Client::invalid_relocation(
+    const streak_msg_ObjectRelocation& move) const {
+  const auto node_ok = [this](std::int32_t node) {
+    return node >= 0 && (n_nodes_ == 0 || node < static_cast<std::int32_t>(n_nodes_));
+  };
+  if (!node_ok(move.node) || !node_ok(move.from_node) || !node_ok(move.to_node)) {
+    return fmt::format("node {} from {} to {} outside the states' {} nodes", move.node,
+                       move.from_node, move.to_node, n_nodes_);
+  }
+  if (!(move.probability >= 0.0F && move.probability <= 1.0F)) {
+    return fmt::format("probability {}", move.probability);
+  }
+  if (move.step >= kMaxLookahead || !(move.minutes_ahead > 0.0F)) {
+    return fmt::format("step {}, {} minutes ahead", move.step, move.minutes_ahead);
+  }
+  return std::nullopt;
+}
+
 // Once a state of the household is in and the predictor's request reader is matched: a request
 // written before the match would be lost (the requests are VOLATILE).
 Status Client::send_request() {
@@ -238,7 +271,10 @@ Status Client::send_request() {
   if (const dds_return_t rc = dds_get_publication_matched_status(requests_, &matched); rc < 0) {
     return dds_error(rc, "read the request writer's matches");
   }
-  if (requested_ || state_parent_.empty() || matched.current_count == 0) return ok_status();
+  if (requested_ || state_parent_.empty() || matched.current_count == 0 ||
+      newest_model_ < options_.request_after_model) {
+    return ok_status();
+  }
   streak_msg_PredictionRequest request{};
   request.household = household_.data();
   request.request_id = options_.request_id;
@@ -268,9 +304,16 @@ std::string Client::missing() const {
     parts.push_back(
         fmt::format("tick predictions ({} of {})", report_.n_predictions, options_.n_predictions));
   }
+  if (report_.n_relocations < options_.n_relocations) {
+    parts.push_back(fmt::format("relocations in them ({} of {})", report_.n_relocations,
+                                options_.n_relocations));
+  }
   if (!requested_) {
-    parts.push_back(state_parent_.empty() ? "a state to ask about, so no request"
-                                          : "the predictor's request reader, so no request");
+    parts.push_back(
+        state_parent_.empty() ? "a state to ask about, so no request"
+        : newest_model_ < options_.request_after_model
+            ? fmt::format("a prediction of model v{}, so no request", options_.request_after_model)
+            : "the predictor's request reader, so no request");
   } else if (report_.n_answers == 0) {
     parts.push_back(fmt::format("the answer to request {}", options_.request_id));
   }
@@ -290,13 +333,17 @@ Result<ClientReport> Client::run() {
     if (woken < 0) return dds_error(woken, "wait");
     take_states();
     take_predictions();
+    if (invalid_) {
+      return make_error(ErrorCode::kValidation, "cyclone-client: a relocation cannot be: {}",
+                        *invalid_);
+    }
     if (auto sent = send_request(); !sent) return sent.error();
   }
   log_ << fmt::format(
-      "cyclone-client: received {} graph states (households {}), {} tick predictions, {} answer "
-      "to request {}\n",
-      report_.n_states, fmt::join(households_, ", "), report_.n_predictions, report_.n_answers,
-      options_.request_id);
+      "cyclone-client: received {} graph states (households {}), {} tick predictions with {} "
+      "relocations, {} answer to request {}\n",
+      report_.n_states, fmt::join(households_, ", "), report_.n_predictions, report_.n_relocations,
+      report_.n_answers, options_.request_id);
   return report_;
 }
 

@@ -28,9 +28,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--steps", options.n_steps, "rollout steps of the request, 1..12")
       ->capture_default_str();
+  app.add_option("--after-model", options.request_after_model,
+                 "send the request once a tick prediction of this model version came (0: at once)")
+      ->capture_default_str();
   app.add_option("--states", options.n_states, "graph states to receive at least")
       ->capture_default_str();
   app.add_option("--predictions", options.n_predictions, "tick predictions to receive at least")
+      ->capture_default_str();
+  app.add_option("--relocations", options.n_relocations,
+                 "relocations in the tick predictions to receive at least")
       ->capture_default_str();
   app.add_option("--timeout", options.timeout_s, "seconds for all of it")->capture_default_str();
   try {

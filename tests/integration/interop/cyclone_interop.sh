@@ -3,8 +3,9 @@
 # cyclone_interop.sh NAMING DOMAIN BUILD_DIR STREAK_LAUNCH STREAK_DATASET CYCLONE_CLIENT CONFIG
 # The five services (streak-launch, unsecured, loopback, --naming NAMING) on a tiny synthetic
 # dataset, and beside them streak-cyclone-client on Cyclone DDS (CYCLONEDDS_URI=CONFIG, loopback
-# only): the client must receive graph states and tick predictions and one answer to its request
-# 4242 (only streak-predict writes predictions), and the pipeline must complete.
+# only): the client must receive graph states, tick predictions with relocations (each one in
+# range: the nested sequence read right) and one answer to its request 4242 (only streak-predict
+# writes predictions), and the pipeline must complete with every service stopping cleanly.
 set -euo pipefail
 naming=$1 domain=$2 build=$3 launch=$4 dataset=$5 client=$6 config=$7
 request_id=4242
@@ -31,7 +32,7 @@ touch "$work/client.log" "$work/launch.log"
 # The client first, so that it is there while the predictor runs: the whole tiny pipeline can
 # take less time than a late client needs to be discovered.
 CYCLONEDDS_URI="file://$config" "$client" --domain "$domain" --naming "$naming" \
-  --request-id "$request_id" --states 10 --predictions 10 --timeout 240 \
+  --request-id "$request_id" --after-model 1 --states 10 --predictions 10 --relocations 10 --timeout 240 \
   > "$work/client.log" 2>&1 &
 client_pid=$!
 for _ in $(seq 600); do  # its endpoints exist (at most 60 s)
@@ -41,7 +42,7 @@ for _ in $(seq 600); do  # its endpoints exist (at most 60 s)
 done
 grep -q "cyclone-client: writing" "$work/client.log" || fail "the client did not start"
 "$launch" --bin "$build" --out "$work/out" --data "$work/data" --domain "$domain" \
-  --transport loopback --naming "$naming" --insecure --epochs 2 > "$work/launch.log" 2>&1 &
+  --transport loopback --naming "$naming" --insecure --epochs 20 > "$work/launch.log" 2>&1 &
 launch_pid=$!
 client_rc=0
 wait "$client_pid" || client_rc=$?
@@ -52,6 +53,8 @@ cat "$work/client.log"
 [ "$client_rc" = 0 ] || fail "streak-cyclone-client exited $client_rc"
 [ "$launch_rc" = 0 ] || fail "streak-launch exited $launch_rc"
 grep -q "pipeline done" "$work/launch.log" || fail "the pipeline did not complete"
+# A client that left must not hold a service up at its stop (Cyclone's lease, the config above).
+! grep -E "stopped \(exit code [1-9]" "$work/launch.log" || fail "a service did not stop cleanly"
 if [ "$naming" = ros2 ]; then
   grep -q "reading rt/streak/graph/state (streak_msgs::msg::dds_::GraphState_)" "$work/client.log" ||
     fail "the client did not use the ROS 2 names"
@@ -60,7 +63,9 @@ fi
 summary=$(grep "cyclone-client: received" "$work/client.log") || fail "no summary line"
 states=$(echo "$summary" | sed -E 's/.*received ([0-9]+) graph states.*/\1/')
 predictions=$(echo "$summary" | sed -E 's/.*, ([0-9]+) tick predictions.*/\1/')
-[ "$states" -ge 10 ] && [ "$predictions" -ge 10 ] || fail "$states states, $predictions predictions"
+relocations=$(echo "$summary" | sed -E 's/.* with ([0-9]+) relocations.*/\1/')
+[ "$states" -ge 10 ] && [ "$predictions" -ge 10 ] && [ "$relocations" -ge 10 ] ||
+  fail "$states states, $predictions predictions with $relocations relocations"
 grep -q "cyclone-client: answer to request $request_id: household household" "$work/client.log" ||
   fail "no answer to request $request_id"
 echo "$summary" | grep -q ", 1 answer to request $request_id" || fail "not exactly one answer"
