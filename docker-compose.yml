@@ -12,6 +12,8 @@
 # (`identity-NAME`: the CA certificate, the governance and that one key), so each service mounts
 # only its own key and no container but `certs` sees the CA's key.
 # `STREAK_SECURITY= docker-compose up` (set but empty) runs unsecured, the old behaviour.
+# `STREAK_NAMING=ros2 docker-compose up`: the ROS 2 topic and type names (README), for the
+# services and the permissions the `certs` service signs.
 # STREAK_STRATEGY names the learning preset the buffer and the trainer share (`streak`, the
 # validated default, or `streak-paper`, the paper's recipe; see docs/results.md): its beta and
 # lambda come with it, so the two services cannot disagree.
@@ -30,6 +32,7 @@ x-streak-service: &streak-service
   environment:
     STREAK_DOMAIN_ID: "${STREAK_DOMAIN_ID:-0}"
     STREAK_TRANSPORT: udp
+    STREAK_NAMING: "${STREAK_NAMING:-plain}"
     STREAK_PEERS: "${STREAK_PEERS-ingest,graph,buffer,train,predict}"
     SKIP_DEFAULT_XML_FILE: "1"
     STREAK_SECURITY: "${STREAK_SECURITY-/var/lib/streak/security}"
@@ -41,6 +44,8 @@ services:
   certs:
     image: streak:latest
     restart: "no"
+    environment:
+      STREAK_NAMING: "${STREAK_NAMING:-plain}"  # the permissions grant the services' topic names
     command: ["streak-make-certs", "--export", "/var/lib/streak/export", "/var/lib/streak/security",
               "ingest", "graph", "buffer", "train", "predict", "echo", "robot"]
     volumes:
