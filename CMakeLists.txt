@@ -57,7 +57,9 @@ find_package(OpenSSL REQUIRED)  # DDS Security: certificates checked before Fast
 # image, built with --build-only, turns it off).
 option(STREAK_CYCLONE "Build the Cyclone DDS client (tools/cyclone_client) and its test" ON)
 if(STREAK_CYCLONE)
+  enable_language(C)  # idlc writes C
   find_package(CycloneDDS 0.10 REQUIRED)
+  find_program(CYCLONE_IDLC idlc REQUIRED)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

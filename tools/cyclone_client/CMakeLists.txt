@@ -4,8 +4,6 @@
 # (C, never committed): it reads graph states and predictions, sends a prediction request and
 # waits for its answer. Its test runs it against the services in both naming modes
 # (tests/integration/interop).
-enable_language(C)
-find_program(CYCLONE_IDLC idlc REQUIRED)
 set(cyclone_idl graph prediction)
 set(cyclone_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${cyclone_dir})
