@@ -32,8 +32,8 @@ touch "$work/client.log" "$work/launch.log"
 # The client first, so that it is there while the predictor runs: the whole tiny pipeline can
 # take less time than a late client needs to be discovered.
 CYCLONEDDS_URI="file://$config" "$client" --domain "$domain" --naming "$naming" \
-  --request-id "$request_id" --after-model 1 --states 10 --predictions 10 --relocations 10 --timeout 240 \
-  > "$work/client.log" 2>&1 &
+  --request-id "$request_id" --after-model 1 --states 10 --predictions 10 --relocations 10 \
+  --timeout 240 > "$work/client.log" 2>&1 &
 client_pid=$!
 for _ in $(seq 600); do  # its endpoints exist (at most 60 s)
   grep -q "cyclone-client: writing" "$work/client.log" && break
@@ -55,11 +55,10 @@ cat "$work/client.log"
 grep -q "pipeline done" "$work/launch.log" || fail "the pipeline did not complete"
 # A client that left must not hold a service up at its stop (Cyclone's lease, the config above).
 ! grep -E "stopped \(exit code [1-9]" "$work/launch.log" || fail "a service did not stop cleanly"
-if [ "$naming" = ros2 ]; then
-  grep -q "reading rt/streak/graph/state (streak_msgs::msg::dds_::GraphState_)" "$work/client.log" ||
-    fail "the client did not use the ROS 2 names"
-fi
-# What the client says it received, and what the predictor says it answered.
+names="streak/graph/state (streak::msg::GraphState)"
+[ "$naming" = ros2 ] && names="rt/streak/graph/state (streak_msgs::msg::dds_::GraphState_)"
+grep -qF "reading $names" "$work/client.log" || fail "the client did not use the $naming names"
+# What the client received: states, tick predictions with relocations, the one answer.
 summary=$(grep "cyclone-client: received" "$work/client.log") || fail "no summary line"
 states=$(echo "$summary" | sed -E 's/.*received ([0-9]+) graph states.*/\1/')
 predictions=$(echo "$summary" | sed -E 's/.*, ([0-9]+) tick predictions.*/\1/')
