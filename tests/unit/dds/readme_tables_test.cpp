@@ -63,24 +63,33 @@ std::string readme_profile(QosProfile profile) {
   return name;
 }
 
-TEST(ReadmeTablesTest, EveryTopicHasItsRowWithItsTypeAndProfile) {
-  const std::map<std::string, Row> rows = readme_table("topic");
+// Calls check(topic name, its QoS profile, its IDL type name) for every topic of the table;
+// returns how many there are.
+template <class Check>
+std::size_t for_each_topic(const Check& check) {
   std::size_t n_topics = 0;
   from_all_topics([&](const auto&... def) {
-    const auto check = [&](const auto& topic) {
+    const auto one = [&](const auto& topic) {
       ++n_topics;
       using TypeSupport = typename std::decay_t<decltype(topic)>::TypeSupport;
-      const std::string type = TypeSupport().getName();
-      const auto row = rows.find(fmt::format("`{}`", topic.name));
-      ASSERT_NE(row, rows.end()) << topic.name << " has no row in the README";
-      ASSERT_GE(row->second.size(), 3U) << topic.name;
-      EXPECT_EQ(row->second[1], fmt::format("`{}`", type.substr(type.rfind(':') + 1)))
-          << topic.name;
-      EXPECT_EQ(row->second[2], readme_profile(topic.qos)) << topic.name;
+      check(std::string(topic.name), topic.qos, std::string(TypeSupport().getName()));
     };
-    (check(def), ...);
+    (one(def), ...);
     return 0;
   });
+  return n_topics;
+}
+
+TEST(ReadmeTablesTest, EveryTopicHasItsRowWithItsTypeAndProfile) {
+  const std::map<std::string, Row> rows = readme_table("topic");
+  const std::size_t n_topics =
+      for_each_topic([&](const std::string& name, QosProfile qos, const std::string& type) {
+        const auto row = rows.find(fmt::format("`{}`", name));
+        ASSERT_NE(row, rows.end()) << name << " has no row in the README";
+        ASSERT_GE(row->second.size(), 3U) << name;
+        EXPECT_EQ(row->second[1], fmt::format("`{}`", type.substr(type.rfind(':') + 1))) << name;
+        EXPECT_EQ(row->second[2], readme_profile(qos)) << name;
+      });
   EXPECT_EQ(rows.size(), n_topics) << "the README lists a topic the code does not have";
 }
 
@@ -88,27 +97,20 @@ TEST(ReadmeTablesTest, EveryTopicHasItsRowWithItsTypeAndProfile) {
 // the IDL type and a .msg of ros2/streak_msgs that exists.
 TEST(ReadmeTablesTest, EveryTopicHasItsRos2RowWithTheWireNamesAndAMessage) {
   const std::map<std::string, Row> rows = readme_table("ROS 2 topic");
-  std::size_t n_topics = 0;
-  from_all_topics([&](const auto&... def) {
-    const auto check = [&](const auto& topic) {
-      ++n_topics;
-      using TypeSupport = typename std::decay_t<decltype(topic)>::TypeSupport;
-      const std::string type = TypeSupport().getName();
-      const std::string message = type.substr(type.rfind(':') + 1);
-      const auto row = rows.find(fmt::format("`{}`", ros2_topic_name(topic.name)));
-      ASSERT_NE(row, rows.end()) << topic.name << " has no row in the README's ROS 2 table";
-      ASSERT_GE(row->second.size(), 5U) << topic.name;
-      EXPECT_EQ(row->second[1], fmt::format("`{}`", dds_topic_name(topic.name, Naming::kRos2)));
-      EXPECT_EQ(row->second[2], fmt::format("`{}`", dds_type_name(type, Naming::kRos2)));
-      EXPECT_EQ(row->second[3], fmt::format("`{}`", type));
-      EXPECT_EQ(row->second[4], fmt::format("`{}`", ros2_message_name(type)));
-      EXPECT_TRUE(
-          std::filesystem::exists(std::filesystem::path(STREAK_ROS2_MSGS) / (message + ".msg")))
-          << message << ".msg is missing from ros2/streak_msgs/msg";
-    };
-    (check(def), ...);
-    return 0;
-  });
+  const std::size_t n_topics =
+      for_each_topic([&](const std::string& name, QosProfile, const std::string& type) {
+        const std::string message = type.substr(type.rfind(':') + 1);
+        const auto row = rows.find(fmt::format("`{}`", ros2_topic_name(name)));
+        ASSERT_NE(row, rows.end()) << name << " has no row in the README's ROS 2 table";
+        ASSERT_GE(row->second.size(), 5U) << name;
+        EXPECT_EQ(row->second[1], fmt::format("`{}`", dds_topic_name(name, Naming::kRos2)));
+        EXPECT_EQ(row->second[2], fmt::format("`{}`", dds_type_name(type, Naming::kRos2)));
+        EXPECT_EQ(row->second[3], fmt::format("`{}`", type));
+        EXPECT_EQ(row->second[4], fmt::format("`{}`", ros2_message_name(type)));
+        EXPECT_TRUE(
+            std::filesystem::exists(std::filesystem::path(STREAK_ROS2_MSGS) / (message + ".msg")))
+            << message << ".msg is missing from ros2/streak_msgs/msg";
+      });
   EXPECT_EQ(rows.size(), n_topics) << "the README's ROS 2 table lists a topic the code lacks";
 }
 

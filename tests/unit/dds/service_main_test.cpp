@@ -5,6 +5,8 @@
 #include "streak/dds/service_main.hpp"
 
 #include <cstdlib>
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -12,17 +14,21 @@
 namespace streak::dds {
 namespace {
 
-// run_main on `args` (after the program name) with the common options; *ran says whether the
-// body ran, *domain the domain it saw.
-int run(std::vector<std::string> args, bool* ran = nullptr, int* domain = nullptr,
-        Status result = ok_status()) {
+// run_main on `args` (after the program name) with the common options, body seeing them parsed.
+int run_with(std::vector<std::string> args, const std::function<Status(CommonOptions&)>& body) {
   CLI::App app{"test", "streak-test"};
   CommonOptions options;
   add_common_options(app, options, "test", "echo");
   args.insert(args.begin(), "streak-test");
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());
-  return run_main(app, static_cast<int>(argv.size()), argv.data(), [&] {
+  return run_main(app, static_cast<int>(argv.size()), argv.data(), [&] { return body(options); });
+}
+
+// run_with a body returning `result`; *ran says whether the body ran, *domain the domain it saw.
+int run(std::vector<std::string> args, bool* ran = nullptr, int* domain = nullptr,
+        Status result = ok_status()) {
+  return run_with(std::move(args), [&](CommonOptions& options) {
     if (ran != nullptr) *ran = true;
     if (domain != nullptr) *domain = options.dds.domain_id;
     return result;
@@ -68,14 +74,8 @@ TEST_F(ServiceMainTest, TheDomainComesFromTheEnvironmentWithTheFlagsChecks) {
 
 // The naming the body sees after apply_common_options, or the exit code's failure.
 Result<Naming> naming_after(std::vector<std::string> args) {
-  CLI::App app{"test", "streak-test"};
-  CommonOptions options;
-  add_common_options(app, options, "test", "echo");
-  args.insert(args.begin(), "streak-test");
-  std::vector<char*> argv;
-  for (std::string& arg : args) argv.push_back(arg.data());
   Naming naming = Naming::kPlain;
-  const int code = run_main(app, static_cast<int>(argv.size()), argv.data(), [&] {
+  const int code = run_with(std::move(args), [&](CommonOptions& options) -> Status {
     if (auto applied = apply_common_options(options); !applied) return applied;
     naming = options.dds.naming;
     return ok_status();
